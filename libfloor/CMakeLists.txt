@@ -1,0 +1,32 @@
+# libfloor: the building model and everything derived from it. GPL-3.0-or-later (links CGAL).
+# One static library per component, so that each stage links only what it needs;
+# libfloor::core gathers them for the command line and the editor.
+
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# floor_component(NAME SOURCES... [DEPENDS targets...] [PRIVATE_DEPENDS targets...])
+function(floor_component name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+    add_library(floor_${name} STATIC ${ARG_SOURCES})
+    add_library(libfloor::${name} ALIAS floor_${name})
+    target_include_directories(floor_${name} PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_FUNCTION_LIST_DIR}/include>
+        $<INSTALL_INTERFACE:include>)
+    target_include_directories(floor_${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/src)
+    target_link_libraries(floor_${name} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
+    floor_target(floor_${name})
+    set_property(GLOBAL APPEND PROPERTY FLOOR_COMPONENTS floor_${name})
+endfunction()
+
+set(FLOOR_COMPONENT_DIRS model io validate import generate geometry)
+foreach(component ${FLOOR_COMPONENT_DIRS})
+    # TODO(parallel bring-up): the EXISTS guard goes once every component has landed.
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${component}/CMakeLists.txt)
+        add_subdirectory(src/${component})
+    endif()
+endforeach()
+
+get_property(components GLOBAL PROPERTY FLOOR_COMPONENTS)
+add_library(floor_core INTERFACE)
+add_library(libfloor::core ALIAS floor_core)
+target_link_libraries(floor_core INTERFACE ${components})

@@ -1,0 +1,7 @@
+floor_component(model
+    SOURCES
+        building.cpp
+        diagnostics.cpp
+        enum_names.cpp
+        ids.cpp
+        references.cpp)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages this project builds, tests and benchmarks with.
+# Run as root on a fresh Debian 12 machine. Safe to run again.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  # libfloor / mapcompiler
+  libcgal-dev libgmp-dev libmpfr-dev libassimp-dev libeigen3-dev
+  nlohmann-json3-dev libcli11-dev libtbb-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # editor (Qt 6) and its screenshots
+  qt6-base-dev qt6-base-dev-tools qt6-pdf-dev libqt6opengl6-dev libgl-dev
+  xvfb xauth
+  # schema conformance tests, the fuzzer (clang's libFuzzer)
+  python3 python3-jsonschema clang libclang-rt-14-dev
+)
+
+export DEBIAN_FRONTEND=noninteractive
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps.sh: run as root (it calls apt-get install)" >&2
+  exit 3
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+# Node.js and npm run the Khronos glTF validator in the tests. Machines that already carry a
+# Node.js with its own npm (e.g. from NodeSource) keep it: Debian's npm conflicts with that.
+if ! command -v npm >/dev/null 2>&1; then
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+echo "install-deps.sh: all ${#packages[@]} packages present"

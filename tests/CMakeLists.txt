@@ -1,0 +1,27 @@
+find_package(GTest 1.10 REQUIRED)
+include(GoogleTest)
+
+# Where tests find the repository's files and the optional real data beside the checkout.
+set(FLOOR_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+get_filename_component(FLOOR_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+# floor_add_test(NAME SOURCES... LIBS targets...)
+function(floor_add_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_features(${name} PRIVATE cxx_std_20)
+    target_compile_definitions(${name} PRIVATE
+        FLOOR_SOURCE_DIR="${FLOOR_SOURCE_DIR}"
+        FLOOR_SHARED_DIR="${FLOOR_SHARED_DIR}"
+        FLOOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# TODO(parallel bring-up): the EXISTS guards go once every component has landed.
+foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
+            libfloor/geometry mapcompiler runtime)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+        add_subdirectory(${dir})
+    endif()
+endforeach()
