@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The 3D building: walls with door and window cutouts (thesis vertical-slice scheme), floor
+// slabs with holes, stairs as tread boxes, escalators and elevator shafts. Closed, consistently
+// oriented (outward normals) triangle meshes, one part per element, in the building frame
+// (z up, metres, absolute z = floor elevation + floor-local z).
+
+#include <libfloor/diagnostics.hpp>
+#include <libfloor/model/building.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace libfloor {
+
+enum class MeshClass {
+    Wall,      // opaque walls, partitions, handrails, pillars
+    Glass,     // walls of glass or metallized glass
+    Window,    // the glazing of window openings
+    Door,      // door leaves (thin panels in the opening)
+    Slab,      // floor slabs
+    Stair,     // stair treads and ramps
+    Escalator,
+    Elevator,  // elevator shafts
+};
+
+struct MeshPart {
+    std::string floorId;    // the floor it is drawn with (a stair: its lower floor)
+    MeshClass meshClass = MeshClass::Wall;
+    std::string elementId;  // the model element it came from
+    WallMaterial material = WallMaterial::Concrete;
+    std::vector<Vec3> vertices;
+    std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+};
+
+struct GeometryOptions {
+    bool doorLeaves = true;        // add a thin panel for swing/sliding doors (display only)
+    bool windowGlazing = true;     // add a glass pane in window openings (display only)
+    double glazingThickness = 0.01;
+};
+
+struct BuildingMesh {
+    std::vector<MeshPart> parts;            // floors in model order; inside a floor: walls, slabs, stairs, ...
+    std::vector<Diagnostic> diagnostics;
+};
+
+BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& options = {});
+
+std::string_view toString(MeshClass meshClass);
+
+}  // namespace libfloor

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds everything and runs every test: the README's second command, and what CI runs.
+# Usage: scripts/test.sh [preset]   (default: "default"; "asan" for the sanitizer build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset="${1:-default}"
+
+bash scripts/install-deps.sh
+cmake --preset "$preset"
+cmake --build --preset "$preset" -j "$(nproc)"
+ctest --preset "$preset" -j "$(nproc)"
