@@ -7,6 +7,8 @@
 #include <libfloor/diagnostics.hpp>
 #include <libfloor/model/building.hpp>
 
+#include <span>
+#include <string_view>
 #include <vector>
 
 namespace libfloor {
@@ -14,10 +16,23 @@ namespace libfloor {
 struct ValidationOptions {
     double stairEndTolerance = 0.05;  // metres a stair's end may miss the floor it joins
     double minWallLength = 0.01;      // shorter walls are zero-length for all practical purposes
+    double maxStairSlopeDeg = 45.0;   // steeper stairs and escalators get a warning
+    double maxRampGradient = 1.0 / 12.0;  // rise over run; steeper ramps are not step-free
 };
 
 // Errors and warnings in file order. An empty list, or warnings only, means the building can be
 // compiled.
 std::vector<Diagnostic> validateBuilding(const Building& building, const ValidationOptions& options = {});
+
+// One code validateBuilding can emit, with the severity it is always reported at.
+struct ValidationRule {
+    std::string_view code;
+    Severity severity;
+    bool namesElement;  // false when the diagnostic has no element id (empty ids, the georeference)
+    std::string_view summary;
+};
+
+// Every rule, in the order docs/validation.md describes them.
+std::span<const ValidationRule> validationRules();
 
 }  // namespace libfloor
