@@ -234,6 +234,7 @@ struct WifiModelParams {
     std::map<std::string, double> perFloorOffset;   // regional variants: dB added per floor id
     double rmse = 0.0;                 // on the references it was fitted to
     int observations = 0;              // how many readings it was fitted to
+    std::string region;                // regional variants: the floor id this set applies to; "" = everywhere
     friend bool operator==(const WifiModelParams&, const WifiModelParams&) = default;
 };
 

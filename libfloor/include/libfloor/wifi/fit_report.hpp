@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The fit-wifi stage: split the references, fit each requested model kind, score it on the
+// training and the held-out readings, write the parameters back into the building, and report
+// the RMSE per model like the thesis's Table 6.14 (per access point and overall, in dB).
+
+#include <libfloor/diagnostics.hpp>
+#include <libfloor/model/building.hpp>
+#include <libfloor/wifi/model_fitting.hpp>
+#include <libfloor/wifi/model_kind.hpp>
+#include <libfloor/wifi/reference_split.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace libfloor {
+
+enum class ReferenceSplitMode {
+    None,      // everything trains; no test figures
+    BySource,  // a seeded fraction of reference/walk ids is held out
+    ByWalk,    // every second walk is held out
+};
+
+struct WifiFitRequest {
+    std::vector<WifiModelKind> kinds;  // empty: all kinds
+    ReferenceSplitMode split = ReferenceSplitMode::BySource;
+    double testFraction = 0.25;
+    std::uint64_t seed = 1;
+    WifiFitOptions fit;
+    bool writeBack = true;  // replace the fitted kinds' entries in AccessPoint::models
+};
+
+struct AccessPointReport {
+    std::string accessPointId;
+    ApFitStatus status = ApFitStatus::Fitted;
+    int trainObservations = 0;
+    int testObservations = 0;
+    std::optional<double> trainRmse;  // dB; unset without a model or readings
+    std::optional<double> testRmse;
+};
+
+struct ModelReport {
+    WifiModelKind kind = WifiModelKind::Ld;
+    int modelledAccessPoints = 0;  // fitted or given
+    int skippedAccessPoints = 0;   // too few observations, one place, no position
+    int trainObservations = 0;     // readings of modelled access points
+    int testObservations = 0;
+    std::optional<double> trainRmse;  // over all modelled access points' readings
+    std::optional<double> testRmse;
+    std::vector<AccessPointReport> accessPoints;  // building order
+};
+
+struct WifiFitReport {
+    std::string split;  // "none", "by-source", "by-walk"
+    int trainSamples = 0;
+    int testSamples = 0;
+    std::vector<std::string> testSources;
+    std::vector<ModelReport> models;  // in request order
+    std::vector<Diagnostic> diagnostics;
+};
+
+WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request);
+// The same on a split made by the caller (request.split is then ignored).
+WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, const WifiFitRequest& request);
+
+// Deterministic JSON (fixed key order, RMSE rounded to 0.001 dB, null where there is no figure).
+std::string wifiFitReportToJson(const WifiFitReport& report);
+// A plain-text table: one line per model with the train and test RMSE and counts.
+std::string formatRmseTable(const WifiFitReport& report);
+
+}  // namespace libfloor

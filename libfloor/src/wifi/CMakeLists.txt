@@ -1,0 +1,21 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+
+floor_component(wifi
+    SOURCES
+        model_kind.cpp
+        obstacle_counts.cpp
+        segment_grid.cpp
+        floor_area.cpp
+        wifi_environment.cpp
+        propagation_model.cpp
+        observations.cpp
+        bounded_least_squares.cpp
+        nelder_mead.cpp
+        model_fitting.cpp
+        reference_split.cpp
+        fit_report.cpp
+        precomputed_predictions.cpp
+        heatmap_svg.cpp
+    DEPENDS libfloor::model
+    PRIVATE_DEPENDS Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json)

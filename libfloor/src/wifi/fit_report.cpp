@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <libfloor/wifi/fit_report.hpp>
+
+#include <libfloor/model/references.hpp>
+#include <libfloor/wifi/observations.hpp>
+#include <libfloor/wifi/wifi_environment.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace libfloor {
+namespace {
+
+std::optional<double> rmseOf(const ResidualStats& s) {
+    if (s.count == 0) return std::nullopt;
+    return s.rmse();
+}
+
+nlohmann::ordered_json rounded(const std::optional<double>& value) {
+    if (!value || !std::isfinite(*value)) return nullptr;
+    return std::round(*value * 1000.0) / 1000.0;
+}
+
+std::string splitName(ReferenceSplitMode mode) {
+    switch (mode) {
+        case ReferenceSplitMode::None: return "none";
+        case ReferenceSplitMode::BySource: return "by-source";
+        case ReferenceSplitMode::ByWalk: return "by-walk";
+    }
+    return "?";
+}
+
+}  // namespace
+
+WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request) {
+    const std::vector<ReferenceSample> samples = collectReferenceSamples(building);
+    ReferenceSplit split;
+    switch (request.split) {
+        case ReferenceSplitMode::None: split.training = samples; break;
+        case ReferenceSplitMode::BySource: split = splitBySource(samples, request.testFraction, request.seed); break;
+        case ReferenceSplitMode::ByWalk: split = splitByWalk(building, samples); break;
+    }
+    WifiFitReport report = fitWifiModels(building, split, request);
+    report.split = splitName(request.split);
+    return report;
+}
+
+WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, const WifiFitRequest& request) {
+    WifiFitReport report;
+    report.split = "custom";
+    report.trainSamples = static_cast<int>(split.training.size());
+    report.testSamples = static_cast<int>(split.test.size());
+    report.testSources = split.testSources;
+
+    const WifiEnvironment environment(building);
+    report.diagnostics = environment.diagnostics();
+    const ObservationSet training = collectObservations(environment, building, split.training, report.diagnostics);
+    const ObservationSet test = collectObservations(environment, building, split.test, report.diagnostics);
+
+    std::vector<WifiModelKind> kinds = request.kinds;
+    if (kinds.empty()) kinds.assign(allWifiModelKinds().begin(), allWifiModelKinds().end());
+    std::vector<WifiModelFit> fits;
+    for (WifiModelKind kind : kinds) {
+        WifiModelFit fit = fitWifiModel(environment, building, training, kind, request.fit);
+        ModelReport model;
+        model.kind = kind;
+        ResidualStats trainAll;
+        ResidualStats testAll;
+        for (std::size_t i = 0; i < fit.accessPoints.size(); ++i) {
+            const AccessPointFit& apFit = fit.accessPoints[i];
+            AccessPointReport ap;
+            ap.accessPointId = apFit.accessPointId;
+            ap.status = apFit.status;
+            if (apFit.hasModel()) {
+                ++model.modelledAccessPoints;
+                const ResidualStats trainStats = evaluateAccessPointModel(environment, apFit.model, training, i);
+                const ResidualStats testStats = evaluateAccessPointModel(environment, apFit.model, test, i);
+                ap.trainObservations = trainStats.count;
+                ap.testObservations = testStats.count;
+                ap.trainRmse = rmseOf(trainStats);
+                ap.testRmse = rmseOf(testStats);
+                trainAll.sumSquared += trainStats.sumSquared;
+                trainAll.count += trainStats.count;
+                testAll.sumSquared += testStats.sumSquared;
+                testAll.count += testStats.count;
+            } else {
+                ++model.skippedAccessPoints;
+                ap.trainObservations = static_cast<int>(training.readings[i].size());
+                ap.testObservations = static_cast<int>(test.readings[i].size());
+            }
+            model.accessPoints.push_back(std::move(ap));
+        }
+        model.trainObservations = trainAll.count;
+        model.testObservations = testAll.count;
+        model.trainRmse = rmseOf(trainAll);
+        model.testRmse = rmseOf(testAll);
+        report.models.push_back(std::move(model));
+        fits.push_back(std::move(fit));
+    }
+    if (request.writeBack) {
+        for (const WifiModelFit& fit : fits) applyWifiModelFit(building, environment, fit, training);
+    }
+    return report;
+}
+
+std::string wifiFitReportToJson(const WifiFitReport& report) {
+    nlohmann::ordered_json root;
+    root["split"] = report.split;
+    root["trainSamples"] = report.trainSamples;
+    root["testSamples"] = report.testSamples;
+    root["testSources"] = report.testSources;
+    nlohmann::ordered_json models = nlohmann::ordered_json::array();
+    for (const ModelReport& m : report.models) {
+        nlohmann::ordered_json jm;
+        jm["model"] = std::string(toString(m.kind));
+        jm["modelledAccessPoints"] = m.modelledAccessPoints;
+        jm["skippedAccessPoints"] = m.skippedAccessPoints;
+        jm["trainObservations"] = m.trainObservations;
+        jm["testObservations"] = m.testObservations;
+        jm["trainRmse"] = rounded(m.trainRmse);
+        jm["testRmse"] = rounded(m.testRmse);
+        nlohmann::ordered_json aps = nlohmann::ordered_json::array();
+        for (const AccessPointReport& ap : m.accessPoints) {
+            nlohmann::ordered_json ja;
+            ja["id"] = ap.accessPointId;
+            ja["status"] = std::string(toString(ap.status));
+            ja["trainObservations"] = ap.trainObservations;
+            ja["testObservations"] = ap.testObservations;
+            ja["trainRmse"] = rounded(ap.trainRmse);
+            ja["testRmse"] = rounded(ap.testRmse);
+            aps.push_back(std::move(ja));
+        }
+        jm["accessPoints"] = std::move(aps);
+        models.push_back(std::move(jm));
+    }
+    root["models"] = std::move(models);
+    nlohmann::ordered_json diagnostics = nlohmann::ordered_json::array();
+    for (const Diagnostic& d : report.diagnostics) {
+        diagnostics.push_back({{"severity", toString(d.severity)},
+                               {"code", d.code},
+                               {"element", d.elementId},
+                               {"pointer", d.pointer},
+                               {"message", d.message}});
+    }
+    root["diagnostics"] = std::move(diagnostics);
+    return root.dump(2) + "\n";
+}
+
+std::string formatRmseTable(const WifiFitReport& report) {
+    std::string out = "model                  APs  skipped  train RMSE  (readings)  test RMSE  (readings)\n";
+    auto figure = [](const std::optional<double>& v) {
+        char buffer[32];
+        if (v) std::snprintf(buffer, sizeof buffer, "%7.2f dB", *v);
+        else std::snprintf(buffer, sizeof buffer, "%10s", "-");
+        return std::string(buffer);
+    };
+    for (const ModelReport& m : report.models) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%-21s %4d %8d  %s  %10d  %s  %10d\n", std::string(toString(m.kind)).c_str(),
+                      m.modelledAccessPoints, m.skippedAccessPoints, figure(m.trainRmse).c_str(), m.trainObservations,
+                      figure(m.testRmse).c_str(), m.testObservations);
+        out += line;
+    }
+    return out;
+}
+
+}  // namespace libfloor
