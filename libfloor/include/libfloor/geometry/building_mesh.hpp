@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace libfloor {
@@ -40,6 +41,10 @@ struct GeometryOptions {
     bool doorLeaves = true;        // add a thin panel for swing/sliding doors (display only)
     bool windowGlazing = true;     // add a glass pane in window openings (display only)
     double glazingThickness = 0.01;
+    double doorLeafThickness = 0.04;
+    double stairSlabThickness = 0.15;     // landings and ramps: below their walking surface
+    double escalatorDepth = 1.0;          // the truss under an escalator's steps
+    double elevatorWallThickness = 0.1;   // shaft walls, floor and roof of the hollow shaft box
 };
 
 struct BuildingMesh {
@@ -47,6 +52,12 @@ struct BuildingMesh {
     std::vector<Diagnostic> diagnostics;
 };
 
+// Part order: per floor (model order) each wall (one part for all its footprint pieces), then its
+// door leaves and window panes, then the floor's slab, then the stairs whose lower floor it is,
+// then the elevators whose lowest floor it is. Walls with openings follow the thesis's slice
+// scheme and so have T-junctions (a vertex of one face on an edge of the next); everything else
+// is closed with every edge shared by exactly two triangles. Stair treads are separate boxes
+// (8 vertices, 12 triangles each) inside the stair's part.
 BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& options = {});
 
 std::string_view toString(MeshClass meshClass);

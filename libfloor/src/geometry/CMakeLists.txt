@@ -1,0 +1,20 @@
+find_package(CGAL REQUIRED)
+
+floor_component(geometry
+    SOURCES
+        building_mesh.cpp
+        elevator_mesh.cpp
+        mesh_builder.cpp
+        planar.cpp
+        polygon_booleans.cpp
+        slab_mesh.cpp
+        stair_mesh.cpp
+        triangulation.cpp
+        wall_footprints.cpp
+        wall_solid.cpp
+    DEPENDS libfloor::model
+    PRIVATE_DEPENDS CGAL::CGAL)
+
+# GCC reports possible null dereferences deep inside CGAL's templates after inlining; they are
+# not ours and would drown our own warnings.
+set_source_files_properties(polygon_booleans.cpp triangulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

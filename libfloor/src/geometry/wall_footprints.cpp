@@ -1,0 +1,500 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <libfloor/geometry/wall_footprints.hpp>
+
+#include "geometry/planar.hpp"
+#include "geometry/polygon_booleans.hpp"
+#include "geometry/triangulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+
+namespace libfloor {
+namespace {
+
+using detail::Ring;
+
+constexpr double kJoinTolerance = 1e-3;    // m: endpoints this close are one join point
+constexpr double kMiterLimit = 3.0;        // outer miter corners reach at most this many thicknesses
+constexpr double kStraightCosine = 0.99984769515;  // cos 1°: "opposite" for a straight pair
+constexpr double kButtMinSine = 0.17364817766;     // sin 10°: flatter T/through joins are mitered or left to the Boolean pass
+constexpr double kPieceMinArea = 1e-8;     // m²: smaller leftovers of the Boolean pass are dropped
+
+// A wall's centre line after snapping its endpoints to join points.
+struct WallAxis {
+    bool usable = false;
+    Vec2 start;
+    Vec2 end;
+    Vec2 direction;  // unit, start → end
+    double halfThickness = 0.0;
+    double length = 0.0;
+};
+
+// One end of one wall, seen from the join point: `outgoing` points into the wall.
+struct WallEnd {
+    std::size_t wall = 0;
+    bool atEnd = false;
+    Vec2 point;
+    Vec2 outgoing;
+    double halfThickness = 0.0;
+    double length = 0.0;
+    std::size_t id() const { return wall * 2 + (atEnd ? 1 : 0); }
+    Vec2 leftNormal() const { return perpendicularLeft(outgoing); }
+    Vec2 leftLinePoint() const { return point + leftNormal() * halfThickness; }
+    Vec2 rightLinePoint() const { return point - leftNormal() * halfThickness; }
+};
+
+WallEnd wallEnd(const std::vector<WallAxis>& axes, std::size_t wall, bool atEnd) {
+    const WallAxis& axis = axes[wall];
+    return {wall, atEnd, atEnd ? axis.end : axis.start, atEnd ? axis.direction * -1.0 : axis.direction,
+            axis.halfThickness, axis.length};
+}
+
+// The cap of a wall end, from the corner left of `outgoing` to the corner right of it: the
+// order in which a counter-clockwise outline passes the end.
+using Cap = std::vector<Vec2>;
+
+Cap squareCap(const WallEnd& end) { return {end.leftLinePoint(), end.rightLinePoint()}; }
+
+// Cuts a wall end at a line: the intersections of the wall's two side lines with it.
+std::optional<Cap> capAtLine(const WallEnd& end, Vec2 linePoint, Vec2 lineDirection) {
+    if (std::abs(cross(end.outgoing, lineDirection)) < kButtMinSine) {
+        return std::nullopt;
+    }
+    auto left = detail::intersectLines(end.leftLinePoint(), end.outgoing, linePoint, lineDirection);
+    auto right = detail::intersectLines(end.rightLinePoint(), end.outgoing, linePoint, lineDirection);
+    if (!left || !right) {
+        return std::nullopt;
+    }
+    return Cap{*left, *right};
+}
+
+// The face line of `wall` on the side that `towards` points to.
+std::pair<Vec2, Vec2> faceLine(const WallEnd& wall, Vec2 towards) {
+    const Vec2 normal = wall.leftNormal();
+    const double side = dot(normal, towards) >= 0.0 ? 1.0 : -1.0;
+    return {wall.point + normal * (side * wall.halfThickness), wall.outgoing};
+}
+
+// How the gap between wall `a`'s left face and the next wall `b`'s right face (counter-clockwise
+// around the join point) is closed.
+struct GapCorner {
+    enum class Kind { Shared, Bevel, Separate } kind = Kind::Separate;
+    Vec2 shared;  // Shared: the corner both walls use
+};
+
+GapCorner gapCorner(const WallEnd& a, const WallEnd& b) {
+    const Vec2 node = a.point;
+    const double maxThickness = 2.0 * std::max(a.halfThickness, b.halfThickness);
+    auto corner = detail::intersectLines(a.leftLinePoint(), a.outgoing, b.rightLinePoint(), b.outgoing);
+    if (!corner) {
+        if (dot(a.outgoing, b.outgoing) < 0.0) {
+            // A straight continuation: the corner sits on the perpendicular through the point.
+            return {GapCorner::Kind::Shared, node + a.leftNormal() * (0.5 * (a.halfThickness + b.halfThickness))};
+        }
+        return {GapCorner::Kind::Separate, {}};  // walls on top of each other: the Boolean pass decides
+    }
+    // Gap angle counter-clockwise from a to b: below 180° the corner lies between the walls
+    // (the inner corner), above 180° it lies behind the join point (the outer corner).
+    const bool innerCorner = cross(a.outgoing, b.outgoing) > 0.0 ||
+                             (cross(a.outgoing, b.outgoing) == 0.0 && dot(a.outgoing, b.outgoing) > 0.0);
+    if (innerCorner) {
+        const double alongA = dot(*corner - node, a.outgoing);
+        const double alongB = dot(*corner - node, b.outgoing);
+        if (alongA > 0.5 * a.length || alongB > 0.5 * b.length) {
+            return {GapCorner::Kind::Separate, {}};  // the cut would run past the middle of a wall
+        }
+        return {GapCorner::Kind::Shared, *corner};
+    }
+    if (distance(*corner, node) > kMiterLimit * maxThickness) {
+        return {GapCorner::Kind::Bevel, {}};
+    }
+    return {GapCorner::Kind::Shared, *corner};
+}
+
+// Caps for walls mitered around a join point, ordered counter-clockwise by direction.
+void miterAround(const std::vector<WallEnd>& ends, std::vector<Cap*>& caps) {
+    const std::size_t count = ends.size();
+    std::vector<GapCorner> gaps(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        gaps[i] = gapCorner(ends[i], ends[(i + 1) % count]);
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+        const WallEnd& end = ends[i];
+        const GapCorner& left = gaps[i];                      // between this wall and the next
+        const GapCorner& right = gaps[(i + count - 1) % count];  // between the previous wall and this one
+        Cap cap;
+        switch (left.kind) {
+            case GapCorner::Kind::Shared: cap.push_back(left.shared); break;
+            case GapCorner::Kind::Bevel:
+                // This wall takes the bevel triangle: its own corner, then the next wall's.
+                cap.push_back(end.leftLinePoint());
+                cap.push_back(ends[(i + 1) % count].rightLinePoint());
+                break;
+            case GapCorner::Kind::Separate: cap.push_back(end.leftLinePoint()); break;
+        }
+        cap.push_back(end.point);
+        cap.push_back(right.kind == GapCorner::Kind::Shared ? right.shared : end.rightLinePoint());
+        *caps[i] = std::move(cap);
+    }
+}
+
+// Two walls at a point, one running through: the runner reaches the other's outer face, the
+// other stops at the runner's inner face.
+bool throughJoin(const WallEnd& runner, const WallEnd& stopper, Cap& runnerCap, Cap& stopperCap) {
+    const auto [outerPoint, outerDirection] = faceLine(stopper, runner.outgoing * -1.0);
+    const auto [innerPoint, innerDirection] = faceLine(runner, stopper.outgoing);
+    auto runnerCut = capAtLine(runner, outerPoint, outerDirection);
+    auto stopperCut = capAtLine(stopper, innerPoint, innerDirection);
+    if (!runnerCut || !stopperCut) {
+        return false;
+    }
+    const double limit = kMiterLimit * 2.0 * std::max(runner.halfThickness, stopper.halfThickness);
+    for (const Vec2& point : {(*runnerCut)[0], (*runnerCut)[1], (*stopperCut)[0], (*stopperCut)[1]}) {
+        if (distance(point, runner.point) > limit) {
+            return false;
+        }
+    }
+    runnerCap = *runnerCut;
+    stopperCap = *stopperCut;
+    return true;
+}
+
+struct Assembled {
+    Ring outline;
+    bool valid = false;
+};
+
+Assembled assemble(const Cap& startCap, const Cap& endCap) {
+    Ring ring = endCap;
+    ring.insert(ring.end(), startCap.begin(), startCap.end());
+    ring = detail::withoutDuplicatePoints(ring, 1e-9);
+    ring = detail::withoutCollinearPoints(ring, 1e-9);
+    Assembled result;
+    result.valid = ring.size() >= 3 && detail::allFinite(ring) && detail::signedArea(ring) > kPieceMinArea &&
+                   detail::isSimplePolygon(ring);
+    result.outline = std::move(ring);
+    return result;
+}
+
+// Boolean results may touch themselves at a vertex; such a ring becomes one ring per loop.
+std::vector<Ring> splitAtPinches(std::vector<Ring> rings) {
+    std::vector<Ring> result;
+    while (!rings.empty()) {
+        Ring ring = std::move(rings.back());
+        rings.pop_back();
+        bool split = false;
+        for (std::size_t a = 0; a < ring.size() && !split; ++a) {
+            for (std::size_t b = a + 1; b < ring.size() && !split; ++b) {
+                if (ring[a] == ring[b]) {
+                    rings.emplace_back(ring.begin() + static_cast<std::ptrdiff_t>(a), ring.begin() + static_cast<std::ptrdiff_t>(b));
+                    Ring rest(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(a));
+                    rest.insert(rest.end(), ring.begin() + static_cast<std::ptrdiff_t>(b), ring.end());
+                    rings.push_back(std::move(rest));
+                    split = true;
+                }
+            }
+        }
+        if (!split) {
+            result.push_back(std::move(ring));
+        }
+    }
+    std::reverse(result.begin(), result.end());
+    return result;
+}
+
+struct Box {
+    double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
+    explicit Box(const Ring& ring) {
+        for (const Vec2& p : ring) {
+            minX = std::min(minX, p.x);
+            minY = std::min(minY, p.y);
+            maxX = std::max(maxX, p.x);
+            maxY = std::max(maxY, p.y);
+        }
+    }
+    bool overlaps(const Box& other) const {
+        return minX < other.maxX && other.minX < maxX && minY < other.maxY && other.minY < maxY;
+    }
+};
+
+}  // namespace
+
+FloorFootprints computeWallFootprints(const Floor& floor, const std::string& floorPointer) {
+    FloorFootprints result;
+    result.floorId = floor.id;
+    const std::vector<Wall>& walls = floor.walls;
+    auto report = [&](Severity severity, const char* code, std::size_t wall, std::string message, std::string hint) {
+        result.diagnostics.push_back({severity, code, walls[wall].id,
+                                      floorPointer + "/walls/" + std::to_string(wall), 0, 0,
+                                      std::move(message), std::move(hint)});
+    };
+
+    // 1. Usable walls, endpoints snapped to join points.
+    std::vector<WallAxis> axes(walls.size());
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        const Wall& wall = walls[i];
+        if (!isFinite(wall.start) || !isFinite(wall.end) || !std::isfinite(wall.thickness) || wall.thickness <= 0.0) {
+            report(Severity::Error, "wall-bad-geometry", i, "wall '" + wall.id + "' has a non-finite point or a thickness that is not positive",
+                   "give both points finite coordinates and the thickness a positive value");
+            continue;
+        }
+        if (distance(wall.start, wall.end) < kJoinTolerance) {
+            report(Severity::Warning, "wall-zero-length", i, "wall '" + wall.id + "' is shorter than 1 mm and is left out of the 3D model",
+                   "delete the wall or move one of its points");
+            continue;
+        }
+        axes[i] = {true, wall.start, wall.end, {}, 0.5 * wall.thickness, 0.0};
+    }
+    std::vector<std::size_t> endIds;  // wall * 2 + atEnd, in wall order
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        if (axes[i].usable) {
+            endIds.push_back(i * 2);
+            endIds.push_back(i * 2 + 1);
+        }
+    }
+    auto endPoint = [&](std::size_t id) { return id % 2 ? axes[id / 2].end : axes[id / 2].start; };
+    std::vector<std::size_t> parent(walls.size() * 2);
+    std::iota(parent.begin(), parent.end(), std::size_t{0});
+    auto root = [&](std::size_t id) {
+        while (parent[id] != id) {
+            id = parent[id] = parent[parent[id]];
+        }
+        return id;
+    };
+    for (std::size_t a = 0; a < endIds.size(); ++a) {
+        for (std::size_t b = a + 1; b < endIds.size(); ++b) {
+            if (endIds[a] / 2 != endIds[b] / 2 && distance(endPoint(endIds[a]), endPoint(endIds[b])) <= kJoinTolerance) {
+                const std::size_t ra = root(endIds[a]);
+                const std::size_t rb = root(endIds[b]);
+                parent[std::max(ra, rb)] = std::min(ra, rb);  // the earliest endpoint names the join point
+            }
+        }
+    }
+    std::vector<Vec2> snapped(walls.size() * 2);
+    for (std::size_t id : endIds) {
+        snapped[id] = endPoint(root(id));
+    }
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        if (!axes[i].usable) {
+            continue;
+        }
+        axes[i].start = snapped[i * 2];
+        axes[i].end = snapped[i * 2 + 1];
+        axes[i].length = distance(axes[i].start, axes[i].end);
+        if (axes[i].length < kJoinTolerance) {
+            report(Severity::Warning, "wall-zero-length", i, "wall '" + walls[i].id + "' collapses to a point when its ends are joined to nearby walls",
+                   "delete the wall or move one of its points");
+            axes[i].usable = false;
+            continue;
+        }
+        axes[i].direction = (axes[i].end - axes[i].start) * (1.0 / axes[i].length);
+    }
+
+    // 2. Caps: square by default, adjusted at join points and T-junctions.
+    std::vector<Cap> startCaps(walls.size());
+    std::vector<Cap> endCaps(walls.size());
+    auto capOf = [&](const WallEnd& end) -> Cap& { return end.atEnd ? endCaps[end.wall] : startCaps[end.wall]; };
+    std::vector<std::vector<WallEnd>> groups;
+    {
+        std::vector<std::size_t> groupOfRoot(walls.size() * 2, SIZE_MAX);
+        for (std::size_t id : endIds) {
+            if (!axes[id / 2].usable) {
+                continue;
+            }
+            const std::size_t r = root(id);
+            if (groupOfRoot[r] == SIZE_MAX) {
+                groupOfRoot[r] = groups.size();
+                groups.emplace_back();
+            }
+            groups[groupOfRoot[r]].push_back(wallEnd(axes, id / 2, id % 2 == 1));
+        }
+    }
+    for (const auto& group : groups) {
+        for (const WallEnd& end : group) {
+            capOf(end) = squareCap(end);
+        }
+    }
+    for (std::vector<WallEnd> group : groups) {
+        if (group.size() == 1) {
+            // A free end: a T-junction when it lies in (or within 1 mm of) another wall.
+            const WallEnd& end = group.front();
+            std::optional<std::size_t> host;
+            double hostDistance = INFINITY;
+            for (std::size_t other = 0; other < walls.size(); ++other) {
+                const WallAxis& axis = axes[other];
+                if (other == end.wall || !axis.usable) {
+                    continue;
+                }
+                const Vec2 relative = end.point - axis.start;
+                const double along = dot(relative, axis.direction);
+                const double across = std::abs(cross(axis.direction, relative));
+                if (along >= -kJoinTolerance && along <= axis.length + kJoinTolerance &&
+                    across <= axis.halfThickness + kJoinTolerance && across < hostDistance &&
+                    std::abs(cross(axis.direction, end.outgoing)) >= kButtMinSine) {
+                    host = other;
+                    hostDistance = across;
+                }
+            }
+            if (host) {
+                // Stop at the host's face on the side the wall's body comes from.
+                const auto [facePoint, faceDirection] = faceLine(wallEnd(axes, *host, false), end.outgoing);
+                if (auto cap = capAtLine(end, facePoint, faceDirection)) {
+                    capOf(end) = *cap;
+                }
+            }
+            continue;
+        }
+        std::sort(group.begin(), group.end(), [](const WallEnd& a, const WallEnd& b) {
+            const double angleA = std::atan2(a.outgoing.y, a.outgoing.x);
+            const double angleB = std::atan2(b.outgoing.y, b.outgoing.x);
+            return angleA != angleB ? angleA < angleB : a.id() < b.id();
+        });
+        if (group.size() == 2) {
+            const Wall& wallA = walls[group[0].wall];
+            const Wall& wallB = walls[group[1].wall];
+            const WallJoin joinA = group[0].atEnd ? wallA.joinAtEnd : wallA.joinAtStart;
+            const WallJoin joinB = group[1].atEnd ? wallB.joinAtEnd : wallB.joinAtStart;
+            std::optional<std::size_t> runner;
+            if ((joinA == WallJoin::Through && joinB != WallJoin::Through) ||
+                (joinB == WallJoin::Butt && joinA != WallJoin::Butt)) {
+                runner = 0;
+            } else if ((joinB == WallJoin::Through && joinA != WallJoin::Through) ||
+                       (joinA == WallJoin::Butt && joinB != WallJoin::Butt)) {
+                runner = 1;
+            }
+            if (runner) {
+                const WallEnd& run = group[*runner];
+                const WallEnd& stop = group[1 - *runner];
+                if (throughJoin(run, stop, capOf(run), capOf(stop))) {
+                    continue;
+                }
+                report(Severity::Info, "wall-join-mitered", run.wall,
+                       "walls '" + walls[run.wall].id + "' and '" + walls[stop.wall].id +
+                           "' meet too flat for one to run through; they are mitered instead",
+                       "");
+            }
+            std::vector<Cap*> caps{&capOf(group[0]), &capOf(group[1])};
+            miterAround(group, caps);
+            continue;
+        }
+        // Three or more walls: look for a straight pair that runs through.
+        std::optional<std::pair<std::size_t, std::size_t>> straight;
+        double best = kStraightCosine;
+        for (std::size_t i = 0; i < group.size(); ++i) {
+            for (std::size_t j = i + 1; j < group.size(); ++j) {
+                const double opposite = -dot(group[i].outgoing, group[j].outgoing);
+                if (opposite > best && std::abs(group[i].halfThickness - group[j].halfThickness) < 1e-9) {
+                    best = opposite;
+                    straight = {i, j};
+                }
+            }
+        }
+        if (!straight) {
+            std::vector<Cap*> caps;
+            for (const WallEnd& end : group) {
+                caps.push_back(&capOf(end));
+            }
+            miterAround(group, caps);
+            continue;
+        }
+        const WallEnd& first = group[straight->first];
+        const WallEnd& second = group[straight->second];
+        const GapCorner firstLeft = gapCorner(first, second);
+        const GapCorner secondLeft = gapCorner(second, first);
+        capOf(first) = {firstLeft.kind == GapCorner::Kind::Shared ? firstLeft.shared : first.leftLinePoint(),
+                        secondLeft.kind == GapCorner::Kind::Shared ? secondLeft.shared : first.rightLinePoint()};
+        capOf(second) = {secondLeft.kind == GapCorner::Kind::Shared ? secondLeft.shared : second.leftLinePoint(),
+                         firstLeft.kind == GapCorner::Kind::Shared ? firstLeft.shared : second.rightLinePoint()};
+        for (std::size_t i = 0; i < group.size(); ++i) {
+            if (i == straight->first || i == straight->second) {
+                continue;
+            }
+            const auto [facePoint, faceDirection] = faceLine(first, group[i].outgoing);
+            if (auto cap = capAtLine(group[i], facePoint, faceDirection)) {
+                capOf(group[i]) = *cap;
+            }
+        }
+    }
+
+    // 3. Outlines; a join that gives a broken outline falls back to the plain quad.
+    std::vector<Ring> outlines(walls.size());
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        if (!axes[i].usable) {
+            continue;
+        }
+        Assembled joined = assemble(startCaps[i], endCaps[i]);
+        if (!joined.valid) {
+            report(Severity::Warning, "wall-join-failed", i,
+                   "the joins of wall '" + walls[i].id + "' give no simple outline; it is drawn square-ended and trimmed against earlier walls",
+                   "check the walls meeting at its ends for very short walls or sharp angles");
+            joined = assemble(squareCap(wallEnd(axes, i, false)), squareCap(wallEnd(axes, i, true)));
+        }
+        outlines[i] = std::move(joined.outline);
+    }
+
+    // 4. Residual overlaps: subtract the earlier walls' footprints from each wall, in wall order.
+    std::vector<std::vector<Ring>> pieces(walls.size());
+    std::vector<Box> boxes;
+    std::vector<Ring> placed;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        if (!axes[i].usable || outlines[i].size() < 3) {
+            continue;
+        }
+        const Box box(outlines[i]);
+        std::vector<Ring> clips;
+        for (std::size_t k = 0; k < placed.size(); ++k) {
+            if (boxes[k].overlaps(box) && detail::interiorsOverlap(outlines[i], placed[k])) {
+                clips.push_back(placed[k]);
+            }
+        }
+        std::vector<Ring> wallPieces;
+        if (clips.empty()) {
+            wallPieces.push_back(outlines[i]);
+        } else {
+            for (const detail::PolygonWithHoles& piece : detail::subtractPolygons(outlines[i], clips)) {
+                for (Ring ring : splitAtPinches(detail::splitAtHoles(piece, axes[i].direction))) {
+                    // Hair-thin leftovers along shared faces (collinear walls) and points a rounding
+                    // error apart go, as long as the outline stays simple.
+                    Ring merged = detail::withoutCollinearPoints(detail::withoutDuplicatePoints(ring, 1e-9), 1e-9);
+                    ring = merged.size() >= 3 && detail::isSimplePolygon(merged) ? std::move(merged) : detail::withoutDuplicatePoints(ring, 0.0);
+                    if (ring.size() >= 3 && detail::signedArea(ring) >= kPieceMinArea) {
+                        wallPieces.push_back(std::move(ring));
+                    }
+                }
+            }
+        }
+        if (wallPieces.empty()) {
+            report(Severity::Warning, "wall-covered", i,
+                   "wall '" + walls[i].id + "' lies entirely inside earlier walls and is left out of the 3D model",
+                   "delete the duplicate wall");
+            continue;
+        }
+        for (const Ring& ring : wallPieces) {
+            placed.push_back(ring);
+            boxes.emplace_back(ring);
+        }
+        pieces[i] = std::move(wallPieces);
+    }
+
+    const double topDefault = floor.height;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        if (pieces[i].empty()) {
+            continue;
+        }
+        double top = walls[i].height.value_or(topDefault);
+        if (!std::isfinite(top) || top <= 0.0) {
+            report(Severity::Warning, "wall-bad-height", i,
+                   "wall '" + walls[i].id + "' has a height that is not positive; the floor's height is used",
+                   "give the wall a positive height or none");
+            top = topDefault;
+        }
+        for (Ring& ring : pieces[i]) {
+            result.walls.push_back({walls[i].id, i, std::move(ring), 0.0, top});
+        }
+    }
+    return result;
+}
+
+}  // namespace libfloor
