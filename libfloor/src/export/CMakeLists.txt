@@ -1,0 +1,14 @@
+# Mesh export (glTF 2.0, OBJ) through assimp, and 2D SVG plans. assimp stays in assimp_writer.cpp.
+find_package(assimp REQUIRED)
+
+floor_component(export
+    SOURCES
+        assimp_writer.cpp
+        display_palette.cpp
+        export_scene.cpp
+        floor_svg.cpp
+        mesh_export.cpp
+        plan_symbols.cpp
+        svg_document.cpp
+    DEPENDS libfloor::model libfloor::geometry
+    PRIVATE_DEPENDS libfloor::io assimp::assimp)
