@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace libfloor::rt {
+
+inline constexpr double kDegToRad = std::numbers::pi / 180.0;
+inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// The signed difference β − α in (−π, π], thesis (2.53).
+inline double angleDifference(double alpha, double beta) noexcept {
+    return std::atan2(std::sin(beta - alpha), std::cos(beta - alpha));
+}
+
+inline double wrapAngle(double a) noexcept { return angleDifference(0.0, a); }
+
+}  // namespace libfloor::rt

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: Apache-2.0
+#include <libfloor_rt/sensors/pdr_evaluation.hpp>
+
+#include <libfloor_rt/sensors/angles.hpp>
+#include <libfloor_rt/sensors/gps_observation.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace libfloor::rt {
+
+namespace {
+
+struct TruthPoint {
+    std::int64_t tMs;
+    double x;
+    double y;
+};
+
+std::vector<TruthPoint> inMetres(const std::vector<GroundTruthEvent>& truth) {
+    std::vector<TruthPoint> points;
+    points.reserve(truth.size());
+    const GeoReference origin = truth.empty() ? GeoReference{} : GeoReference{truth[0].y, truth[0].x, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (const GroundTruthEvent& e : truth) {
+        if (!std::isfinite(e.x) || !std::isfinite(e.y)) continue;
+        if (e.frame == GroundTruthFrame::Wgs84) {
+            const PlanPosition p = toPlan(origin, e.y, e.x, 0.0);
+            points.push_back({e.time.tMs, p.x, p.y});
+        } else {
+            points.push_back({e.time.tMs, e.x, e.y});
+        }
+    }
+    std::stable_sort(points.begin(), points.end(), [](const TruthPoint& a, const TruthPoint& b) { return a.tMs < b.tMs; });
+    return points;
+}
+
+}  // namespace
+
+PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEvent>& truthEvents, double minSegmentM) {
+    PdrEvaluation ev;
+    const std::vector<TruthPoint> truth = inMetres(truthEvents);
+    ev.truthPoints = truth.size();
+    if (truth.size() < 2) return ev;
+
+    for (std::size_t i = 1; i < truth.size(); ++i) ev.truthPathLengthM += std::hypot(truth[i].x - truth[i - 1].x, truth[i].y - truth[i - 1].y);
+    const PdrPoint start = pdrPositionAt(track, truth.front().tMs);
+    const PdrPoint end = pdrPositionAt(track, truth.back().tMs);
+    ev.pdrPathLengthM = end.distanceM - start.distanceM;
+    for (std::size_t i = 1; i < track.points.size(); ++i) {  // points[0] is the start, not a step
+        const std::int64_t t = track.points[i].tMs;
+        if (t > truth.front().tMs && t <= truth.back().tMs) ++ev.stepsInWindow;
+    }
+    if (ev.truthPathLengthM > 0.0) ev.pathLengthErrorPercent = (ev.pdrPathLengthM - ev.truthPathLengthM) / ev.truthPathLengthM * 100.0;
+
+    // Alignment on the first ground-truth point that is far enough from the start.
+    std::size_t k = 1;
+    while (k < truth.size() && std::hypot(truth[k].x - truth[0].x, truth[k].y - truth[0].y) < minSegmentM) ++k;
+    if (k == truth.size()) return ev;
+    const PdrPoint atK = pdrPositionAt(track, truth[k].tMs);
+    if (std::hypot(atK.x - start.x, atK.y - start.y) < 1e-6) return ev;
+    ev.alignmentRotationRad = angleDifference(std::atan2(atK.y - start.y, atK.x - start.x),
+                                              std::atan2(truth[k].y - truth[0].y, truth[k].x - truth[0].x));
+    const double c = std::cos(ev.alignmentRotationRad);
+    const double s = std::sin(ev.alignmentRotationRad);
+    const auto aligned = [&](std::int64_t tMs, double& x, double& y) {
+        const PdrPoint p = pdrPositionAt(track, tMs);
+        const double dx = p.x - start.x;
+        const double dy = p.y - start.y;
+        x = truth[0].x + c * dx - s * dy;
+        y = truth[0].y + s * dx + c * dy;
+    };
+
+    double sumError = 0.0;
+    for (const TruthPoint& t : truth) {
+        double x = 0.0;
+        double y = 0.0;
+        aligned(t.tMs, x, y);
+        const double e = std::hypot(x - t.x, y - t.y);
+        sumError += e;
+        ev.maxPositionErrorM = std::max(ev.maxPositionErrorM, e);
+        ev.finalPositionErrorM = e;
+    }
+    ev.meanPositionErrorM = sumError / static_cast<double>(truth.size());
+
+    std::vector<double> absErrors;
+    for (std::size_t i = 1; i < truth.size(); ++i) {
+        const double gx = truth[i].x - truth[i - 1].x;
+        const double gy = truth[i].y - truth[i - 1].y;
+        double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+        aligned(truth[i - 1].tMs, x0, y0);
+        aligned(truth[i].tMs, x1, y1);
+        if (std::hypot(gx, gy) < minSegmentM || std::hypot(x1 - x0, y1 - y0) < minSegmentM / 2.0) continue;
+        const double e = angleDifference(std::atan2(gy, gx), std::atan2(y1 - y0, x1 - x0));
+        absErrors.push_back(std::abs(e));
+        ev.finalHeadingErrorRad = e;
+    }
+    ev.headingSegments = absErrors.size();
+    if (!absErrors.empty()) {
+        double sum = 0.0;
+        for (double e : absErrors) sum += e;
+        ev.meanAbsHeadingErrorRad = sum / static_cast<double>(absErrors.size());
+        std::sort(absErrors.begin(), absErrors.end());
+        const std::size_t n = absErrors.size();
+        ev.medianAbsHeadingErrorRad = n % 2 == 1 ? absErrors[n / 2] : (absErrors[n / 2 - 1] + absErrors[n / 2]) / 2.0;
+    }
+    ev.valid = true;
+    return ev;
+}
+
+}  // namespace libfloor::rt
