@@ -1,0 +1,43 @@
+# mapcompiler: the command line over libfloor. GPL-3.0-or-later.
+# The commands live in a static library so that the tests can run them in-process;
+# the executable is only main.cpp.
+
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# TODO(parallel bring-up): the guard goes once every component has landed.
+set(FLOOR_MAPCOMPILER_NEEDS libfloor::model libfloor::io libfloor::validate libfloor::import libfloor::generate)
+set(missing_components "")
+foreach(component ${FLOOR_MAPCOMPILER_NEEDS})
+    if(NOT TARGET ${component})
+        list(APPEND missing_components ${component})
+    endif()
+endforeach()
+if(missing_components)
+    message(STATUS "mapcompiler is not built yet: missing ${missing_components}")
+    return()
+endif()
+
+add_library(floor_mapcompiler STATIC
+    src/application.cpp
+    src/building_files.cpp
+    src/building_summary.cpp
+    src/command_format.cpp
+    src/command_generate.cpp
+    src/command_import_ilc.cpp
+    src/command_import_ilc_walks.cpp
+    src/command_info.cpp
+    src/command_survey.cpp
+    src/command_validate.cpp
+    src/commands.cpp
+    src/output.cpp
+    src/relative_paths.cpp)
+target_include_directories(floor_mapcompiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(floor_mapcompiler
+    PUBLIC libfloor::core ${FLOOR_MAPCOMPILER_NEEDS} CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(floor_mapcompiler PRIVATE FLOOR_VERSION="${PROJECT_VERSION}")
+floor_target(floor_mapcompiler)
+
+add_executable(mapcompiler src/main.cpp)
+target_link_libraries(mapcompiler PRIVATE floor_mapcompiler)
+floor_target(mapcompiler)

@@ -1,0 +1,33 @@
+# mapcompiler: unit tests of the command layer (in-process) and golden command-line cases.
+if(NOT TARGET mapcompiler)
+    message(STATUS "mapcompiler tests skipped: mapcompiler is not built")
+    return()
+endif()
+
+floor_add_test(test_mapcompiler
+    SOURCES test_output.cpp test_relative_paths.cpp test_application.cpp
+    LIBS floor_mapcompiler)
+
+# One test per folder in cases/ (see run_case.cmake for what a case holds).
+file(GLOB case_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*)
+foreach(case_dir ${case_dirs})
+    if(NOT EXISTS ${case_dir}/args)
+        continue()
+    endif()
+    get_filename_component(case ${case_dir} NAME)
+    add_test(NAME mapcompiler.${case}
+        COMMAND ${CMAKE_COMMAND}
+            -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+            -DCASE_DIR=${case_dir}
+            -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
+    set_tests_properties(mapcompiler.${case} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 120)
+endforeach()
+
+add_test(NAME mapcompiler.generate_is_deterministic
+    COMMAND ${CMAKE_COMMAND}
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/generate_is_deterministic
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deterministic.cmake)
+set_tests_properties(mapcompiler.generate_is_deterministic PROPERTIES TIMEOUT 300)
