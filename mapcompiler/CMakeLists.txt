@@ -6,7 +6,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 # TODO(parallel bring-up): the guard goes once every component has landed.
-set(FLOOR_MAPCOMPILER_NEEDS libfloor::model libfloor::io libfloor::validate libfloor::import libfloor::generate)
+set(FLOOR_MAPCOMPILER_NEEDS libfloor::model libfloor::io libfloor::validate libfloor::import libfloor::generate
+    libfloor::geometry libfloor::export)
 set(missing_components "")
 foreach(component ${FLOOR_MAPCOMPILER_NEEDS})
     if(NOT TARGET ${component})
@@ -22,6 +23,7 @@ add_library(floor_mapcompiler STATIC
     src/application.cpp
     src/building_files.cpp
     src/building_summary.cpp
+    src/command_export.cpp
     src/command_format.cpp
     src/command_generate.cpp
     src/command_import_ilc.cpp

@@ -28,6 +28,7 @@ std::vector<DeclaredCommand> declareCommands(CLI::App& root) {
 
     commands.push_back(declareOn(root, makeGenerateCommand()));
     commands.push_back(declareOn(root, makeSurveyCommand()));
+    commands.push_back(declareOn(root, makeExportCommand()));
     return commands;
 }
 

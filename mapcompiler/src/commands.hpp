@@ -29,5 +29,6 @@ std::unique_ptr<Command> makeImportIlcCommand();
 std::unique_ptr<Command> makeImportIlcWalksCommand();
 std::unique_ptr<Command> makeGenerateCommand();
 std::unique_ptr<Command> makeSurveyCommand();
+std::unique_ptr<Command> makeExportCommand();
 
 }  // namespace libfloor::cli

@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace libfloor {
@@ -152,6 +153,11 @@ public:
         drawWalls();
         drawOpenings();
         if (m_options.references) drawReferences();
+        // Room names are drawn last (on top), but their places are taken first, so that the labels
+        // of points of interest, access points and beacons move out of their way.
+        if (m_options.roomNames)
+            for (const Room& room : m_floor.rooms)
+                if (auto name = roomNameLabel(room)) m_labelBoxes.push_back(labelBox(name->position, name->text, name->size, "middle"));
         if (m_options.pointsOfInterest) drawPointsOfInterest();
         if (m_options.radio) drawRadio();
         if (m_options.roomNames) drawRoomNames();
@@ -500,7 +506,7 @@ private:
             m_svg->element("circle", {{"class", "poi"}, {"data-id", poi.id}, {"cx", formatNumber(s.x)},
                                       {"cy", formatNumber(s.y)}, {"r", "4"}, {"fill", std::string(kPoiFill)},
                                       {"stroke", std::string(kBackground)}, {"stroke-width", "1"}});
-            label({s.x + 6.0, s.y + 3.0}, poi.name.empty() ? poi.id : poi.name, 9.0, "start");
+            placeLabel(s, 6.0, poi.name.empty() ? poi.id : poi.name, 9.0);
         }
         m_svg->endGroup();
     }
@@ -516,7 +522,7 @@ private:
                                       {"fill", std::string(kAccessPointFill)}});
             m_svg->element("circle", {{"cx", formatNumber(s.x)}, {"cy", formatNumber(s.y)}, {"r", "6.5"},
                                       {"fill", "none"}, {"stroke", std::string(kAccessPointFill)}, {"stroke-width", "1"}});
-            label({s.x + 8.0, s.y - 4.0}, ap.name.empty() ? ap.id : ap.name, 8.0, "start");
+            placeLabel(s, 8.0, ap.name.empty() ? ap.id : ap.name, 8.0);
             m_svg->endGroup();
         }
         for (const Beacon& beacon : m_building.beacons) {
@@ -528,29 +534,90 @@ private:
                                               formatNumber(s.x - 4.5) + " " + formatNumber(s.y + 3.5) + " Z"},
                                     {"fill", std::string(kBeaconFill)}, {"stroke", std::string(kBackground)},
                                     {"stroke-width", "0.8"}});
-            label({s.x + 7.0, s.y + 3.0}, beacon.name.empty() ? beacon.id : beacon.name, 8.0, "start");
+            placeLabel(s, 7.0, beacon.name.empty() ? beacon.id : beacon.name, 8.0);
             m_svg->endGroup();
         }
         m_svg->endGroup();
     }
 
+    struct RoomNameLabel {
+        Vec2 position;  // screen, baseline centre
+        std::string text;
+        double size = 11.0;
+    };
+
+    std::optional<RoomNameLabel> roomNameLabel(const Room& room) const {
+        if (room.points.size() < 3 || !allFinite(room.points)) return std::nullopt;
+        const std::string& name = room.name.empty() ? room.id : room.name;
+        // Shrink long names to the room's width (about 0.55 em per character), down to 6 px.
+        double minX = INFINITY, maxX = -INFINITY;
+        for (const Vec2 p : room.points) {
+            minX = std::min(minX, p.x);
+            maxX = std::max(maxX, p.x);
+        }
+        const double available = 0.9 * (maxX - minX) * m_view.scale;
+        const double estimated = kEmWidth * 11.0 * static_cast<double>(utf8Length(name));
+        const double size = estimated > available ? std::max(6.0, 11.0 * available / estimated) : 11.0;
+        return RoomNameLabel{m_view.toScreen(labelPoint(room.points)) + Vec2{0.0, size / 3.0}, name, size};
+    }
+
     void drawRoomNames() {
         m_svg->beginGroup({{"class", "room-names"}});
-        for (const Room& room : m_floor.rooms) {
-            if (room.points.size() < 3 || !allFinite(room.points)) continue;
-            const std::string& name = room.name.empty() ? room.id : room.name;
-            // Shrink long names to the room's width (about 0.55 em per character), down to 6 px.
-            double minX = INFINITY, maxX = -INFINITY;
-            for (const Vec2 p : room.points) {
-                minX = std::min(minX, p.x);
-                maxX = std::max(maxX, p.x);
-            }
-            const double available = 0.9 * (maxX - minX) * m_view.scale;
-            const double estimated = 0.55 * 11.0 * static_cast<double>(utf8Length(name));
-            const double size = estimated > available ? std::max(6.0, 11.0 * available / estimated) : 11.0;
-            label(m_view.toScreen(labelPoint(room.points)) + Vec2{0.0, size / 3.0}, name, size, "middle");
-        }
+        for (const Room& room : m_floor.rooms)
+            if (auto name = roomNameLabel(room)) label(name->position, name->text, name->size, "middle");
         m_svg->endGroup();
+    }
+
+    // ------------------------------------------------------------ label placement
+
+    struct LabelBox {
+        double x0, y0, x1, y1;  // screen
+    };
+
+    static constexpr double kEmWidth = 0.55;  // average glyph width of the sans-serif font, in em
+
+    static LabelBox labelBox(Vec2 baseline, const std::string& text, double size, std::string_view anchor) {
+        const double width = kEmWidth * size * static_cast<double>(utf8Length(text));
+        const double x0 = anchor == "start" ? baseline.x : anchor == "end" ? baseline.x - width : baseline.x - width / 2.0;
+        return {x0, baseline.y - 0.8 * size, x0 + width, baseline.y + 0.25 * size};
+    }
+
+    static double overlapArea(const LabelBox& a, const LabelBox& b) {
+        const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0);
+        const double h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+        return w > 0.0 && h > 0.0 ? w * h : 0.0;
+    }
+
+    // Puts a symbol's label right, left, below or above it: the first place that overlaps no
+    // label placed so far, else the one that overlaps least (greedy, in drawing order).
+    void placeLabel(Vec2 symbol, double gap, const std::string& text, double size) {
+        struct Candidate {
+            Vec2 baseline;
+            std::string_view anchor;
+        };
+        const Candidate candidates[] = {
+            {{symbol.x + gap, symbol.y + size / 3.0}, "start"},
+            {{symbol.x - gap, symbol.y + size / 3.0}, "end"},
+            {{symbol.x, symbol.y + gap + 0.8 * size}, "middle"},
+            {{symbol.x, symbol.y - gap}, "middle"},
+        };
+        const Candidate* best = &candidates[0];
+        double bestOverlap = INFINITY;
+        for (const Candidate& candidate : candidates) {
+            const LabelBox box = labelBox(candidate.baseline, text, size, candidate.anchor);
+            double total = 0.0;
+            for (const LabelBox& placed : m_labelBoxes) total += overlapArea(box, placed);
+            // A label cut off by the picture's edge is worse than one that overlaps another.
+            const double outside = std::max(0.0, -box.x0) + std::max(0.0, box.x1 - m_width);
+            total += outside * size * 10.0;
+            if (total < bestOverlap) {
+                bestOverlap = total;
+                best = &candidate;
+            }
+            if (total == 0.0) break;
+        }
+        m_labelBoxes.push_back(labelBox(best->baseline, text, size, best->anchor));
+        label(best->baseline, text, size, best->anchor);
     }
 
     void drawTitle() {
@@ -704,6 +771,7 @@ private:
     double m_planBottom = 0.0;
     double m_planWidthMetres = 0.0;
     std::vector<LegendEntry> m_legend;
+    std::vector<LabelBox> m_labelBoxes;  // labels placed so far, to keep later ones clear of them
     std::vector<Vec2> m_legendPositions;
 };
 
