@@ -45,3 +45,7 @@ if(FLOOR_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
+
+if(FLOOR_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+    add_subdirectory(benchmarks)
+endif()

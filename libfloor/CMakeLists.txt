@@ -18,7 +18,7 @@ function(floor_component name)
     set_property(GLOBAL APPEND PROPERTY FLOOR_COMPONENTS floor_${name})
 endfunction()
 
-set(FLOOR_COMPONENT_DIRS model io validate import generate geometry)
+set(FLOOR_COMPONENT_DIRS model io validate import generate geometry wifi export bundle nav)
 foreach(component ${FLOOR_COMPONENT_DIRS})
     # TODO(parallel bring-up): the EXISTS guard goes once every component has landed.
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${component}/CMakeLists.txt)

@@ -20,7 +20,7 @@ endfunction()
 
 # TODO(parallel bring-up): the EXISTS guards go once every component has landed.
 foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
-            libfloor/geometry mapcompiler runtime)
+            libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav mapcompiler runtime)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

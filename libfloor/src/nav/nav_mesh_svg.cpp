@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <libfloor/nav/nav_mesh_svg.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+namespace libfloor {
+namespace {
+
+const char* fillOf(std::uint8_t surfaceClass) {
+    switch (static_cast<SurfaceClass>(surfaceClass)) {
+        case SurfaceClass::Floor: return "#d9e6f2";
+        case SurfaceClass::Stair: return "#f2a65a";
+        case SurfaceClass::Landing: return "#f7d08a";
+        case SurfaceClass::Door: return "#7cc47f";
+        case SurfaceClass::Outdoor: return "#c8e6a0";
+        case SurfaceClass::Elevator: return "#b58ad9";
+        case SurfaceClass::Escalator: return "#e57373";
+        case SurfaceClass::Ramp: return "#e0c060";
+    }
+    return "#cccccc";
+}
+
+std::string number(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.2f", v);
+    return buffer;
+}
+
+std::string escaped(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '&') out += "&amp;";
+        else if (c == '<') out += "&lt;";
+        else if (c == '>') out += "&gt;";
+        else if (c == '"') out += "&quot;";
+        else out += c;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string renderNavMeshSvg(const NavMesh& mesh, const std::string& floorId, double pixelsPerMetre) {
+    const auto found = std::find(mesh.floorIds.begin(), mesh.floorIds.end(), floorId);
+    if (found == mesh.floorIds.end() || !(pixelsPerMetre > 0.0))
+        return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1\" height=\"1\"/>\n";
+    const auto floor = static_cast<std::uint16_t>(found - mesh.floorIds.begin());
+    double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = std::numeric_limits<double>::lowest(), y1 = x1;
+    for (const rt::NavTriangle& t : mesh.triangles)
+        if (t.floor == floor)
+            for (std::uint32_t v : t.v) {
+                x0 = std::min<double>(x0, mesh.vertices[v].x);
+                y0 = std::min<double>(y0, mesh.vertices[v].y);
+                x1 = std::max<double>(x1, mesh.vertices[v].x);
+                y1 = std::max<double>(y1, mesh.vertices[v].y);
+            }
+    if (x0 > x1) x0 = y0 = x1 = y1 = 0.0;
+    const double margin = 1.0;
+    const double s = pixelsPerMetre;
+    auto px = [&](double x) { return number((x - x0 + margin) * s); };
+    auto py = [&](double y) { return number((y1 - y + margin) * s); };  // y up in the plan
+    const double width = (x1 - x0 + 2 * margin) * s, height = (y1 - y0 + 2 * margin) * s + 40;
+
+    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) + "\" height=\"" + number(height) +
+                      "\" viewBox=\"0 0 " + number(width) + " " + number(height) + "\">\n";
+    svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    svg += "<g stroke=\"#555555\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
+    std::size_t count = 0;
+    for (const rt::NavTriangle& t : mesh.triangles) {
+        if (t.floor != floor) continue;
+        ++count;
+        svg += "<polygon fill=\"" + std::string(fillOf(t.surfaceClass)) + "\" points=\"";
+        for (int k = 0; k < 3; ++k) {
+            const rt::NavVertex& v = mesh.vertices[t.v[k]];
+            svg += px(v.x) + "," + py(v.y) + (k < 2 ? " " : "");
+        }
+        svg += "\"/>\n";
+    }
+    svg += "</g>\n";
+    // Boundary edges (walls, obstacles) drawn bold so that gaps show.
+    svg += "<g stroke=\"black\" stroke-width=\"1.5\">\n";
+    for (const rt::NavTriangle& t : mesh.triangles) {
+        if (t.floor != floor) continue;
+        for (int k = 0; k < 3; ++k)
+            if (t.neighbour[k] < 0) {
+                const rt::NavVertex& a = mesh.vertices[t.v[k]];
+                const rt::NavVertex& b = mesh.vertices[t.v[(k + 1) % 3]];
+                svg += "<line x1=\"" + px(a.x) + "\" y1=\"" + py(a.y) + "\" x2=\"" + px(b.x) + "\" y2=\"" + py(b.y) + "\"/>\n";
+            }
+    }
+    svg += "</g>\n";
+    // Elevator stops on this floor: outline the cabin and name the floors it links.
+    for (std::size_t i = 0; i < mesh.elevatorStops.size(); ++i) {
+        const rt::NavElevatorStop& stop = mesh.elevatorStops[i];
+        if (stop.floor != floor || stop.cabinCount == 0) continue;
+        double cx0 = std::numeric_limits<double>::max(), cy0 = cx0, cx1 = std::numeric_limits<double>::lowest(), cy1 = cx1;
+        for (std::uint32_t k = 0; k < stop.cabinCount; ++k)
+            for (std::uint32_t v : mesh.triangles[mesh.cabinTriangles[stop.firstCabin + k]].v) {
+                cx0 = std::min<double>(cx0, mesh.vertices[v].x);
+                cy0 = std::min<double>(cy0, mesh.vertices[v].y);
+                cx1 = std::max<double>(cx1, mesh.vertices[v].x);
+                cy1 = std::max<double>(cy1, mesh.vertices[v].y);
+            }
+        std::string linked;
+        for (const rt::NavElevatorStop& other : mesh.elevatorStops)
+            if (other.element == stop.element) linked += (linked.empty() ? "" : " ") + mesh.floorIds[other.floor];
+        svg += "<rect x=\"" + px(cx0) + "\" y=\"" + py(cy1) + "\" width=\"" + number((cx1 - cx0) * s) + "\" height=\"" +
+               number((cy1 - cy0) * s) + "\" fill=\"none\" stroke=\"#5b2a86\" stroke-width=\"3\" stroke-dasharray=\"6,3\"/>\n";
+        svg += "<text x=\"" + px((cx0 + cx1) / 2) + "\" y=\"" + py((cy0 + cy1) / 2) +
+               "\" font-family=\"sans-serif\" font-size=\"11\" text-anchor=\"middle\" fill=\"#2d0f4a\">" +
+               escaped(mesh.elementIds[stop.element]) + " ↕ " + escaped(linked) + "</text>\n";
+    }
+    svg += "<text x=\"8\" y=\"" + number(height - 14) + "\" font-family=\"sans-serif\" font-size=\"13\">floor " + escaped(floorId) +
+           ": " + std::to_string(count) +
+           " triangles — floor, door (green), stair (orange), landing (yellow), ramp, escalator (red), elevator (violet), outdoor</text>\n";
+    svg += "</svg>\n";
+    return svg;
+}
+
+}  // namespace libfloor
