@@ -23,12 +23,9 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FloorWarnings)
 
 # The runtime first: it must build with nothing but the standard library.
-# TODO(parallel bring-up): the EXISTS guards go once every component has landed.
-foreach(dir runtime libfloor mapcompiler)
-    if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-        add_subdirectory(${dir})
-    endif()
-endforeach()
+add_subdirectory(runtime)
+add_subdirectory(libfloor)
+add_subdirectory(mapcompiler)
 
 if(NOT FLOOR_BUILD_EDITOR STREQUAL "OFF")
     find_package(Qt6 6.4 QUIET COMPONENTS Widgets)

@@ -11,9 +11,5 @@ function(floor_add_benchmark name)
     target_compile_definitions(${name} PRIVATE FLOOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-# TODO(parallel bring-up): the EXISTS guards go once every component has landed.
-foreach(dir wifi nav)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-        add_subdirectory(${dir})
-    endif()
-endforeach()
+add_subdirectory(wifi)
+add_subdirectory(nav)

@@ -20,10 +20,7 @@ endfunction()
 
 set(FLOOR_COMPONENT_DIRS model io validate import generate geometry wifi export bundle nav)
 foreach(component ${FLOOR_COMPONENT_DIRS})
-    # TODO(parallel bring-up): the EXISTS guard goes once every component has landed.
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${component}/CMakeLists.txt)
-        add_subdirectory(src/${component})
-    endif()
+    add_subdirectory(src/${component})
 endforeach()
 
 get_property(components GLOBAL PROPERTY FLOOR_COMPONENTS)

@@ -5,19 +5,8 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# TODO(parallel bring-up): the guard goes once every component has landed.
 set(FLOOR_MAPCOMPILER_NEEDS libfloor::model libfloor::io libfloor::validate libfloor::import libfloor::generate
     libfloor::geometry libfloor::export)
-set(missing_components "")
-foreach(component ${FLOOR_MAPCOMPILER_NEEDS})
-    if(NOT TARGET ${component})
-        list(APPEND missing_components ${component})
-    endif()
-endforeach()
-if(missing_components)
-    message(STATUS "mapcompiler is not built yet: missing ${missing_components}")
-    return()
-endif()
 
 add_library(floor_mapcompiler STATIC
     src/application.cpp

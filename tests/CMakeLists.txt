@@ -18,10 +18,7 @@ function(floor_add_test name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# TODO(parallel bring-up): the EXISTS guards go once every component has landed.
 foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
             libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav mapcompiler runtime)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-        add_subdirectory(${dir})
-    endif()
+    add_subdirectory(${dir})
 endforeach()

@@ -1,13 +1,8 @@
-# The prediction benchmark uses the generated large building (libfloor::generate).
-if(TARGET libfloor::generate)
-    floor_add_benchmark(bench_wifi_predict
-        SOURCES bench_wifi_predict.cpp
-        LIBS libfloor::wifi libfloor::generate)
-endif()
+floor_add_benchmark(bench_wifi_predict
+    SOURCES bench_wifi_predict.cpp
+    LIBS libfloor::wifi libfloor::generate)
 
-# Fitting on the real mall data needs the ILC importer (libfloor::import).
-if(TARGET libfloor::import)
-    floor_add_benchmark(bench_wifi_fit_real
-        SOURCES bench_wifi_fit_real.cpp
-        LIBS libfloor::wifi libfloor::import)
-endif()
+# Fitting on the real mall data (skips when ../shared/data is absent).
+floor_add_benchmark(bench_wifi_fit_real
+    SOURCES bench_wifi_fit_real.cpp
+    LIBS libfloor::wifi libfloor::import)

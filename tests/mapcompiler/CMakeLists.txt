@@ -1,9 +1,4 @@
 # mapcompiler: unit tests of the command layer (in-process) and golden command-line cases.
-if(NOT TARGET mapcompiler)
-    message(STATUS "mapcompiler tests skipped: mapcompiler is not built")
-    return()
-endif()
-
 floor_add_test(test_mapcompiler
     SOURCES test_output.cpp test_relative_paths.cpp test_application.cpp
     LIBS floor_mapcompiler)

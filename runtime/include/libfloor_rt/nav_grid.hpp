@@ -33,6 +33,8 @@
 
 #include <libfloor_rt/status.hpp>
 
+#include <libfloor_rt/nav_surface_class.hpp>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -40,17 +42,6 @@
 
 namespace libfloor::rt {
 
-// Same values as libfloor::SurfaceClass.
-enum class NavSurfaceClass : std::uint8_t {
-    Floor = 0,
-    Stair = 1,      // sloped part with treads
-    Landing = 2,    // flat part of a stair between flights
-    Door = 3,
-    Outdoor = 4,
-    Elevator = 5,   // the cabin area, on a served floor or at a level between two
-    Escalator = 6,
-    Ramp = 7,
-};
 
 // NavGridVertex::flags bits.
 enum NavVertexFlag : std::uint8_t {

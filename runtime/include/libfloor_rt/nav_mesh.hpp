@@ -27,6 +27,8 @@
 // consecutive. Floor and element ids are strings kept beside these arrays (the bundle's string
 // tables); the runtime needs only their indices.
 
+#include <libfloor_rt/nav_surface_class.hpp>
+
 #include <bit>
 #include <cstdint>
 #include <span>
@@ -35,17 +37,6 @@ namespace libfloor::rt {
 
 static_assert(std::endian::native == std::endian::little, "the navigation mesh records are little-endian");
 
-enum class NavSurfaceClass : std::uint8_t {
-    Floor = 0,
-    Stair = 1,
-    Landing = 2,
-    Door = 3,
-    Outdoor = 4,
-    Elevator = 5,
-    Escalator = 6,
-    Ramp = 7,
-};
-inline constexpr int kNavSurfaceClassCount = 8;
 
 enum NavTriangleFlags : std::uint8_t {
     kNavRestricted = 1,    // staff only: keep out of public routes

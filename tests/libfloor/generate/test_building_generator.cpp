@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -246,16 +245,13 @@ TEST(BuildingGenerator, RefusesOptionsItCannotBuild) {
     }
 }
 
-TEST(BuildingGenerator, HundredByHundredFiveFloorsIsFast) {
+// Speed is measured by benchmarks, not here: this checks the default large building's shape.
+TEST(BuildingGenerator, HundredByHundredFiveFloors) {
     GeneratorOptions options;  // 5 floors, 100 x 100 m, 50 APs
-    const auto start = std::chrono::steady_clock::now();
     const Building b = generateBuilding(options);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 0.5);
     EXPECT_EQ(b.floors.size(), 5u);
     EXPECT_EQ(b.accessPoints.size(), 50u);
-    std::cout << "[ info ] 100x100 m, 5 floors, 50 APs: " << totalWalls(b) << " walls in " << seconds * 1000.0
-              << " ms\n";
+    EXPECT_GT(totalWalls(b), 1000u);
 }
 
 }  // namespace

@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/generate/building_generator.hpp>
 #include <libfloor/io/floorplan_json.hpp>
-#if FLOOR_HAVE_VALIDATE
 #include <libfloor/validate/validate.hpp>
-#endif
 
 #include <gtest/gtest.h>
 
@@ -31,13 +29,9 @@ std::string readText(const std::string& relative) {
 }
 
 void expectValid(const Building& building) {
-#if FLOOR_HAVE_VALIDATE
     for (const Diagnostic& d : validateBuilding(building)) {
         EXPECT_NE(d.severity, Severity::Error) << formatDiagnostic(d, building.id);
     }
-#else
-    GTEST_SKIP() << "libfloor::validate is not built yet";
-#endif
 }
 
 // The hidden positions of the museum's access points, as samples/museum/README.md documents them.

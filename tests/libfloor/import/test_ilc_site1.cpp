@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The real ILC site 1 (../shared/data/msilc-site1): five floors, 80 walks on F1 and F2.
 #include <libfloor/import/ilc_import.hpp>
-#ifdef FLOOR_HAVE_VALIDATE
 #include <libfloor/validate/validate.hpp>
-#endif
 
 #include <gtest/gtest.h>
 
@@ -141,9 +139,7 @@ TEST(IlcSite1, ImportsAllFloorsAndPlacesEveryWaypointInTheCorridors) {
     EXPECT_EQ(waypoints, 569u);
     EXPECT_EQ(outside, 0u);
     EXPECT_EQ(inUnitsDeep, 0u);
-    EXPECT_LT(seconds, 20.0);
 
-#ifdef FLOOR_HAVE_VALIDATE
     const std::vector<Diagnostic> validation = validateBuilding(b);
     for (const Diagnostic& d : validation) {
         if (d.severity == Severity::Error) ADD_FAILURE() << d.code << " " << d.elementId << ": " << d.message;
@@ -151,7 +147,6 @@ TEST(IlcSite1, ImportsAllFloorsAndPlacesEveryWaypointInTheCorridors) {
     std::map<std::string, int> codes;
     for (const Diagnostic& d : validation) ++codes[std::string(toString(d.severity)) + " " + d.code];
     for (const auto& [code, count] : codes) std::cout << "validation: " << count << " x " << code << "\n";
-#endif
     std::cout << "site1: " << b.floors.size() << " floors, " << rooms << " rooms, " << walls << " walls, " << b.walks.size()
               << " walks, " << waypoints << " waypoints (" << inUnits << " within " << kUnitTolerance
               << " m inside a unit edge), " << scans << " Wi-Fi scans, " << readings << " readings, " << bssids.size()

@@ -9,8 +9,6 @@ floor_add_test(test_validate
     LIBS libfloor::validate)
 
 # The broken-file corpus goes through the reader first.
-if(TARGET libfloor::io)
-    floor_add_test(test_error_corpus
-        SOURCES test_error_corpus.cpp
-        LIBS libfloor::io libfloor::validate)
-endif()
+floor_add_test(test_error_corpus
+    SOURCES test_error_corpus.cpp
+    LIBS libfloor::io libfloor::validate)

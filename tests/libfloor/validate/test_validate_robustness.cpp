@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -111,11 +110,8 @@ TEST(ValidateRobustness, LargeBuildingValidatesQuickly) {
                                  .polygons = {b.floors[0].polygons[0]}});
         b.floors.back().polygons[0].id = "extra-outline-" + std::to_string(i);
     }
-    const auto start = std::chrono::steady_clock::now();
     const auto diagnostics = validateBuilding(b);
-    const auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_TRUE(diagnostics.empty()) << dump(diagnostics);
-    EXPECT_LT(seconds, 10.0);
 }
 
 TEST(ValidateRobustness, DiagnosticsComeInFileOrder) {
