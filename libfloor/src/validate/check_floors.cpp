@@ -23,8 +23,37 @@ void checkBackground(ValidationContext& context, const Floor& floor, const std::
     checkFinite(context, background.opacity, floor.id, pointer + "/opacity", "The opacity of " + owner);
 }
 
-// Floors are slices [elevation, elevation + height); two slices that overlap put one floor's
-// walking surface inside the other's storey.
+struct PlanBox {
+    double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
+    bool empty() const { return !(minX < maxX && minY < maxY); }
+};
+
+// The bounding box of a floor's add polygons: where the floor is in plan.
+PlanBox planBox(const Floor& floor) {
+    PlanBox box;
+    for (const FloorPolygon& polygon : floor.polygons) {
+        if (polygon.role != PolygonRole::Add) continue;
+        for (const Vec2 p : polygon.points) {
+            if (!isFinite(p)) continue;
+            box.minX = std::min(box.minX, p.x);
+            box.minY = std::min(box.minY, p.y);
+            box.maxX = std::max(box.maxX, p.x);
+            box.maxY = std::max(box.maxY, p.y);
+        }
+    }
+    return box;
+}
+
+bool plansOverlap(const PlanBox& a, const PlanBox& b) {
+    if (a.empty() || b.empty()) return true;  // unknown extent: assume they stack
+    const double w = std::min(a.maxX, b.maxX) - std::max(a.minX, b.minX);
+    const double h = std::min(a.maxY, b.maxY) - std::max(a.minY, b.minY);
+    return w > 1e-6 && h > 1e-6;
+}
+
+// Floors are slices [elevation, elevation + height); two slices that overlap where the floors
+// also overlap in plan put one floor's walking surface inside the other's storey. Split levels
+// (a wing half a storey up, beside the main floor) overlap in height but not in plan, and are fine.
 void checkElevationOverlaps(ValidationContext& context) {
     const auto& floors = context.building().floors;
     std::vector<std::size_t> order;
@@ -35,30 +64,27 @@ void checkElevationOverlaps(ValidationContext& context) {
     }
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return floors[a].elevation < floors[b].elevation; });
-    std::size_t highestReach = 0;  // of the floors seen so far, the one whose top is highest
-    bool haveHighest = false;
-    for (std::size_t f : order) {
-        if (haveHighest) {
-            const Floor& below = floors[highestReach];
-            const double top = below.elevation + below.height;
-            if (floors[f].elevation < top - 1e-9) {
-                const std::size_t later = std::max(f, highestReach);
-                const std::size_t earlier = std::min(f, highestReach);
-                const Floor& a = floors[earlier];
-                const Floor& b = floors[later];
-                context.sink().report(
-                    "floor-elevation-overlap", b.id, floorPointer(later),
-                    describe("Floor", b.id) + " spans " + formatMetres(b.elevation) + " to " +
-                        formatMetres(b.elevation + b.height) + ", overlapping " + describe("floor", a.id) + " (" +
-                        formatMetres(a.elevation) + " to " + formatMetres(a.elevation + a.height) + ").",
-                    "Check the elevations and heights: a floor's elevation plus its height should not exceed the "
-                    "elevation of the floor above.");
-            }
-        }
-        const double reach = floors[f].elevation + floors[f].height;
-        if (!haveHighest || reach > floors[highestReach].elevation + floors[highestReach].height) {
-            highestReach = f;
-            haveHighest = true;
+    std::vector<PlanBox> boxes(floors.size());
+    for (std::size_t f : order) boxes[f] = planBox(floors[f]);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const std::size_t upper = order[i];
+        const Floor& b = floors[upper];
+        for (std::size_t j = 0; j < i; ++j) {
+            const std::size_t lower = order[j];
+            const Floor& a = floors[lower];
+            if (b.elevation >= a.elevation + a.height - 1e-9 || !plansOverlap(boxes[lower], boxes[upper])) continue;
+            const std::size_t later = std::max(lower, upper);
+            const Floor& first = floors[std::min(lower, upper)];
+            const Floor& second = floors[later];
+            context.sink().report(
+                "floor-elevation-overlap", second.id, floorPointer(later),
+                describe("Floor", second.id) + " spans " + formatMetres(second.elevation) + " to " +
+                    formatMetres(second.elevation + second.height) + ", overlapping " + describe("floor", first.id) +
+                    " (" + formatMetres(first.elevation) + " to " + formatMetres(first.elevation + first.height) +
+                    ") where the two overlap in plan.",
+                "Check the elevations and heights: a floor's elevation plus its height should not exceed the "
+                "elevation of the floor above it.");
+            break;  // one warning per floor is enough
         }
     }
 }

@@ -98,6 +98,23 @@ TEST(ValidateFloors, OverlappingElevationsAreAWarning) {
     EXPECT_NE(found[0].message.find("'f0'"), std::string::npos) << found[0].message;
 }
 
+// A split level: a wing half a storey up beside the main floor overlaps it in height, not in plan.
+TEST(ValidateFloors, SplitLevelBesideTheFloorIsFine) {
+    Building b = cleanBuilding();
+    b.floors[1].elevation = 1.5;  // f0 spans 0..3
+    for (FloorPolygon& polygon : b.floors[1].polygons)
+        for (Vec2& p : polygon.points) p.x += 40.0;  // f0's outline is 20 m wide
+    for (Wall& wall : b.floors[1].walls) {
+        wall.start.x += 40.0;
+        wall.end.x += 40.0;
+    }
+    for (Room& room : b.floors[1].rooms)
+        for (Vec2& p : room.points) p.x += 40.0;
+    b.stairs.clear();
+    b.elevators.clear();
+    EXPECT_TRUE(withCode(validateBuilding(b), "floor-elevation-overlap").empty());
+}
+
 TEST(ValidateFloors, FloorWithoutAddPolygonIsAWarning) {
     Building b = cleanBuilding();
     b.floors[1].polygons.erase(b.floors[1].polygons.begin());
