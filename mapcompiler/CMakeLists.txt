@@ -6,7 +6,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 set(FLOOR_MAPCOMPILER_NEEDS libfloor::model libfloor::io libfloor::validate libfloor::import libfloor::generate
-    libfloor::geometry libfloor::export)
+    libfloor::geometry libfloor::export libfloor::nav)
 
 add_library(floor_mapcompiler STATIC
     src/application.cpp
@@ -21,6 +21,7 @@ add_library(floor_mapcompiler STATIC
     src/command_survey.cpp
     src/command_validate.cpp
     src/commands.cpp
+    src/navigation_summary.cpp
     src/output.cpp
     src/relative_paths.cpp)
 target_include_directories(floor_mapcompiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,10 +4,14 @@
 // for people or as one JSON object.
 #include "building_files.hpp"
 #include "building_summary.hpp"
+#include "command_error.hpp"
 #include "commands.hpp"
+#include "navigation_summary.hpp"
 #include "output.hpp"
 
 #include <CLI/CLI.hpp>
+
+#include <optional>
 
 namespace libfloor::cli {
 
@@ -19,23 +23,46 @@ public:
         CLI::App* app = parent.add_subcommand("info", "Show what a floorplan holds, floor by floor");
         app->add_option("file", m_file, "The *.floorplan.json to describe")->required();
         app->add_flag("--json", m_json, "Print one JSON object instead of text");
+        app->add_flag("--nav", m_nav, "Also build the walkable surface, navigation mesh and grid and print their sizes");
+        app->add_option("--clearance", m_navigation.surface.clearance, "With --nav: distance kept from walls, metres")
+            ->capture_default_str();
+        app->add_option("--max-edge", m_navigation.mesh.maxEdgeLength, "With --nav: longest mesh edge, metres")
+            ->capture_default_str();
+        app->add_option("--grid-spacing", m_navigation.grid.spacing, "With --nav: grid spacing gs, metres")
+            ->capture_default_str();
         return app;
+    }
+
+    void setup() override {
+        if (!(m_navigation.surface.clearance >= 0.0 && m_navigation.surface.clearance <= 2.0))
+            throw UsageError("info: --clearance must be between 0 and 2 m");
+        if (!(m_navigation.mesh.maxEdgeLength >= 0.2 && m_navigation.mesh.maxEdgeLength <= 100.0))
+            throw UsageError("info: --max-edge must be between 0.2 and 100 m");
+        if (!(m_navigation.grid.spacing >= 0.01 && m_navigation.grid.spacing <= 5.0))
+            throw UsageError("info: --grid-spacing must be between 0.01 and 5 m");
     }
 
     ExitCode run(Streams& streams) override {
         // Load warnings are not this command's data: they go to stderr like any diagnostics.
         const Building building = loadBuildingOrFail(m_file, streams.err);
         const BuildingSummary summary = summarizeBuilding(building);
+        std::optional<NavigationSummary> navigation;
+        if (m_nav) {
+            navigation = summarizeNavigation(building, m_navigation);
+            printDiagnostics(streams.err, navigation->diagnostics, m_file);
+        }
         if (m_json) {
             nlohmann::ordered_json report;
             report["file"] = m_file;
             report["kind"] = "floorplan";
             report["building"] = toJson(summary);
+            if (navigation) report["navigation"] = toJson(*navigation);
             printJson(streams.out, report);
         } else {
             streams.out << "file: " << m_file << '\n';
             streams.out << "kind: floorplan\n";
             printSummary(streams.out, summary);
+            if (navigation) printNavigation(streams.out, *navigation);
         }
         return ExitCode::Ok;
     }
@@ -43,6 +70,8 @@ public:
 private:
     std::string m_file;
     bool m_json = false;
+    bool m_nav = false;
+    NavigationOptions m_navigation;
 };
 
 }  // namespace
