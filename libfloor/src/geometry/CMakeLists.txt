@@ -15,6 +15,7 @@ floor_component(geometry
     DEPENDS libfloor::model
     PRIVATE_DEPENDS CGAL::CGAL)
 
-# GCC reports possible null dereferences deep inside CGAL's templates after inlining; they are
-# not ours and would drown our own warnings.
-set_source_files_properties(polygon_booleans.cpp triangulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# GCC reports possible null dereferences (and, in CGAL::is_simple_2, an uninitialised variable)
+# deep inside CGAL's templates after inlining; they are not ours and would drown our own warnings.
+set_source_files_properties(polygon_booleans.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(triangulation.cpp PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference;-Wno-maybe-uninitialized")

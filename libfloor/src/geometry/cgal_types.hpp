@@ -11,6 +11,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <cstdint>
@@ -34,8 +35,14 @@ using InexactPolygon = CGAL::Polygon_2<Epick>;
 struct CdtVertexInfo {
     std::uint32_t index = UINT32_MAX;  // UINT32_MAX: created by the triangulation itself
 };
+// Faces remember which side of the boundary they are on and which constraint-bounded component
+// they belong to, found by walking the triangulation (exact, unlike testing a rounded centroid).
+struct CdtFaceInfo {
+    int parity = -1;  // -1: not visited yet; 0 outside, 1 inside
+    std::uint32_t component = UINT32_MAX;
+};
 using CdtVertexBase = CGAL::Triangulation_vertex_base_with_info_2<CdtVertexInfo, Epick>;
-using CdtFaceBase = CGAL::Constrained_triangulation_face_base_2<Epick>;
+using CdtFaceBase = CGAL::Triangulation_face_base_with_info_2<CdtFaceInfo, Epick, CGAL::Constrained_triangulation_face_base_2<Epick>>;
 using CdtDataStructure = CGAL::Triangulation_data_structure_2<CdtVertexBase, CdtFaceBase>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Epick, CdtDataStructure, CGAL::Exact_predicates_tag>;
 

@@ -72,14 +72,6 @@ ExactPolygonSet unionOf(const std::vector<Ring>& rings) {
 
 }  // namespace
 
-std::vector<PolygonWithHoles> subtractPolygons(const Ring& subject, const std::vector<Ring>& clips) {
-    ExactPolygonSet set(toExactPolygon(subject));
-    if (!clips.empty()) {
-        set.difference(unionOf(clips));
-    }
-    return toPlain(set);
-}
-
 std::vector<PolygonWithHoles> unionMinusPolygons(const std::vector<Ring>& adds, const std::vector<Ring>& removes) {
     ExactPolygonSet set = unionOf(adds);
     if (!removes.empty()) {
@@ -107,59 +99,96 @@ double intersectionArea(const Ring& a, const Ring& b) {
     return area;
 }
 
-std::vector<Ring> splitAtHoles(const PolygonWithHoles& polygon, Vec2 direction) {
-    std::vector<Ring> pieces;
-    std::vector<PolygonWithHoles> pending{polygon};
-    const Vec2 along = normalized(direction);
-    const Vec2 across = perpendicularLeft(along);
-    // Each round cuts through the first hole; a piece can only have fewer holes than its parent.
+std::vector<Ring> subtractIntoPieces(const Ring& subject, const std::vector<Ring>& clips, Vec2 direction) {
+    ExactPolygonSet set(toExactPolygon(subject));
+    if (!clips.empty()) {
+        set.difference(unionOf(clips));
+    }
+    std::vector<ExactPolygonWithHoles> pending;
+    set.polygons_with_holes(std::back_inserter(pending));
+
+    const Vec2 unit = normalized(direction);
+    const Epeck::Vector_2 along(unit.x, unit.y);
+    const Epeck::Vector_2 across(-unit.y, unit.x);
+    const ExactPoint origin(0, 0);
+    std::vector<ExactPolygon> simple;
+    // Each round cuts every piece with holes through the middle of its first hole, so the hole
+    // becomes part of the outer boundaries of the two halves: pieces only lose holes.
     for (int round = 0; !pending.empty() && round < 64; ++round) {
-        std::vector<PolygonWithHoles> next;
-        for (PolygonWithHoles& current : pending) {
-            if (current.holes.empty()) {
-                pieces.push_back(std::move(current.outer));
+        std::vector<ExactPolygonWithHoles> next;
+        for (const ExactPolygonWithHoles& piece : pending) {
+            if (piece.number_of_holes() == 0) {
+                simple.push_back(piece.outer_boundary());
                 continue;
             }
-            double lo = INFINITY;
-            double hi = -INFINITY;
-            for (const Vec2& point : current.holes.front()) {
-                lo = std::min(lo, dot(point, along));
-                hi = std::max(hi, dot(point, along));
+            const ExactPolygon& hole = *piece.holes_begin();
+            Epeck::FT lo = (hole[0] - origin) * along;
+            Epeck::FT hi = lo;
+            for (auto vertex = hole.vertices_begin(); vertex != hole.vertices_end(); ++vertex) {
+                const Epeck::FT t = (*vertex - origin) * along;
+                lo = CGAL::min(lo, t);
+                hi = CGAL::max(hi, t);
             }
-            const double cut = 0.5 * (lo + hi);
+            const Epeck::FT cut = (lo + hi) / 2;
             double extent = 1.0;
-            for (const Vec2& point : current.outer) {
-                extent = std::max(extent, length(point) * 2.0 + 1.0);
+            const CGAL::Bbox_2 box = piece.outer_boundary().bbox();
+            for (double value : {box.xmin(), box.xmax(), box.ymin(), box.ymax()}) {
+                extent = std::max(extent, 2.0 * std::abs(value) + 1.0);
             }
-            ExactPolygonSet whole;
-            {
-                ExactPolygon outer = toExactPolygon(current.outer);
-                std::vector<ExactPolygon> holes;
-                for (const Ring& hole : current.holes) {
-                    ExactPolygon exactHole = toExactPolygon(hole);
-                    exactHole.reverse_orientation();
-                    holes.push_back(exactHole);
+            const ExactPoint base = origin + along * cut;
+            const Epeck::Vector_2 side = across * extent;
+            const Epeck::Vector_2 reach = along * extent;
+            for (const int sign : {-1, 1}) {
+                // The half-plane beyond the cut in direction sign·along, as a large rectangle.
+                ExactPolygon halfPlane;
+                halfPlane.push_back(base - side);
+                halfPlane.push_back(base - side + reach * Epeck::FT(sign));
+                halfPlane.push_back(base + side + reach * Epeck::FT(sign));
+                halfPlane.push_back(base + side);
+                if (halfPlane.is_clockwise_oriented()) {
+                    halfPlane.reverse_orientation();
                 }
-                whole.insert(ExactPolygonWithHoles(outer, holes.begin(), holes.end()));
-            }
-            for (double side : {-1.0, 1.0}) {
-                const Vec2 base = along * cut;
-                const Ring halfPlane = side < 0.0
-                    ? Ring{base - across * extent, base + across * extent,
-                           base + across * extent - along * extent, base - across * extent - along * extent}
-                    : Ring{base - across * extent, base - across * extent + along * extent,
-                           base + across * extent + along * extent, base + across * extent};
-                ExactPolygonSet half = whole;
-                half.intersection(toExactPolygon(halfPlane));
-                for (PolygonWithHoles& piece : toPlain(half)) {
-                    next.push_back(std::move(piece));
-                }
+                ExactPolygonSet half(piece);
+                half.intersection(halfPlane);
+                half.polygons_with_holes(std::back_inserter(next));
             }
         }
         pending = std::move(next);
     }
-    for (const PolygonWithHoles& leftover : pending) {
-        pieces.push_back(leftover.outer);  // not reached for sane input; keeps the area rather than losing it
+    for (const ExactPolygonWithHoles& leftover : pending) {
+        simple.push_back(leftover.outer_boundary());  // not reached for sane input; keeps the area rather than losing it
+    }
+
+    std::vector<Ring> pieces;
+    for (const ExactPolygon& polygon : simple) {
+        // A Boolean result may touch itself at a vertex; each loop becomes a ring of its own.
+        std::vector<std::vector<ExactPoint>> loops{{polygon.vertices_begin(), polygon.vertices_end()}};
+        while (!loops.empty()) {
+            std::vector<ExactPoint> loop = std::move(loops.back());
+            loops.pop_back();
+            bool split = false;
+            for (std::size_t a = 0; a < loop.size() && !split; ++a) {
+                for (std::size_t b = a + 1; b < loop.size() && !split; ++b) {
+                    if (loop[a] == loop[b]) {
+                        const auto first = loop.begin() + static_cast<std::ptrdiff_t>(a);
+                        const auto second = loop.begin() + static_cast<std::ptrdiff_t>(b);
+                        loops.emplace_back(first, second);
+                        std::vector<ExactPoint> rest(loop.begin(), first);
+                        rest.insert(rest.end(), second, loop.end());
+                        loops.push_back(std::move(rest));
+                        split = true;
+                    }
+                }
+            }
+            if (split || loop.size() < 3) {
+                continue;
+            }
+            Ring ring;
+            for (const ExactPoint& point : loop) {
+                ring.push_back({CGAL::to_double(point.x()), CGAL::to_double(point.y())});
+            }
+            pieces.push_back(std::move(ring));
+        }
     }
     return pieces;
 }

@@ -18,8 +18,12 @@ struct PolygonWithHoles {
     std::vector<Ring> holes;
 };
 
-// subject minus the union of clips.
-std::vector<PolygonWithHoles> subtractPolygons(const Ring& subject, const std::vector<Ring>& clips);
+// `subject` minus the union of `clips`, cut into simple pieces without holes (by lines across
+// `direction` through each hole) while still exact: nothing is rounded before the pieces are
+// final, so a hole touching the outer boundary or a pinched result cannot turn invalid on the
+// way. Each piece comes back counter-clockwise, rounded to doubles; it may hold near-degenerate
+// features (points 1e-15 apart, hair-thin spikes) that `cleanPiece` removes.
+std::vector<Ring> subtractIntoPieces(const Ring& subject, const std::vector<Ring>& clips, Vec2 direction);
 
 // The union of `adds` minus the union of `removes`.
 std::vector<PolygonWithHoles> unionMinusPolygons(const std::vector<Ring>& adds, const std::vector<Ring>& removes);
@@ -28,9 +32,5 @@ std::vector<PolygonWithHoles> unionMinusPolygons(const std::vector<Ring>& adds, 
 bool interiorsOverlap(const Ring& a, const Ring& b);
 
 double intersectionArea(const Ring& a, const Ring& b);
-
-// Cuts a polygon with holes into pieces without holes, by lines across `direction` through
-// the holes. Each piece is a simple counter-clockwise ring.
-std::vector<Ring> splitAtHoles(const PolygonWithHoles& polygon, Vec2 direction);
 
 }  // namespace libfloor::detail

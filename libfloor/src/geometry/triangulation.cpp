@@ -5,8 +5,24 @@
 
 namespace libfloor::detail {
 
+namespace {
+
+// Whether the triangulation edge from p to q lies on one of the segments.
+bool onAnySegment(const InexactPoint& p, const InexactPoint& q, const std::vector<std::array<InexactPoint, 2>>& segments) {
+    for (const auto& [a, b] : segments) {
+        if (CGAL::collinear(a, b, p) && CGAL::collinear(a, b, q) && CGAL::collinear_are_ordered_along_line(a, p, b) &&
+            CGAL::collinear_are_ordered_along_line(a, q, b)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
 PlanarTriangulation triangulateConstrained(const std::vector<Vec2>& points,
-                                           const std::vector<std::array<std::uint32_t, 2>>& constraints) {
+                                           const std::vector<std::array<std::uint32_t, 2>>& constraints,
+                                           std::size_t boundaryCount) {
     PlanarTriangulation result;
     result.points = points;
     Cdt cdt;
@@ -35,9 +51,56 @@ PlanarTriangulation triangulateConstrained(const std::vector<Vec2>& points,
             result.points.push_back({vertex->point().x(), vertex->point().y()});
         }
     }
+
+    // Constrained edges on a separating constraint only must not flip the side; pieces of
+    // boundary constraints (split where other vertices lie on them) must.
+    const bool allBoundaries = boundaryCount >= constraints.size();
+    std::vector<std::array<InexactPoint, 2>> boundarySegments;
+    if (!allBoundaries) {
+        for (std::size_t k = 0; k < boundaryCount; ++k) {
+            boundarySegments.push_back({toInexact(points[constraints[k][0]]), toInexact(points[constraints[k][1]])});
+        }
+    }
+    auto flips = [&](Cdt::Face_handle face, int i) {
+        return allBoundaries || onAnySegment(face->vertex(Cdt::cw(i))->point(), face->vertex(Cdt::ccw(i))->point(),
+                                             boundarySegments);
+    };
+    // Flood the components, starting from the unbounded one; crossing a constraint starts a new one.
+    std::uint32_t components = 0;
+    std::vector<Cdt::Face_handle> seeds{cdt.infinite_face()};
+    cdt.infinite_face()->info().parity = 0;
+    while (!seeds.empty()) {
+        const Cdt::Face_handle seed = seeds.back();
+        seeds.pop_back();
+        if (seed->info().component != UINT32_MAX) {
+            continue;
+        }
+        const std::uint32_t component = components++;
+        seed->info().component = component;
+        std::vector<Cdt::Face_handle> stack{seed};
+        while (!stack.empty()) {
+            const Cdt::Face_handle face = stack.back();
+            stack.pop_back();
+            for (int i = 0; i < 3; ++i) {
+                const Cdt::Face_handle next = face->neighbor(i);
+                if (face->is_constrained(i)) {
+                    if (next->info().component == UINT32_MAX) {
+                        next->info().parity = face->info().parity ^ (flips(face, i) ? 1 : 0);
+                        seeds.push_back(next);
+                    }
+                } else if (next->info().component == UINT32_MAX) {
+                    next->info().component = component;
+                    next->info().parity = face->info().parity;
+                    stack.push_back(next);
+                }
+            }
+        }
+    }
     for (auto face = cdt.finite_faces_begin(); face != cdt.finite_faces_end(); ++face) {
         result.triangles.push_back({face->vertex(0)->info().index, face->vertex(1)->info().index,
                                     face->vertex(2)->info().index});
+        result.inside.push_back(face->info().parity == 1);
+        result.component.push_back(face->info().component);
     }
     return result;
 }
@@ -57,18 +120,15 @@ PlanarTriangulation triangulatePolygon(const Ring& outer, const std::vector<Ring
     for (const Ring& hole : holes) {
         addRing(hole);
     }
-    PlanarTriangulation all = triangulateConstrained(points, constraints);
+    const PlanarTriangulation all = triangulateConstrained(points, constraints);
     PlanarTriangulation inside;
     inside.points = all.points;
-    // Every triangle lies wholly inside or outside (the rings are constraints), so its centroid decides.
-    for (const auto& triangle : all.triangles) {
-        const Vec2 centroid = (all.points[triangle[0]] + all.points[triangle[1]] + all.points[triangle[2]]) * (1.0 / 3.0);
-        bool keep = isStrictlyInside(outer, centroid);
-        for (std::size_t h = 0; keep && h < holes.size(); ++h) {
-            keep = !isStrictlyInside(holes[h], centroid);
-        }
-        if (keep) {
-            inside.triangles.push_back(triangle);
+    // Holes lie inside the outer ring and are disjoint, so the even-odd side is the polygon's.
+    for (std::size_t t = 0; t < all.triangles.size(); ++t) {
+        if (all.inside[t]) {
+            inside.triangles.push_back(all.triangles[t]);
+            inside.inside.push_back(true);
+            inside.component.push_back(all.component[t]);
         }
     }
     return inside;

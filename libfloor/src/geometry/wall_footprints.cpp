@@ -20,6 +20,7 @@ constexpr double kMiterLimit = 3.0;        // outer miter corners reach at most 
 constexpr double kStraightCosine = 0.99984769515;  // cos 1°: "opposite" for a straight pair
 constexpr double kButtMinSine = 0.17364817766;     // sin 10°: flatter T/through joins are mitered or left to the Boolean pass
 constexpr double kPieceMinArea = 1e-8;     // m²: smaller leftovers of the Boolean pass are dropped
+constexpr double kMergeDistance = 1e-8;    // m: footprint points this close are one point
 
 // A wall's centre line after snapping its endpoints to join points.
 struct WallAxis {
@@ -178,30 +179,97 @@ Assembled assemble(const Cap& startCap, const Cap& endCap) {
     return result;
 }
 
-// Boolean results may touch themselves at a vertex; such a ring becomes one ring per loop.
-std::vector<Ring> splitAtPinches(std::vector<Ring> rings) {
-    std::vector<Ring> result;
-    while (!rings.empty()) {
-        Ring ring = std::move(rings.back());
-        rings.pop_back();
+double segmentDistance(Vec2 p, Vec2 a, Vec2 b) {
+    const Vec2 d = b - a;
+    const double lengthSquared = dot(d, d);
+    const double f = lengthSquared > 0.0 ? std::clamp(dot(p - a, d) / lengthSquared, 0.0, 1.0) : 0.0;
+    return distance(p, a + d * f);
+}
+
+// A Boolean piece after rounding, made fit for extrusion.
+struct CleanedPiece {
+    std::vector<Ring> rings;     // simple, counter-clockwise, at least kPieceMinArea each
+    std::vector<Ring> cavities;  // loops the ring enclosed by touching itself from inside (counter-clockwise)
+    std::size_t slivers = 0;     // loops below kPieceMinArea, left out
+    std::size_t broken = 0;      // loops that stayed self-intersecting, left out
+};
+
+// Merges points closer than kMergeDistance, drops collinear points and hair-thin spikes, and
+// splits the ring wherever a point comes within kMergeDistance of another part of the ring
+// (self-touching rings, as rounding leaves them): every loop ends up simple or is reported.
+CleanedPiece cleanPiece(const Ring& raw) {
+    CleanedPiece result;
+    std::vector<Ring> pending{raw};
+    while (!pending.empty()) {
+        Ring ring = detail::withoutDuplicatePoints(pending.back(), kMergeDistance);
+        pending.pop_back();
+        ring = detail::withoutCollinearPoints(ring, kMergeDistance);
+        const std::size_t n = ring.size();
         bool split = false;
-        for (std::size_t a = 0; a < ring.size() && !split; ++a) {
-            for (std::size_t b = a + 1; b < ring.size() && !split; ++b) {
-                if (ring[a] == ring[b]) {
-                    rings.emplace_back(ring.begin() + static_cast<std::ptrdiff_t>(a), ring.begin() + static_cast<std::ptrdiff_t>(b));
-                    Ring rest(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(a));
-                    rest.insert(rest.end(), ring.begin() + static_cast<std::ptrdiff_t>(b), ring.end());
-                    rings.push_back(std::move(rest));
-                    split = true;
+        for (std::size_t i = 0; i < n && n >= 3 && !split; ++i) {
+            for (std::size_t e = 0; e < n && !split; ++e) {
+                const std::size_t f = (e + 1) % n;
+                if (e == i || f == i || segmentDistance(ring[i], ring[e], ring[f]) > kMergeDistance) {
+                    continue;
+                }
+                // Point i touches edge e–f: one loop runs i … e, the other f … back to i.
+                Ring first;
+                for (std::size_t k = i;; k = (k + 1) % n) {
+                    first.push_back(ring[k]);
+                    if (k == e) {
+                        break;
+                    }
+                }
+                Ring second{ring[i]};
+                for (std::size_t k = f; k != i; k = (k + 1) % n) {
+                    second.push_back(ring[k]);
+                }
+                pending.push_back(std::move(first));
+                pending.push_back(std::move(second));
+                split = true;
+            }
+        }
+        if (split) {
+            continue;
+        }
+        const double area = n >= 3 ? detail::signedArea(ring) : 0.0;
+        if (std::abs(area) < kPieceMinArea) {
+            ++result.slivers;
+        } else if (!detail::isSimplePolygon(ring)) {
+            ++result.broken;
+        } else if (area > 0.0) {
+            result.rings.push_back(std::move(ring));
+        } else {
+            std::reverse(ring.begin(), ring.end());
+            result.cavities.push_back(std::move(ring));
+        }
+    }
+    std::reverse(result.rings.begin(), result.rings.end());  // loops split off first come first
+    return result;
+}
+
+// Pieces of one wall that touch got their common corners from different exact points, so the
+// corners can differ by a rounding error; one solid's faces would then meet at two points 1e-15
+// apart. Such corners take the earlier piece's value, unless that breaks the later piece.
+std::vector<Ring> withSharedCorners(std::vector<Ring> pieces) {
+    for (std::size_t later = 1; later < pieces.size(); ++later) {
+        Ring snapped = pieces[later];
+        bool moved = false;
+        for (Vec2& point : snapped) {
+            for (std::size_t earlier = 0; earlier < later; ++earlier) {
+                for (const Vec2& corner : pieces[earlier]) {
+                    if (point != corner && distance(point, corner) <= kMergeDistance) {
+                        point = corner;
+                        moved = true;
+                    }
                 }
             }
         }
-        if (!split) {
-            result.push_back(std::move(ring));
+        if (moved && detail::isSimplePolygon(snapped) && detail::signedArea(snapped) >= kPieceMinArea) {
+            pieces[later] = std::move(snapped);
         }
     }
-    std::reverse(result.begin(), result.end());
-    return result;
+    return pieces;
 }
 
 struct Box {
@@ -439,7 +507,12 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
     std::vector<Box> boxes;
     std::vector<Ring> placed;
     for (std::size_t i = 0; i < walls.size(); ++i) {
-        if (!axes[i].usable || outlines[i].size() < 3) {
+        if (!axes[i].usable) {
+            continue;
+        }
+        if (outlines[i].size() < 3) {
+            report(Severity::Warning, "wall-no-area", i, "wall '" + walls[i].id + "' is too thin to have a footprint and is left out of the 3D model",
+                   "give the wall a thickness of at least a few millimetres");
             continue;
         }
         const Box box(outlines[i]);
@@ -449,27 +522,51 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
                 clips.push_back(placed[k]);
             }
         }
+        // Exact subtraction, then cleaning. A cavity (a ring touching itself around an area it
+        // does not own) is subtracted again; only rounding makes those.
+        std::vector<Ring> raw = clips.empty() ? std::vector<Ring>{outlines[i]}
+                                              : detail::subtractIntoPieces(outlines[i], clips, axes[i].direction);
         std::vector<Ring> wallPieces;
-        if (clips.empty()) {
-            wallPieces.push_back(outlines[i]);
-        } else {
-            for (const detail::PolygonWithHoles& piece : detail::subtractPolygons(outlines[i], clips)) {
-                for (Ring ring : splitAtPinches(detail::splitAtHoles(piece, axes[i].direction))) {
-                    // Hair-thin leftovers along shared faces (collinear walls) and points a rounding
-                    // error apart go, as long as the outline stays simple.
-                    Ring merged = detail::withoutCollinearPoints(detail::withoutDuplicatePoints(ring, 1e-9), 1e-9);
-                    ring = merged.size() >= 3 && detail::isSimplePolygon(merged) ? std::move(merged) : detail::withoutDuplicatePoints(ring, 0.0);
-                    if (ring.size() >= 3 && detail::signedArea(ring) >= kPieceMinArea) {
-                        wallPieces.push_back(std::move(ring));
-                    }
+        std::size_t slivers = 0;
+        std::size_t broken = 0;
+        for (int pass = 0; pass < 2 && !raw.empty(); ++pass) {
+            std::vector<Ring> rings;
+            std::vector<Ring> cavities;
+            for (const Ring& ring : raw) {
+                CleanedPiece cleaned = cleanPiece(ring);
+                rings.insert(rings.end(), cleaned.rings.begin(), cleaned.rings.end());
+                cavities.insert(cavities.end(), cleaned.cavities.begin(), cleaned.cavities.end());
+                slivers += cleaned.slivers;
+                broken += cleaned.broken;
+            }
+            raw.clear();
+            if (cavities.empty() || pass == 1) {
+                wallPieces = std::move(rings);
+                broken += cavities.size();
+                break;
+            }
+            for (const Ring& ring : rings) {
+                for (Ring& piece : detail::subtractIntoPieces(ring, cavities, axes[i].direction)) {
+                    raw.push_back(std::move(piece));
                 }
             }
+        }
+        wallPieces = withSharedCorners(std::move(wallPieces));
+        if (broken > 0) {
+            report(Severity::Warning, "wall-piece-invalid", i,
+                   "part of the footprint of wall '" + walls[i].id + "' could not be made a simple polygon and is left out of the 3D model",
+                   "check the walls overlapping it for points a fraction of a millimetre apart");
         }
         if (wallPieces.empty()) {
             report(Severity::Warning, "wall-covered", i,
                    "wall '" + walls[i].id + "' lies entirely inside earlier walls and is left out of the 3D model",
                    "delete the duplicate wall");
             continue;
+        }
+        if (slivers > 0) {
+            report(Severity::Info, "wall-sliver-dropped", i,
+                   "slivers of wall '" + walls[i].id + "' left after subtracting earlier walls (under 0.01 mm²) are left out",
+                   "");
         }
         for (const Ring& ring : wallPieces) {
             placed.push_back(ring);

@@ -253,29 +253,52 @@ private:
         for (std::size_t k = 0; k < boundary.size(); ++k) {
             constraints.push_back({boundary[k], boundary[(k + 1) % boundary.size()]});
         }
+        const std::size_t boundaryCount = constraints.size();
         for (double cut : cuts) {
             for (const auto& [low, high] : crossSection(cut)) {
                 constraints.push_back({indexFor(low), indexFor(high)});
             }
         }
-        const PlanarTriangulation triangulation = triangulateConstrained(points, constraints);
-        for (const auto& triangle : triangulation.triangles) {
+        const PlanarTriangulation triangulation = triangulateConstrained(points, constraints, boundaryCount);
+        // The cut segments split the footprint into components, each wholly on one side of a cut;
+        // a component belongs to the run when its mean axis position does (area-weighted, so that
+        // slivers along a cut cannot tip it).
+        struct Weight {
+            double area = 0.0, areaAlong = 0.0, along = 0.0;
+            int corners = 0;
+        };
+        std::map<std::uint32_t, Weight> weights;
+        auto alongOf = [&](Vec2 p) { return dot(p - m_input.axisOrigin, m_input.axisDirection); };
+        for (std::size_t k = 0; k < triangulation.triangles.size(); ++k) {
+            if (!triangulation.inside[k] || cuts.empty()) {
+                continue;
+            }
+            const auto& triangle = triangulation.triangles[k];
             const Vec2 a = triangulation.points[triangle[0]];
             const Vec2 b = triangulation.points[triangle[1]];
             const Vec2 c = triangulation.points[triangle[2]];
-            // Cut points are rounded, so the triangulation can hold slivers spanning the whole
-            // footprint outside the run: every corner must lie in the run.
-            bool inRun = true;
-            for (const Vec2 corner : {a, b, c}) {
-                const double along = dot(corner - m_input.axisOrigin, m_input.axisDirection);
-                inRun = inRun && along >= from - kSliceEpsilon && along <= to + kSliceEpsilon;
-            }
-            const Vec2 centroid = (a + b + c) * (1.0 / 3.0);
-            const double t = dot(centroid - m_input.axisOrigin, m_input.axisDirection);
-            if (!inRun || t <= from || t >= to ||
-                !isStrictlyInside(m_input.outline, centroid)) {
+            Weight& weight = weights[triangulation.component[k]];
+            const double area = 0.5 * std::abs(cross(b - a, c - a));
+            weight.area += area;
+            weight.areaAlong += area * alongOf((a + b + c) * (1.0 / 3.0));
+            weight.along += alongOf(a) + alongOf(b) + alongOf(c);
+            weight.corners += 3;
+        }
+        for (std::size_t k = 0; k < triangulation.triangles.size(); ++k) {
+            if (!triangulation.inside[k]) {
                 continue;
             }
+            if (!cuts.empty()) {
+                const Weight& weight = weights[triangulation.component[k]];
+                const double t = weight.area > 0.0 ? weight.areaAlong / weight.area : weight.along / weight.corners;
+                if (t <= from || t >= to) {
+                    continue;
+                }
+            }
+            const auto& triangle = triangulation.triangles[k];
+            const Vec2 a = triangulation.points[triangle[0]];
+            const Vec2 b = triangulation.points[triangle[1]];
+            const Vec2 c = triangulation.points[triangle[2]];
             if (facesUp) {
                 m_mesh.triangle({a.x, a.y, z}, {b.x, b.y, z}, {c.x, c.y, z});
             } else {

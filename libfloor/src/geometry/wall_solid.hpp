@@ -9,7 +9,12 @@
 // - where two slices meet, the cross-section of the footprint gives the reveals (door jambs,
 //   window frames) for the height ranges solid on one side only;
 // - top, bottom, lintel undersides and sill tops are the footprint clipped to runs of slices,
-//   each run triangulated on its own.
+//   each run triangulated on its own; which triangles lie inside the outline and the run is
+//   found by walking the constrained triangulation across its constraints, never by testing a
+//   rounded centroid, so collinear outline points (zero-area triangles) cannot open the solid.
+// Any simple outline works, with any number of corners; several pieces of one wall are separate
+// solids (MeshBuilder::beginSolid between them). The slicing assumes, as computeWallFootprints
+// guarantees, that no outline vertex lies within rounding distance of a non-adjacent edge.
 // Faces are not split where a neighbouring face has a vertex (as in the thesis), so a straight
 // wall with one door and one window has 48 triangles: 12 per long face, 24 for the rest (ends 4,
 // top 2, bottom 4 in two pieces beside the door, which has no threshold face, lintel underside 2,

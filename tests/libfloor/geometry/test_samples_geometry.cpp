@@ -9,9 +9,7 @@
 #include <iostream>
 #include <map>
 
-#ifdef FLOOR_HAVE_IO
 #include <libfloor/io/floorplan_json.hpp>
-#endif
 
 using namespace libfloor;
 using namespace libfloor::test;
@@ -19,13 +17,7 @@ using namespace libfloor::test;
 namespace {
 
 void checkSample(const std::string& relative) {
-#ifndef FLOOR_HAVE_IO
-    GTEST_SKIP() << "libfloor::io is not built; cannot load " << relative;
-#else
     const std::string path = std::string(FLOOR_SOURCE_DIR) + "/" + relative;
-    if (!std::filesystem::exists(path)) {
-        GTEST_SKIP() << path << " does not exist (yet)";
-    }
     const LoadResult loaded = loadFloorplan(path);
     ASSERT_TRUE(loaded.building.has_value()) << path;
     for (const Floor& floor : loaded.building->floors) {
@@ -45,7 +37,6 @@ void checkSample(const std::string& relative) {
     for (const auto& [name, count] : perClass) std::cout << " " << name << "=" << count;
     std::cout << " ), " << mesh.diagnostics.size() << " diagnostics\n";
     for (const Diagnostic& d : mesh.diagnostics) std::cout << "  " << formatDiagnostic(d, relative) << "\n";
-#endif
 }
 
 }  // namespace

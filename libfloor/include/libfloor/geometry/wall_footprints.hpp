@@ -14,8 +14,21 @@
 //   the others stop at its faces; otherwise every neighbouring pair is mitered around the point.
 // - A free end inside (or within 1 mm of) another wall stops at that wall's near face (T-junction).
 // - Whatever still overlaps (X crossings, collinear overlaps, acute corners of short walls) is
-//   subtracted from the later wall, in wall order. A wall cut in two by an X crossing gets one
-//   footprint per piece; a wall covered completely by earlier walls gets none (with a warning).
+//   subtracted from the later wall, in wall order, against the earlier walls' final footprints.
+//   The subtraction, and the cuts that split a piece with holes into pieces without (lines
+//   across the wall through each hole), run in exact arithmetic; only the finished pieces are
+//   rounded to doubles. Rounding can leave points 1e-15 m apart, hair-thin spikes and rings
+//   touching themselves, so each piece is then cleaned: points closer than 1e-8 m merge,
+//   collinear points and spikes thinner than 1e-8 m go, a ring that comes within 1e-8 m of
+//   itself is split there into simple rings, slivers under 1e-8 m² are dropped (an Info
+//   "wall-sliver-dropped" names the wall), and touching pieces of one wall share their common
+//   corners exactly. The cleaning moves the boundary by at most 1e-8 m, so footprints overlap
+//   by far less than 1e-6 m².
+// - A wall cut in two by an X crossing gets one footprint per piece; a wall that loses all of
+//   its area gets none, and a warning ("wall-covered", "wall-no-area") names it.
+//
+// Every outline is simple, counter-clockwise and has no vertex within 1e-8 m of a part of the
+// ring other than its two edges, which is what the extrusion (and the exporters) rely on.
 
 #include <libfloor/diagnostics.hpp>
 #include <libfloor/model/building.hpp>
@@ -29,7 +42,7 @@ namespace libfloor {
 struct WallFootprint {
     std::string wallId;
     std::size_t wallIndex = 0;  // into Floor::walls
-    std::vector<Vec2> outline;  // counter-clockwise, simple; usually 4 corners, more at joins of 3+ walls
+    std::vector<Vec2> outline;  // counter-clockwise, simple; usually 4 corners, more at joins of 3+ walls and cuts
     double baseZ = 0.0;         // floor-local
     double topZ = 0.0;          // floor-local (the wall's or the floor's height)
 };
