@@ -5,11 +5,20 @@
 
 #include <libfloor/nav/walkable_surface.hpp>
 
+#include <cstdio>
+
 namespace libfloor::cli {
 
 namespace {
 
-std::string kib(std::size_t bytes) { return formatNumber(static_cast<double>(bytes) / 1024.0) + " KiB"; }
+// Human output rounds sizes and areas; --json keeps the exact values.
+std::string fixed(double value, int digits) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    return text;
+}
+
+std::string kib(std::size_t bytes) { return fixed(static_cast<double>(bytes) / 1024.0, 1) + " KiB"; }
 
 // The thesis's own buildings (Tables 6.15 and 6.16) cost about 61 B per mesh triangle and
 // 60 B per grid vertex; printing ours per element lets a reader compare at a glance.
@@ -73,17 +82,17 @@ void printNavigation(std::ostream& stream, const NavigationSummary& summary) {
     const NavMeshStatistics& mesh = summary.mesh;
     stream << "navigation mesh (clearance " << formatNumber(summary.options.surface.clearance) << " m, max edge "
            << formatNumber(summary.options.mesh.maxEdgeLength) << " m): " << mesh.triangles << " triangles, "
-           << mesh.vertices << " vertices, " << formatNumber(mesh.area) << " m2, " << mesh.elevatorStops
-           << " elevator stops, " << kib(mesh.bytes) << " (" << formatNumber(perElement(mesh.bytes, mesh.triangles))
+           << mesh.vertices << " vertices, " << fixed(mesh.area, 1) << " m2, " << mesh.elevatorStops
+           << " elevator stops, " << kib(mesh.bytes) << " (" << fixed(perElement(mesh.bytes, mesh.triangles), 1)
            << " B per triangle)\n";
     for (const NavMeshStatisticsRow& row : mesh.rows) {
         stream << "  " << row.floorId << ' ' << toString(row.surfaceClass) << ": " << row.triangles << " triangles, "
-               << row.vertices << " vertices, " << formatNumber(row.area) << " m2, " << kib(row.bytes) << '\n';
+               << row.vertices << " vertices, " << fixed(row.area, 1) << " m2, " << kib(row.bytes) << '\n';
     }
     const NavGridStats& grid = summary.grid;
-    stream << "navigation grid (spacing " << formatNumber(grid.spacing) << " m, vertical " << formatNumber(grid.verticalSpacing)
+    stream << "navigation grid (spacing " << fixed(grid.spacing, 3) << " m, vertical " << fixed(grid.verticalSpacing, 3)
            << " m): " << grid.vertices << " vertices, " << grid.edges << " edges, " << kib(grid.bytes) << " ("
-           << formatNumber(perElement(grid.bytes, grid.vertices)) << " B per vertex)\n";
+           << fixed(perElement(grid.bytes, grid.vertices), 1) << " B per vertex)\n";
     for (const NavGridFloorStats& floor : grid.floors) {
         stream << "  " << floor.floorId << ": " << floor.vertices << " vertices, " << floor.edges << " edges, "
                << floor.doorVertices << " at doors, " << floor.stairVertices << " on stairs, " << floor.elevatorVertices
