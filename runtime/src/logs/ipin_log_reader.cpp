@@ -6,7 +6,6 @@
 #include <libfloor_rt/sensors/mac_address.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <optional>
 
 namespace libfloor::rt {
@@ -260,25 +259,13 @@ LogReadResult parseIpinLog(std::string_view text, std::string_view sourceName) {
 }
 
 LogReadResult readIpinLog(std::istream& in, std::string_view sourceName) {
-    std::string text;
-    if (!readAll(in, text)) {
-        LogReadResult r;
-        r.status = LogReadStatus::ReadFailed;
-        r.error = std::string(sourceName) + ": read failed";
-        return r;
-    }
-    return parseIpinLog(text, sourceName);
+    return logtext::parseStream(in, sourceName, [](std::string_view text, std::string_view name) {
+        return parseIpinLog(text, name);
+    });
 }
 
 LogReadResult readIpinLogFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        LogReadResult r;
-        r.status = LogReadStatus::CannotOpen;
-        r.error = path + ": cannot open";
-        return r;
-    }
-    return readIpinLog(in, path);
+    return logtext::readFile(path, [](std::istream& in, const std::string& name) { return readIpinLog(in, name); });
 }
 
 }  // namespace libfloor::rt

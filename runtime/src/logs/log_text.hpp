@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <fstream>
 #include <istream>
 #include <string>
 #include <string_view>
@@ -101,6 +102,31 @@ inline bool readAll(std::istream& in, std::string& out) {
         if (in.eof()) break;
     }
     return !in.bad();
+}
+
+// The stream and file entry points every log format shares: read everything, then parse.
+template <typename Parse>
+LogReadResult parseStream(std::istream& in, std::string_view sourceName, Parse&& parse) {
+    std::string text;
+    if (!readAll(in, text)) {
+        LogReadResult r;
+        r.status = LogReadStatus::ReadFailed;
+        r.error = std::string(sourceName) + ": read failed";
+        return r;
+    }
+    return parse(text, sourceName);
+}
+
+template <typename ReadStream>
+LogReadResult readFile(const std::string& path, ReadStream&& readStream) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        LogReadResult r;
+        r.status = LogReadStatus::CannotOpen;
+        r.error = path + ": cannot open";
+        return r;
+    }
+    return readStream(in, path);
 }
 
 }  // namespace libfloor::rt::logtext

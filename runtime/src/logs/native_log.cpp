@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <optional>
 
 namespace libfloor::rt {
@@ -397,25 +396,13 @@ LogReadResult parseNativeLog(std::string_view text, std::string_view sourceName)
 }
 
 LogReadResult readNativeLog(std::istream& in, std::string_view sourceName) {
-    std::string text;
-    if (!readAll(in, text)) {
-        LogReadResult r;
-        r.status = LogReadStatus::ReadFailed;
-        r.error = std::string(sourceName) + ": read failed";
-        return r;
-    }
-    return parseNativeLog(text, sourceName);
+    return logtext::parseStream(in, sourceName, [](std::string_view text, std::string_view name) {
+        return parseNativeLog(text, name);
+    });
 }
 
 LogReadResult readNativeLogFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        LogReadResult r;
-        r.status = LogReadStatus::CannotOpen;
-        r.error = path + ": cannot open";
-        return r;
-    }
-    return readNativeLog(in, path);
+    return logtext::readFile(path, [](std::istream& in, const std::string& name) { return readNativeLog(in, name); });
 }
 
 }  // namespace libfloor::rt
