@@ -3,6 +3,10 @@
 // 5-floor 100 m x 100 m building, at gs = 0.2, 0.25, 0.3 and 0.5 m (compare thesis Tables
 // 6.15/6.16: ~60 B per vertex, ~200 000 vertices per 100 m x 100 m floor at gs = 20 cm).
 // Usage: bench_nav_grid [svg-output-dir]  (writes one picture per floor of the samples at 25 cm)
+// Measured 2026-12 (RelWithDebInfo, 2 shared cores), generated building at gs 20 cm: 1 016 488
+// vertices (205 592 on the largest floor), 48.6 MiB (50.2 B per vertex), built in 3.0-3.3 s after
+// the walkable surface (11.7 s), peak RSS 219 MiB; office 27 258 vertices / 1.36 MiB, museum
+// 40 243 / 2.01 MiB at 20 cm.
 
 #include <libfloor/generate/building_generator.hpp>
 #include <libfloor/io/floorplan_json.hpp>
@@ -22,6 +26,22 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// The process's peak resident memory so far (Linux: VmHWM), MiB; 0 where unknown. Printed
+// after each build, it bounds what building the structure costs beyond the structure itself.
+double peakResidentMiB() {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    while (status >> key) {
+        if (key == "VmHWM:") {
+            double kib = 0.0;
+            status >> kib;
+            return kib / 1024.0;
+        }
+        std::getline(status, key);
+    }
+    return 0.0;
+}
+
 void run(const char* name, const libfloor::Building& building, const std::string& svgDir) {
     using namespace libfloor;
     auto start = Clock::now();
@@ -37,10 +57,10 @@ void run(const char* name, const libfloor::Building& building, const std::string
         std::size_t largestFloor = 0;
         for (const NavGridFloorStats& floor : stats.floors) largestFloor = std::max(largestFloor, floor.vertices);
         std::printf("%-10s gs %.2f m: %8zu vertices (max %7zu per floor), %8zu edges, %5.2f neighbours, "
-                    "%7.2f MiB, %4.1f B/vertex, built in %6.3f s, %zu diagnostics\n",
+                    "%7.2f MiB, %4.1f B/vertex, built in %6.3f s, %zu diagnostics, peak RSS so far %.0f MiB\n",
                     name, gs, stats.vertices, largestFloor, stats.edges, stats.meanNeighbours,
                     static_cast<double>(stats.bytes) / (1024.0 * 1024.0), stats.bytesPerVertex, seconds,
-                    grid.diagnostics.size());
+                    grid.diagnostics.size(), peakResidentMiB());
         if (!svgDir.empty() && gs == 0.25)
             for (const Floor& floor : building.floors) {
                 NavGridSvgOptions svg;

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Navigation mesh: build time, size (compare thesis Tables 6.15/6.16) and the cost of the
 // runtime's per-particle queries (locate from scratch, locate from a cached triangle, move).
+// Measured 2026-12 (RelWithDebInfo, 2 shared cores): generated 5 floors x 100 x 100 m (39 143 m²
+// walkable): walkable surface 11.6-13.5 s, mesh 0.5-0.8 s, 57 594 triangles, 45 217 vertices,
+// 2.5 MiB (45.7 B per triangle), peak RSS 36 MiB; locate ~3-4 µs, locateNear ~4-5 µs, move
+// ~0.2-0.5 µs per particle. Office 1 440 triangles / 63.7 KiB; museum 2 447 / 104.7 KiB.
 #include <libfloor/generate/building_generator.hpp>
 #include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
@@ -12,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <numbers>
 #include <random>
 #include <string>
@@ -22,6 +27,22 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// The process's peak resident memory so far (Linux: VmHWM), MiB; 0 where unknown. Printed
+// after each build, it bounds what building the structure costs beyond the structure itself.
+double peakResidentMiB() {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    while (status >> key) {
+        if (key == "VmHWM:") {
+            double kib = 0.0;
+            status >> kib;
+            return kib / 1024.0;
+        }
+        std::getline(status, key);
+    }
+    return 0.0;
+}
+
 void measure(const std::string& name, const libfloor::Building& building) {
     auto t0 = Clock::now();
     const libfloor::WalkableSurface surface = libfloor::computeWalkableSurface(building);
@@ -30,8 +51,8 @@ void measure(const std::string& name, const libfloor::Building& building) {
     const libfloor::NavMesh mesh = libfloor::buildNavMesh(building, surface);
     const double meshSeconds = secondsSince(t0);
     const libfloor::NavMeshStatistics statistics = libfloor::computeNavMeshStatistics(mesh);
-    std::printf("%s: %zu floors, walkable %.0f m², surface %.2f s, mesh %.2f s\n", name.c_str(), building.floors.size(),
-                statistics.area, surfaceSeconds, meshSeconds);
+    std::printf("%s: %zu floors, walkable %.0f m², surface %.2f s, mesh %.2f s, peak RSS so far %.1f MiB\n", name.c_str(),
+                building.floors.size(), statistics.area, surfaceSeconds, meshSeconds, peakResidentMiB());
     std::printf("  %zu triangles, %zu vertices, %zu elevator stops, %.1f KiB (%.1f B per triangle), %zu diagnostics\n",
                 statistics.triangles, statistics.vertices, statistics.elevatorStops, static_cast<double>(statistics.bytes) / 1024.0,
                 static_cast<double>(statistics.bytes) / static_cast<double>(std::max<std::size_t>(1, statistics.triangles)),

@@ -3,6 +3,8 @@
 
 #include "output.hpp"
 
+#include <libfloor/nav/nav_grid_svg.hpp>
+#include <libfloor/nav/nav_mesh_svg.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
 
 #include <cstdio>
@@ -38,6 +40,13 @@ NavigationSummary summarizeNavigation(const Building& building, const Navigation
     summary.grid = navGridStats(grid);
     for (const auto* list : {&surface.diagnostics, &mesh.diagnostics, &grid.diagnostics})
         summary.diagnostics.insert(summary.diagnostics.end(), list->begin(), list->end());
+    if (options.pictures)
+        for (const Floor& floor : building.floors) {
+            summary.pictures.push_back({"nav-mesh-" + floor.id + ".svg", renderNavMeshSvg(mesh, floor.id)});
+            NavGridSvgOptions gridPicture;
+            gridPicture.surface = &surface;
+            summary.pictures.push_back({"nav-grid-" + floor.id + ".svg", renderNavGridSvg(grid, floor.id, gridPicture)});
+        }
     return summary;
 }
 

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <ostream>
+#include <string>
 #include <vector>
 
 namespace libfloor::cli {
@@ -23,6 +24,12 @@ struct NavigationOptions {
     WalkableSurfaceOptions surface;
     NavMeshOptions mesh;
     NavGridOptions grid;
+    bool pictures = false;  // also render the mesh and the grid of every floor as SVG
+};
+
+struct NavigationPicture {
+    std::string fileName;  // "nav-mesh-<floor>.svg", "nav-grid-<floor>.svg"
+    std::string svg;
 };
 
 struct NavigationSummary {
@@ -30,6 +37,7 @@ struct NavigationSummary {
     NavMeshStatistics mesh;
     NavGridStats grid;
     std::vector<Diagnostic> diagnostics;  // of the walkable surface, the mesh and the grid
+    std::vector<NavigationPicture> pictures;  // in floor order, mesh before grid
 };
 
 NavigationSummary summarizeNavigation(const Building& building, const NavigationOptions& options);

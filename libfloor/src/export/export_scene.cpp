@@ -100,7 +100,8 @@ std::string_view classNodeSuffix(MeshClass meshClass) {
 }
 
 std::optional<ExportScene> buildExportScene(const BuildingMesh& mesh, const Building& building,
-                                            const MeshExportOptions& options, std::string* error) {
+                                            const MeshExportOptions& options, ExportGrouping grouping,
+                                            std::string* error) {
     for (const std::string& floorId : options.floors) {
         if (!findFloor(building, floorId)) {
             setError(error, "floor '" + floorId + "' (selected for export) is not a floor of building '" +
@@ -156,14 +157,32 @@ std::optional<ExportScene> buildExportScene(const BuildingMesh& mesh, const Buil
         for (const MeshClass meshClass : kClassOrder) {
             ExportNode classNode{.name = floor.id + ":" + std::string(classNodeSuffix(meshClass)),
                                  .meshes = {}, .children = {}};
-            std::map<std::string, std::size_t> elementNode;  // element id -> child index
-            for (auto& [part, flat] : converted) {
-                if (part->floorId != floor.id || part->meshClass != meshClass) continue;
-                auto [it, inserted] = elementNode.emplace(part->elementId, classNode.children.size());
-                if (inserted)
-                    classNode.children.push_back({.name = part->elementId, .meshes = {}, .children = {}});
-                flat.material = materialIndex.at(materialKey(*part));
-                classNode.children[it->second].meshes.push_back(std::move(flat));
+            if (grouping == ExportGrouping::PerElement) {
+                std::map<std::string, std::size_t> elementNode;  // element id -> child index
+                for (auto& [part, flat] : converted) {
+                    if (part->floorId != floor.id || part->meshClass != meshClass) continue;
+                    auto [it, inserted] = elementNode.emplace(part->elementId, classNode.children.size());
+                    if (inserted)
+                        classNode.children.push_back({.name = part->elementId, .meshes = {}, .children = {}});
+                    flat.material = materialIndex.at(materialKey(*part));
+                    classNode.children[it->second].meshes.push_back(std::move(flat));
+                }
+            } else {
+                // Materials in name order (their index order), triangles in part order.
+                std::map<std::size_t, ExportMesh> merged;
+                for (auto& [part, flat] : converted) {
+                    if (part->floorId != floor.id || part->meshClass != meshClass) continue;
+                    const std::size_t material = materialIndex.at(materialKey(*part));
+                    ExportMesh& target = merged[material];
+                    target.material = material;
+                    target.positions.insert(target.positions.end(), flat.positions.begin(), flat.positions.end());
+                    target.normals.insert(target.normals.end(), flat.normals.begin(), flat.normals.end());
+                }
+                for (auto& [material, combined] : merged) {
+                    combined.name = classNode.name + ":" + scene.materials[material].name;
+                    classNode.children.push_back({.name = combined.name, .meshes = {}, .children = {}});
+                    classNode.children.back().meshes.push_back(std::move(combined));
+                }
             }
             if (!classNode.children.empty()) floorNode.children.push_back(std::move(classNode));
         }

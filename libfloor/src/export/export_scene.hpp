@@ -47,11 +47,20 @@ struct ExportScene {
 // The building frame (z up) to the export frame (y up): (x, y, z) -> (x, z, -y).
 std::array<double, 3> toYUp(Vec3 point);
 
-// Groups the parts of the selected floors into floor, class and element nodes. nullopt and
-// `error` set when a part names an unknown floor, has an index out of range or a non-finite
-// vertex, when the filter names an unknown floor, or when nothing is left to write.
+// What the nodes under a class node stand for.
+enum class ExportGrouping {
+    PerElement,   // one node and mesh per element, named with its id (OBJ groups)
+    PerMaterial,  // one node and mesh per material, "<floorId>:<class>:<material>" (glTF: assimp's
+                  // glTF writer copies its whole buffer for every accessor it adds, so thousands
+                  // of element meshes take minutes where a few dozen take a second)
+};
+
+// Groups the parts of the selected floors into floor, class and element (or material) nodes.
+// nullopt and `error` set when a part names an unknown floor, has an index out of range or a
+// non-finite vertex, when the filter names an unknown floor, or when nothing is left to write.
 std::optional<ExportScene> buildExportScene(const BuildingMesh& mesh, const Building& building,
-                                            const MeshExportOptions& options, std::string* error);
+                                            const MeshExportOptions& options, ExportGrouping grouping,
+                                            std::string* error);
 
 // "walls", "glass", "windows", ...: the suffix of a class node's name.
 std::string_view classNodeSuffix(MeshClass meshClass);

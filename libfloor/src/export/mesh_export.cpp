@@ -66,7 +66,9 @@ bool exportMesh(const BuildingMesh& mesh, const Building& building, MeshFormat f
         if (error) *error = "no output path given for the mesh export";
         return false;
     }
-    const auto scene = buildExportScene(mesh, building, options, error);
+    const auto scene = buildExportScene(mesh, building, options,
+                                        format == MeshFormat::Obj ? ExportGrouping::PerElement : ExportGrouping::PerMaterial,
+                                        error);
     if (!scene) return false;
     auto files = writeWithAssimp(*scene, assimpFormatId(format), path, error);
     if (!files) return false;

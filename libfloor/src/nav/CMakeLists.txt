@@ -18,6 +18,7 @@ floor_component(nav
         nav_grid_sight.cpp
         nav_grid_stats.cpp
         nav_grid_svg.cpp
+        nav_svg_legend.cpp
     DEPENDS libfloor::model libfloor::runtime
     PRIVATE_DEPENDS libfloor::geometry CGAL::CGAL)
 

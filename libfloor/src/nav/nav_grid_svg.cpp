@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/nav/nav_grid_svg.hpp>
 
+#include "nav/nav_svg_legend.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <map>
 
 namespace libfloor {
 namespace {
@@ -20,6 +25,11 @@ const char* classColour(rt::NavSurfaceClass c) {
         case rt::NavSurfaceClass::Ramp: return "#16a085";
     }
     return "#000000";
+}
+
+bool isStairLike(rt::NavSurfaceClass c) {
+    return c == rt::NavSurfaceClass::Stair || c == rt::NavSurfaceClass::Landing || c == rt::NavSurfaceClass::Ramp ||
+           c == rt::NavSurfaceClass::Escalator;
 }
 
 std::string importanceColour(double iota) {
@@ -70,17 +80,26 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
     const double scale = options.pixelsPerMetre;
     auto sx = [&](double x) { return number((x - minX) * scale); };
     auto sy = [&](double y) { return number((maxY - y) * scale); };
+    const double width = (maxX - minX) * scale, planHeight = (maxY - minY) * scale;
+    auto header = [&](double height) {
+        return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) +
+               "\" height=\"" + number(height) + "\" viewBox=\"0 0 " + number(width) + " " + number(height) +
+               "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+    };
 
     std::string svg;
-    svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number((maxX - minX) * scale) + "\" height=\"" +
-           number((maxY - minY) * scale) + "\" viewBox=\"0 0 " + number((maxX - minX) * scale) + " " +
-           number((maxY - minY) * scale) + "\">\n";
-    svg += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
     if (found == grid.floorIds.end()) {
-        svg += "<text x=\"4\" y=\"16\" font-size=\"12\">no floor '" + floorId + "' in this navigation grid</text>\n</svg>\n";
+        svg = header(planHeight);
+        svg += "<text x=\"4\" y=\"16\" font-size=\"12\">no floor '" + detail::svgEscaped(floorId) +
+               "' in this navigation grid</text>\n</svg>\n";
         return svg;
     }
+    const auto floorIndex = static_cast<std::uint8_t>(found - grid.floorIds.begin());
+    auto elementOf = [&](std::uint32_t v) -> const std::string& {
+        static const std::string none;
+        const std::uint32_t region = v < grid.sourceRegion.size() ? grid.sourceRegion[v] : UINT32_MAX;
+        return region < grid.sourceElements.size() ? grid.sourceElements[region] : none;
+    };
     if (options.surface) {
         svg += "<g fill=\"#e8e8e8\" stroke=\"#b0b0b0\" stroke-width=\"0.5\" fill-rule=\"evenodd\">\n";
         for (const SurfaceRegion& region : options.surface->regions) {
@@ -97,7 +116,7 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
         }
         svg += "</g>\n";
     }
-    if (options.drawEdges) {
+    if (options.drawEdges && !shown.empty()) {
         svg += "<g stroke=\"#9a9a9a\" stroke-width=\"" + number(std::max(0.5, 0.012 * scale)) + "\">\n";
         const auto floor = grid.vertices[shown.front()].floorIndex;
         for (std::uint32_t v : shown)
@@ -109,8 +128,39 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
         svg += "</g>\n";
     }
     const std::string radius = number(gs * 0.2 * scale);
+    // Stair vertices of the floor below that reach this one, faint, to show where they join.
+    std::map<std::string, bool> arriving;
+    for (std::uint32_t v : shown)
+        for (std::uint32_t u : view.neighboursOf(v))
+            if (grid.vertices[u].floorIndex != floorIndex && isStairLike(view.surfaceClass(u))) arriving[elementOf(u)] = true;
+    if (!arriving.empty()) {
+        svg += "<g stroke=\"none\" fill-opacity=\"0.35\">\n";
+        for (std::uint32_t u = 0; u < grid.vertices.size(); ++u) {
+            if (grid.vertices[u].floorIndex == floorIndex || !isStairLike(view.surfaceClass(u)) || !arriving.count(elementOf(u)))
+                continue;
+            const rt::NavPoint p = view.position(u);
+            svg += "<circle cx=\"" + sx(p.x) + "\" cy=\"" + sy(p.y) + "\" r=\"" + radius + "\" fill=\"" +
+                   classColour(view.surfaceClass(u)) + "\"/>\n";
+        }
+        svg += "</g>\n";
+    }
+    std::array<bool, 256> present{};
+    bool estimated = false;
+    // Elevator cabins: their extent and every floor the element stops at.
+    struct Cabin {
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    };
+    std::map<std::string, Cabin> cabins;
     svg += "<g stroke=\"none\">\n";
     for (std::uint32_t v : shown) {
+        present[static_cast<std::size_t>(view.surfaceClass(v))] = true;
+        estimated = estimated || (grid.vertices[v].flags & rt::kNavDoorEstimated) != 0;
+        if (view.surfaceClass(v) == rt::NavSurfaceClass::Elevator) {
+            const rt::NavPoint p = view.position(v);
+            Cabin& cabin = cabins[elementOf(v)];
+            cabin.x0 = std::min(cabin.x0, p.x), cabin.y0 = std::min(cabin.y0, p.y);
+            cabin.x1 = std::max(cabin.x1, p.x), cabin.y1 = std::max(cabin.y1, p.y);
+        }
         const rt::NavGridVertex& vertex = grid.vertices[v];
         const rt::NavPoint p = view.position(v);
         std::string colour = options.colouring == NavGridColouring::Importance
@@ -121,8 +171,40 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
         if ((vertex.flags & rt::kNavDoorEstimated) != 0) svg += " stroke=\"#000000\" stroke-width=\"1\"";
         svg += "/>\n";
     }
-    svg += "</g>\n</svg>\n";
-    return svg;
+    svg += "</g>\n";
+    for (const auto& [element, cabin] : cabins) {
+        std::vector<bool> stops(grid.floorIds.size(), false);
+        for (std::uint32_t u = 0; u < grid.vertices.size(); ++u)
+            if ((grid.vertices[u].flags & rt::kNavShaft) == 0 && view.surfaceClass(u) == rt::NavSurfaceClass::Elevator &&
+                elementOf(u) == element && grid.vertices[u].floorIndex < stops.size())
+                stops[grid.vertices[u].floorIndex] = true;
+        std::string linked;
+        for (std::size_t f = 0; f < stops.size(); ++f)
+            if (stops[f]) linked += (linked.empty() ? "" : " ") + grid.floorIds[f];
+        const double half = gs / 2;
+        svg += "<rect x=\"" + sx(cabin.x0 - half) + "\" y=\"" + sy(cabin.y1 + half) + "\" width=\"" +
+               number((cabin.x1 - cabin.x0 + gs) * scale) + "\" height=\"" + number((cabin.y1 - cabin.y0 + gs) * scale) +
+               "\" fill=\"none\" stroke=\"#5b2a86\" stroke-width=\"2\" stroke-dasharray=\"6,3\"/>\n";
+        // Above the cabin, or inside it where the picture ends above it.
+        const double above = (maxY - cabin.y1 - half) * scale - 4;
+        svg += detail::svgLabel(element + " ↕ " + linked, ((cabin.x0 + cabin.x1) / 2 - minX) * scale,
+                                above >= 12.0 ? above : (maxY - (cabin.y0 + cabin.y1) / 2) * scale, width, "#2d0f4a");
+    }
+    std::vector<detail::LegendEntry> legend;
+    if (options.colouring == NavGridColouring::Importance) {
+        legend.push_back({importanceColour(0.1), "near walls (low importance)", false});
+        legend.push_back({importanceColour(1.0), "open space", false});
+    } else {
+        for (int c = 0; c < rt::kNavSurfaceClassCount; ++c)
+            if (present[static_cast<std::size_t>(c)])
+                legend.push_back({classColour(static_cast<rt::NavSurfaceClass>(c)),
+                                  std::string(toString(static_cast<SurfaceClass>(c))), false});
+    }
+    if (estimated) legend.push_back({"#e0218a", "estimated door", true});
+    char title[160];
+    std::snprintf(title, sizeof title, ": %zu vertices, gs %.2f m", shown.size(), gs);
+    const detail::SvgCaption caption = detail::svgCaption("floor " + floorId + title, legend, planHeight, width);
+    return header(planHeight + caption.height) + svg + caption.svg + "</svg>\n";
 }
 
 }  // namespace libfloor

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/nav/nav_mesh_svg.hpp>
 
+#include "nav/nav_svg_legend.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <limits>
 
@@ -17,27 +20,20 @@ const char* fillOf(std::uint8_t surfaceClass) {
         case SurfaceClass::Outdoor: return "#c8e6a0";
         case SurfaceClass::Elevator: return "#b58ad9";
         case SurfaceClass::Escalator: return "#e57373";
-        case SurfaceClass::Ramp: return "#e0c060";
+        case SurfaceClass::Ramp: return "#4db6ac";  // apart from the landing's yellow
     }
     return "#cccccc";
+}
+
+bool isStairLike(std::uint8_t surfaceClass) {
+    const auto c = static_cast<SurfaceClass>(surfaceClass);
+    return c == SurfaceClass::Stair || c == SurfaceClass::Landing || c == SurfaceClass::Ramp || c == SurfaceClass::Escalator;
 }
 
 std::string number(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.2f", v);
     return buffer;
-}
-
-std::string escaped(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '&') out += "&amp;";
-        else if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
-    }
-    return out;
 }
 
 }  // namespace
@@ -61,16 +57,34 @@ std::string renderNavMeshSvg(const NavMesh& mesh, const std::string& floorId, do
     const double s = pixelsPerMetre;
     auto px = [&](double x) { return number((x - x0 + margin) * s); };
     auto py = [&](double y) { return number((y1 - y + margin) * s); };  // y up in the plan
-    const double width = (x1 - x0 + 2 * margin) * s, height = (y1 - y0 + 2 * margin) * s + 40;
+    const double width = (x1 - x0 + 2 * margin) * s, planHeight = (y1 - y0 + 2 * margin) * s;
 
-    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) + "\" height=\"" + number(height) +
-                      "\" viewBox=\"0 0 " + number(width) + " " + number(height) + "\">\n";
-    svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    svg += "<g stroke=\"#555555\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
+    // Stairs arriving from another floor (they belong to their lower floor), faint underneath,
+    // so that one sees where they join this one.
+    std::vector<bool> arriving(mesh.elementIds.size(), false);
+    for (const rt::NavTriangle& t : mesh.triangles)
+        if (t.floor == floor)
+            for (std::int32_t n : t.neighbour)
+                if (n >= 0 && mesh.triangles[static_cast<std::size_t>(n)].floor != floor &&
+                    isStairLike(mesh.triangles[static_cast<std::size_t>(n)].surfaceClass))
+                    arriving[mesh.triangles[static_cast<std::size_t>(n)].element] = true;
+    std::string svg = "<g stroke=\"#999999\" stroke-width=\"0.5\" fill-opacity=\"0.35\" stroke-dasharray=\"2,2\">\n";
+    for (const rt::NavTriangle& t : mesh.triangles) {
+        if (t.floor == floor || !arriving[t.element] || !isStairLike(t.surfaceClass)) continue;
+        svg += "<polygon fill=\"" + std::string(fillOf(t.surfaceClass)) + "\" points=\"";
+        for (int k = 0; k < 3; ++k) {
+            const rt::NavVertex& v = mesh.vertices[t.v[k]];
+            svg += px(v.x) + "," + py(v.y) + (k < 2 ? " " : "");
+        }
+        svg += "\"/>\n";
+    }
+    svg += "</g>\n<g stroke=\"#555555\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
     std::size_t count = 0;
+    std::array<bool, 256> present{};
     for (const rt::NavTriangle& t : mesh.triangles) {
         if (t.floor != floor) continue;
         ++count;
+        present[t.surfaceClass] = true;
         svg += "<polygon fill=\"" + std::string(fillOf(t.surfaceClass)) + "\" points=\"";
         for (int k = 0; k < 3; ++k) {
             const rt::NavVertex& v = mesh.vertices[t.v[k]];
@@ -108,13 +122,20 @@ std::string renderNavMeshSvg(const NavMesh& mesh, const std::string& floorId, do
             if (other.element == stop.element) linked += (linked.empty() ? "" : " ") + mesh.floorIds[other.floor];
         svg += "<rect x=\"" + px(cx0) + "\" y=\"" + py(cy1) + "\" width=\"" + number((cx1 - cx0) * s) + "\" height=\"" +
                number((cy1 - cy0) * s) + "\" fill=\"none\" stroke=\"#5b2a86\" stroke-width=\"3\" stroke-dasharray=\"6,3\"/>\n";
-        svg += "<text x=\"" + px((cx0 + cx1) / 2) + "\" y=\"" + py((cy0 + cy1) / 2) +
-               "\" font-family=\"sans-serif\" font-size=\"11\" text-anchor=\"middle\" fill=\"#2d0f4a\">" +
-               escaped(mesh.elementIds[stop.element]) + " ↕ " + escaped(linked) + "</text>\n";
+        // Above the cabin, kept inside the picture: cabins are often narrower than their label.
+        svg += detail::svgLabel(mesh.elementIds[stop.element] + " ↕ " + linked, ((cx0 - x0 + margin) + (cx1 - x0 + margin)) / 2 * s,
+                                (y1 - cy1 + margin) * s - 5, width, "#2d0f4a");
     }
-    svg += "<text x=\"8\" y=\"" + number(height - 14) + "\" font-family=\"sans-serif\" font-size=\"13\">floor " + escaped(floorId) +
-           ": " + std::to_string(count) +
-           " triangles — floor, door (green), stair (orange), landing (yellow), ramp, escalator (red), elevator (violet), outdoor</text>\n";
+    std::vector<detail::LegendEntry> legend;
+    for (int c = 0; c < rt::kNavSurfaceClassCount; ++c)
+        if (present[static_cast<std::size_t>(c)])
+            legend.push_back({fillOf(static_cast<std::uint8_t>(c)), std::string(toString(static_cast<SurfaceClass>(c))), false});
+    const detail::SvgCaption caption =
+        detail::svgCaption("floor " + floorId + ": " + std::to_string(count) + " triangles", legend, planHeight, width);
+    svg += caption.svg;
+    const double height = planHeight + caption.height;
+    svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) + "\" height=\"" + number(height) + "\" viewBox=\"0 0 " +
+          number(width) + " " + number(height) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" + svg;
     svg += "</svg>\n";
     return svg;
 }

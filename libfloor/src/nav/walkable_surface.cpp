@@ -33,8 +33,17 @@ constexpr double kDoorOverlap = 0.01;      // m: door openings reach this far in
 constexpr double kJointProbeDepth = 0.02;  // m: how far beyond a stair end we look for floor
 constexpr double kStairHeightTolerance = 0.02;
 constexpr int kOctagonSides = 8;
+// Input corners are snapped to a micrometre grid: values meant to be equal but computed apart
+// (a stairwell edge at 59.300000000000004, the stair's end at 59.3) must be equal in the exact
+// Booleans, or a hair-thin sliver stays open and the erosion widens it to the clearance.
+constexpr double kSnapGrid = 1e-6;
 
 double toDouble(const Kernel::FT& value) { return CGAL::to_double(value.exact()); }
+double snapped(double value) {
+    if (!(std::abs(value) < 1e7)) return value;  // 10 000 km away: snapping would overflow
+    return std::round(value / kSnapGrid) / (1.0 / kSnapGrid);
+}
+Point snappedPoint(double x, double y) { return Point(snapped(x), snapped(y)); }
 Vec2 toVec(const Point& p) { return {toDouble(p.x()), toDouble(p.y())}; }
 
 // A simple, counter-clockwise exact polygon, or nothing for degenerate or self-intersecting input.
@@ -42,7 +51,7 @@ std::optional<Polygon> makePolygon(const std::vector<Vec2>& points) {
     std::vector<Point> exact;
     for (const Vec2& p : points) {
         if (!isFinite(p)) return std::nullopt;
-        Point q(p.x, p.y);
+        const Point q = snappedPoint(p.x, p.y);
         if (exact.empty() || exact.back() != q) exact.push_back(q);
     }
     while (exact.size() > 1 && exact.front() == exact.back()) exact.pop_back();
@@ -165,7 +174,7 @@ bool shaftPasses(const Building& building, const Elevator& elevator, const Floor
 
 Polygon quadPolygon(const detail::StairQuadShape& quad) {
     Polygon polygon;
-    for (const Vec3& c : quad.corners) polygon.push_back(Point(c.x, c.y));
+    for (const Vec3& c : quad.corners) polygon.push_back(snappedPoint(c.x, c.y));
     return polygon;
 }
 
@@ -332,11 +341,14 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
                                            "draw the shaft as a simple polygon"});
                 continue;
             }
-            obstacleList.push_back(*exact);
             shafts.push_back(*exact);
+            // A served shaft is walkable ground (its cabin), so it must not erode the floor
+            // around it: drawn without walls, the cabin would be cut off by the clearance.
             if (servesFloor(elevator, floor)) {
                 servedShafts.push_back(*exact);
                 servedElevators.push_back(&elevator);
+            } else {
+                obstacleList.push_back(*exact);
             }
         }
         const PolygonSet obstacles = joined(obstacleList);
@@ -367,21 +379,25 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
         }
         const PolygonSet stairCut = joined(stairCuts);
 
-        // Free space, with the stair openings filled so that they do not erode the floor.
+        // Free space, with the stair openings and served shafts filled so that they do not erode
+        // the floor; the cabins are taken out again after erosion and become their own regions.
         PolygonSet fill = slab;
         if (!stairCuts.empty()) fill.join(stairCut);
+        const PolygonSet servedShaftSet = joined(servedShafts);
+        if (!servedShafts.empty()) fill.join(servedShaftSet);
         PolygonSet free = fill;
         if (!obstacleList.empty()) free.difference(obstacles);
         PolygonSet eroded = erode(free, r);
+        if (!servedShafts.empty()) eroded.difference(servedShaftSet);
 
         // Door openings.
         std::vector<Polygon> otherWallsBuffer;
         PolygonSet doorsSoFar;
         std::vector<ExactRegion> doorRegions;
         PolygonSet doorReach = slab;
-        if (!servedShafts.empty()) doorReach.join(joined(servedShafts));
+        if (!servedShafts.empty()) doorReach.join(servedShaftSet);
         PolygonSet erodedPlusElevators = eroded;
-        if (!servedShafts.empty()) erodedPlusElevators.join(joined(servedShafts));
+        if (!servedShafts.empty()) erodedPlusElevators.join(servedShaftSet);
         for (std::size_t wi = 0; wi < floor.walls.size(); ++wi) {
             const Wall& wall = floor.walls[wi];
             const double wallLength = distance(wall.start, wall.end);

@@ -64,7 +64,7 @@ TEST(MeshExport, FormatFromPathAndSideFiles) {
     EXPECT_EQ(toString(MeshFormat::Glb), "glb");
 }
 
-TEST(MeshExport, GlbHasFloorClassAndElementNodes) {
+TEST(MeshExport, GlbHasFloorClassAndMaterialNodes) {
     const auto directory = scratchDirectory("glb-nodes");
     const std::string path = (directory / "model.glb").string();
     std::string error;
@@ -75,13 +75,13 @@ TEST(MeshExport, GlbHasFloorClassAndElementNodes) {
     const auto names = nodeNames(gltf);
     for (const char* expected : {"Test Building", "floor:ground", "floor:first", "ground:walls",
                                  "ground:glass", "ground:doors", "ground:slabs", "ground:stairs",
-                                 "first:walls", "wall-north", "wall-glass", "door-main",
-                                 "ground-slab", "stair-1", "wall-upper"}) {
+                                 "first:walls", "ground:walls:concrete", "ground:glass:glass", "ground:doors:door",
+                                 "ground:slabs:slab", "ground:stairs:stair", "first:walls:brick"}) {
         EXPECT_TRUE(names.count(expected)) << "missing node " << expected;
     }
     EXPECT_FALSE(names.count("ground:escalators")) << "classes without parts get no node";
 
-    // The hierarchy: root -> floors (model order) -> classes -> elements.
+    // The hierarchy: root -> floors (model order) -> classes -> materials.
     const auto& scene = gltf.at("scenes").at(gltf.value("scene", 0));
     ASSERT_EQ(scene.at("nodes").size(), 1u);
     const auto& root = gltf.at("nodes").at(scene.at("nodes").at(0).get<std::size_t>());
@@ -90,10 +90,10 @@ TEST(MeshExport, GlbHasFloorClassAndElementNodes) {
     EXPECT_EQ(childNames(gltf, *nodeNamed(gltf, "floor:ground")),
               (std::vector<std::string>{"ground:walls", "ground:glass", "ground:doors", "ground:slabs",
                                         "ground:stairs"}));
-    EXPECT_EQ(childNames(gltf, *nodeNamed(gltf, "ground:walls")), (std::vector<std::string>{"wall-north"}));
-    const auto* wall = nodeNamed(gltf, "wall-north");
+    EXPECT_EQ(childNames(gltf, *nodeNamed(gltf, "ground:walls")), (std::vector<std::string>{"ground:walls:concrete"}));
+    const auto* wall = nodeNamed(gltf, "ground:walls:concrete");
     ASSERT_TRUE(wall && wall->contains("mesh"));
-    EXPECT_EQ(gltf.at("meshes").at(wall->at("mesh").get<std::size_t>()).value("name", ""), "wall-north");
+    EXPECT_EQ(gltf.at("meshes").at(wall->at("mesh").get<std::size_t>()).value("name", ""), "ground:walls:concrete");
 
     // Materials: one per wall material and per class, glass blended.
     std::set<std::string> materials;
@@ -210,9 +210,38 @@ TEST(MeshExport, FloorFilterKeepsOnlyTheSelectedFloors) {
     ASSERT_TRUE(exportMesh(handBuiltMesh(), twoFloorBuilding(), MeshFormat::Glb, path, {.floors = {"first"}}));
     const auto names = nodeNames(glbJson(readBytes(path)));
     EXPECT_TRUE(names.count("floor:first"));
-    EXPECT_TRUE(names.count("wall-upper"));
+    EXPECT_TRUE(names.count("first:walls:brick"));
     EXPECT_FALSE(names.count("floor:ground"));
-    EXPECT_FALSE(names.count("wall-north"));
+    EXPECT_FALSE(names.count("ground:walls:concrete"));
+}
+
+TEST(MeshExport, GltfMergesTheElementsOfOneClassAndMaterialIntoOneMesh) {
+    // Three concrete walls and one brick wall on one floor: two wall meshes, all triangles kept.
+    BuildingMesh mesh;
+    for (int i = 0; i < 3; ++i)
+        mesh.parts.push_back(boxPart("ground", MeshClass::Wall, "concrete-" + std::to_string(i), WallMaterial::Concrete,
+                                     {2.0 * i, 0, 0}, {2.0 * i + 1, 0.2, 3}));
+    mesh.parts.push_back(boxPart("ground", MeshClass::Wall, "brick-0", WallMaterial::Brick, {0, 5, 0}, {1, 5.2, 3}));
+    const auto directory = scratchDirectory("merge");
+    const std::string path = (directory / "m.glb").string();
+    std::string error;
+    ASSERT_TRUE(exportMesh(mesh, twoFloorBuilding(), MeshFormat::Glb, path, {}, &error)) << error;
+    const nlohmann::json gltf = glbJson(readBytes(path));
+    ASSERT_TRUE(gltf.is_object());
+    EXPECT_EQ(childNames(gltf, *nodeNamed(gltf, "ground:walls")),
+              (std::vector<std::string>{"ground:walls:brick", "ground:walls:concrete"}));
+    ASSERT_EQ(gltf.at("meshes").size(), 2u);
+    auto trianglesOf = [&](const std::string& node) {
+        const auto& m = gltf.at("meshes").at(nodeNamed(gltf, node)->at("mesh").get<std::size_t>());
+        return gltf.at("accessors").at(m.at("primitives").at(0).at("indices").get<std::size_t>()).at("count").get<std::size_t>() / 3;
+    };
+    EXPECT_EQ(trianglesOf("ground:walls:concrete"), 3 * mesh.parts[0].triangles.size());
+    EXPECT_EQ(trianglesOf("ground:walls:brick"), mesh.parts[3].triangles.size());
+    // OBJ keeps a group per element.
+    const std::string obj = (directory / "m.obj").string();
+    ASSERT_TRUE(exportMesh(mesh, twoFloorBuilding(), MeshFormat::Obj, obj, {}, &error)) << error;
+    for (const char* id : {"concrete-0", "concrete-1", "concrete-2", "brick-0"})
+        EXPECT_NE(readBytes(obj).find(id), std::string::npos) << id;
 }
 
 TEST(MeshExport, DegenerateTrianglesAreLeftOut) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace libfloor {
 namespace {
@@ -108,6 +109,43 @@ TEST(WalkableSurface, StairsLandingsElevatorsAndJoints) {
     EXPECT_TRUE(surface.joints[0].connected);
     EXPECT_TRUE(surface.joints[1].connected);
     EXPECT_DOUBLE_EQ(surface.joints[1].z, 3.0);
+    EXPECT_FALSE(hasDiagnostic(surface, "stair-end-unconnected", "stair"));
+}
+
+TEST(WalkableSurface, CabinWithoutWallsMeetsTheFloorsItServesAndBlocksTheOthers) {
+    // The lift (shaft 6..7.5 x 1..2.5, no walls) stops at G and U but passes M between them.
+    Building building = test::twoStoreyBuilding();
+    building.stairs.clear();
+    building.floors.insert(building.floors.begin() + 1, test::twoRoomFloor("M", 1.5, 0.9));
+    const WalkableSurface surface = computeWalkableSurface(building);
+    auto covered = [&](const std::string& floorId, SurfaceClass surfaceClass, Vec2 p) {
+        for (const SurfaceRegion* r : regionsOf(surface, surfaceClass, floorId))
+            if (insideRegion(*r, p)) return true;
+        return false;
+    };
+    for (const std::string floorId : {"G", "U"}) {
+        // Not eroded by the shaft: the floor reaches its edge, the cabin fills it.
+        EXPECT_TRUE(covered(floorId, SurfaceClass::Floor, {5.98, 1.75})) << floorId;
+        EXPECT_TRUE(covered(floorId, SurfaceClass::Floor, {6.75, 2.52})) << floorId;
+        EXPECT_TRUE(covered(floorId, SurfaceClass::Elevator, {6.02, 1.75})) << floorId;
+        EXPECT_FALSE(covered(floorId, SurfaceClass::Floor, {6.75, 1.75})) << floorId;
+    }
+    // M keeps the clearance away from the shaft and has no cabin.
+    EXPECT_TRUE(regionsOf(surface, SurfaceClass::Elevator, "M").empty());
+    EXPECT_FALSE(covered("M", SurfaceClass::Floor, {5.85, 1.75}));
+    EXPECT_FALSE(covered("M", SurfaceClass::Floor, {6.75, 1.75}));
+    EXPECT_TRUE(covered("M", SurfaceClass::Floor, {5.7, 1.75}));
+}
+
+TEST(WalkableSurface, StairwellEdgeOffByRoundingStillMeetsTheStairEnd) {
+    // The stair ends at x = 4; the stairwell, computed elsewhere, ends one double further out.
+    // Without snapping, the sliver between them would be eroded to the clearance and the stair
+    // would reach no floor.
+    Building building = test::twoStoreyBuilding();
+    building.floors[1].polygons.back().points = test::box(1.0, 2.3, std::nextafter(4.0, 5.0), 3.7);
+    const WalkableSurface surface = computeWalkableSurface(building);
+    ASSERT_EQ(surface.joints.size(), 2u);
+    for (const SurfaceJoint& joint : surface.joints) EXPECT_TRUE(joint.connected) << joint.floorId;
     EXPECT_FALSE(hasDiagnostic(surface, "stair-end-unconnected", "stair"));
 }
 

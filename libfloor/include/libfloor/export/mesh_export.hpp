@@ -6,9 +6,12 @@
 //
 // Scene: a root node named after the building; per floor a node "floor:<floorId>"; under it one
 // node per mesh class present ("<floorId>:walls", ":glass", ":windows", ":doors", ":slabs",
-// ":stairs", ":escalators", ":elevators"); under that one node per element, named with the
-// element's id, holding that element's triangles. Materials: one per wall material and one per
-// other class (display_palette.hpp), only those used.
+// ":stairs", ":escalators", ":elevators"); under that, in OBJ one group per element, named with
+// the element's id, holding that element's triangles; in glTF one node and mesh per material,
+// "<floorId>:<class>:<material>", holding the triangles of all that class's elements in that
+// material (a few dozen meshes instead of thousands keep the export of large buildings to
+// seconds). Materials: one per wall material and one per other class (display_palette.hpp),
+// only those used.
 //
 // Frame: metres, y up, as glTF wants: a building point (x, y, z) (z up) is written as
 // (x, z, -y). OBJ uses the same y-up frame. Shading is flat: every triangle has its own three

@@ -3,7 +3,9 @@
 
 // A picture of one floor of the navigation grid: vertices as dots coloured by surface class
 // (doors stand out; estimated doors get a ring), planar edges as thin lines, optionally the
-// walkable regions underneath. For looking at a grid, not for print.
+// walkable regions underneath; elevator cabins outlined and labelled with the floors they link,
+// stair vertices of the floor below that join this one drawn faint, and a caption with the
+// vertex count, the spacing and a legend. For looking at a grid, not for print.
 
 #include <libfloor/nav/nav_grid.hpp>
 

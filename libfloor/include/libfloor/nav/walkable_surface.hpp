@@ -71,12 +71,17 @@ struct WalkableSurface {
 };
 
 // Guarantees of computeWalkableSurface beyond the above:
+// - Input corners (slab, rooms, shafts, wall footprints, stair quads) are snapped to a 1 µm grid
+//   first, so that coordinates meant to be equal but computed apart join exactly.
 // - Boundaries shared by two regions (of one floor, or a stair's upper end and its upper floor)
 //   carry the same vertices on both sides, so a triangulation can join them without T-junctions.
 // - Erosion: everything closer than `clearance` to a wall footprint, a non-walkable room, an
-//   elevator shaft or the edge of the slab is removed (Minkowski sum with a circumscribed
-//   octagon, so the clearance is at least `clearance` everywhere). Stair openings in a slab do
-//   not erode the floor around them, so a stair's end meets the floor.
+//   elevator shaft the floor is not served by, or the edge of the slab is removed (Minkowski sum
+//   with a circumscribed octagon, so the clearance is at least `clearance` everywhere). Stair
+//   openings in a slab do not erode the floor around them, so a stair's end meets the floor; nor
+//   do the shafts of elevators stopping at the floor, so a cabin meets the floor on every side
+//   without a wall (a shaft drawn without walls is entered from anywhere, a walled one through
+//   its doors).
 // - A door of width >= minDoorWidth becomes a Door region: its opening (the door width along the
 //   wall, the wall thickness plus `clearance` and 1 cm on both sides across it) minus what the
 //   eroded floor already covers, so it bridges the eroded gap exactly. Narrower doors stay
