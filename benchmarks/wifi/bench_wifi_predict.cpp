@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     using namespace libfloor;
     const int targetPoints = argc > 1 ? std::atoi(argv[1]) : 100000;
     const int naiveStride = argc > 2 ? std::atoi(argv[2]) : 50;  // naive path on every n-th point
+    WifiEnvironmentOptions environmentOptions;
+    environmentOptions.gridCellSize = argc > 3 ? std::atof(argv[3]) : 0.0;  // 0: the automatic choice
 
     GeneratorOptions options;
     options.floors = 5;
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
     const double generateSeconds = secondsSince(start);
 
     start = Clock::now();
-    const WifiEnvironment environment(building);
+    const WifiEnvironment environment(building, environmentOptions);
     const double prepareSeconds = secondsSince(start);
 
     std::vector<AccessPointModel> models;
@@ -117,6 +119,8 @@ int main(int argc, char** argv) {
     std::printf("  grid (DDA) crossing counts:        %8.3f s  -> %8.2f s for all points\n", fastSeconds, fastSeconds * scale);
     std::printf("  naive loop over all walls:         %8.3f s  -> %8.2f s for all points\n", naiveSeconds, naiveSeconds * scale);
     std::printf("  speed-up of the grid:              %8.1f x\n", naiveSeconds / fastSeconds);
+    std::printf("  all points, accelerated and parallel vs naive on one thread: %.2f s vs %.2f s, %.1f x\n",
+                fullSeconds, naiveSeconds * scale, naiveSeconds * scale / fullSeconds);
     std::printf("  wall crossings counted: grid %lld, naive %lld, rays with different counts: %zu\n", crossingsFast,
                 crossingsNaive, mismatches);
     if (mismatches != 0) {

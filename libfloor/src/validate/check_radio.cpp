@@ -52,9 +52,11 @@ void checkModels(ValidationContext& context, const AccessPoint& ap, const std::s
         for (const auto& [material, attenuation] : model.wallAttenuation) {
             const std::string entryPointer = modelPointer + "/wallAttenuation/" + pointerToken(material);
             checkFinite(context, attenuation, ap.id, entryPointer, "The '" + material + "' wall attenuation of " + modelOwner);
-            if (!enumFromString<WallMaterial>(material)) {
+            // "door" is the obstacle class of closed doors in the Wi-Fi models (docs/wifi-models.md).
+            if (material != "door" && !enumFromString<WallMaterial>(material)) {
                 std::string names;
                 for (std::string_view name : enumNames<WallMaterial>()) names += (names.empty() ? "" : ", ") + std::string(name);
+                names += ", door";
                 context.sink().report("unknown-wall-material", ap.id, entryPointer,
                                       modelOwner + " has a wall attenuation for '" + material +
                                           "', which is not a wall material; it is ignored.",

@@ -16,6 +16,7 @@ floor_component(wifi
         reference_split.cpp
         fit_report.cpp
         precomputed_predictions.cpp
+        interpolation_error.cpp
         heatmap_svg.cpp
     DEPENDS libfloor::model
     PRIVATE_DEPENDS Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json)

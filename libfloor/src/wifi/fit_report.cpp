@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <utility>
 
 namespace libfloor {
 namespace {
@@ -30,6 +32,32 @@ std::string splitName(ReferenceSplitMode mode) {
         case ReferenceSplitMode::ByWalk: return "by-walk";
     }
     return "?";
+}
+
+// The training readings less each source's mean residual under `fit` (sources without a
+// modelled reading keep theirs).
+ObservationSet withoutSourceOffsets(const WifiEnvironment& environment, const ObservationSet& training,
+                                    const WifiModelFit& fit) {
+    std::map<std::string, std::pair<double, int>> residuals;  // source -> sum, count
+    for (std::size_t i = 0; i < fit.accessPoints.size(); ++i) {
+        if (!fit.accessPoints[i].hasModel()) continue;
+        for (const ApReading& r : training.readings[i]) {
+            const ObservationPlace& place = training.places[r.place];
+            if (auto predicted = predictRssi(environment, fit.accessPoints[i].model, place.floor, place.position)) {
+                auto& [sum, count] = residuals[place.sourceId];
+                sum += r.rssi - *predicted;
+                ++count;
+            }
+        }
+    }
+    ObservationSet corrected = training;
+    for (auto& readings : corrected.readings) {
+        for (ApReading& r : readings) {
+            const auto it = residuals.find(corrected.places[r.place].sourceId);
+            if (it != residuals.end() && it->second.second > 0) r.rssi -= it->second.first / it->second.second;
+        }
+    }
+    return corrected;
 }
 
 }  // namespace
@@ -61,9 +89,13 @@ WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, con
 
     std::vector<WifiModelKind> kinds = request.kinds;
     if (kinds.empty()) kinds.assign(allWifiModelKinds().begin(), allWifiModelKinds().end());
-    std::vector<WifiModelFit> fits;
+    std::vector<std::pair<WifiModelFit, ObservationSet>> fitted;
     for (WifiModelKind kind : kinds) {
         WifiModelFit fit = fitWifiModel(environment, building, training, kind, request.fit);
+        const ObservationSet corrected =
+            request.removeSourceOffsets ? withoutSourceOffsets(environment, training, fit) : ObservationSet{};
+        if (request.removeSourceOffsets) fit = fitWifiModel(environment, building, corrected, kind, request.fit);
+        const ObservationSet& fittedTo = request.removeSourceOffsets ? corrected : training;
         ModelReport model;
         model.kind = kind;
         ResidualStats trainAll;
@@ -75,7 +107,7 @@ WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, con
             ap.status = apFit.status;
             if (apFit.hasModel()) {
                 ++model.modelledAccessPoints;
-                const ResidualStats trainStats = evaluateAccessPointModel(environment, apFit.model, training, i);
+                const ResidualStats trainStats = evaluateAccessPointModel(environment, apFit.model, fittedTo, i);
                 const ResidualStats testStats = evaluateAccessPointModel(environment, apFit.model, test, i);
                 ap.trainObservations = trainStats.count;
                 ap.testObservations = testStats.count;
@@ -97,11 +129,10 @@ WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, con
         model.trainRmse = rmseOf(trainAll);
         model.testRmse = rmseOf(testAll);
         report.models.push_back(std::move(model));
-        fits.push_back(std::move(fit));
+        if (request.writeBack) fitted.push_back({std::move(fit), fittedTo});
     }
-    if (request.writeBack) {
-        for (const WifiModelFit& fit : fits) applyWifiModelFit(building, environment, fit, training);
-    }
+    // After every kind is fitted: the fits read the building's access points as they were.
+    for (const auto& [fit, readings] : fitted) applyWifiModelFit(building, environment, fit, readings);
     return report;
 }
 

@@ -130,9 +130,11 @@ std::string header(double width, double height) {
 std::string heatmapSvg(const Building& building, const WifiEnvironment& environment, const AccessPointModel& model,
                        std::size_t floor, const HeatmapOptions& options) {
     const Canvas canvas = makeCanvas(environment, options);
-    std::string svg = header(panelWidth(environment, canvas), panelHeight(environment, canvas));
     const std::string title = "Access point " + model.accessPointId + " (" + std::string(toString(model.kind)) +
                               "), floor " + environment.floorId(floor) + ": predicted RSSI";
+    // Wide enough for the title on a small floor (about 8 px per character at 14 px).
+    const double width = std::max(panelWidth(environment, canvas), 8.0 * static_cast<double>(title.size()) + 2 * canvas.margin);
+    std::string svg = header(width, panelHeight(environment, canvas));
     drawPanel(svg, building, environment, floor, options, canvas, title, options.minRssi, options.maxRssi, "dBm",
               [&](Vec3 p) { return predictRssi(environment, model, floor, p); });
     if (const PropagationParams* params = model.paramsFor(floor)) {

@@ -35,6 +35,7 @@ WifiEnvironment::WifiEnvironment(const Building& building, const WifiEnvironment
     m_bounds = {{kHuge, kHuge, kHuge}, {-kHuge, -kHuge, -kHuge}};
     double zMin = kHuge;
     double zMax = -kHuge;
+    std::size_t wallTotal = 0;
     for (const Floor& floor : building.floors) {
         FloorData data;
         data.id = floor.id;
@@ -100,8 +101,11 @@ WifiEnvironment::WifiEnvironment(const Building& building, const WifiEnvironment
             data.walls.push_back(obstacle);
         }
         data.grid = SegmentGrid(segments, options.gridCellSize);
+        data.firstWall = static_cast<std::uint32_t>(wallTotal);
+        wallTotal += data.walls.size();
         m_floors.push_back(std::move(data));
     }
+    m_wallCount = wallTotal;
     if (m_bounds.min.x > m_bounds.max.x) m_bounds = {};
     if (zMin <= zMax) {
         m_bounds.min.z = zMin;
@@ -127,12 +131,6 @@ std::optional<std::size_t> WifiEnvironment::floorIndex(std::string_view floorId)
     return std::nullopt;
 }
 
-std::size_t WifiEnvironment::wallCount() const {
-    std::size_t count = 0;
-    for (const FloorData& f : m_floors) count += f.walls.size();
-    return count;
-}
-
 int WifiEnvironment::countSlabs(Vec3 from, Vec3 to) const {
     int count = 0;
     for (const Slab& slab : m_slabs) {
@@ -151,8 +149,17 @@ int WifiEnvironment::crossingClass(const FloorData& floor, const WallObstacle& w
     const double denominator = cross(r, s);
     if (denominator == 0.0) return -1;  // parallel: grazing along a wall is not passing it
     const Vec2 q = wall.a - p;
-    const double t = cross(q, s) / denominator;  // along the line
-    const double u = cross(q, r) / denominator;  // along the wall
+    const double tScaled = cross(q, s);
+    const double uScaled = cross(q, r);
+    // Most walls a ray is tested against miss it: reject them before dividing. The bounds are
+    // a little loose so that only the exact test below decides a crossing at an end point.
+    const double high = denominator * (1.0 + 1e-9);
+    const double low = -denominator * 1e-9;
+    if (denominator > 0.0 ? (tScaled < low || tScaled > high || uScaled < low || uScaled > high)
+                          : (tScaled > low || tScaled < high || uScaled > low || uScaled < high))
+        return -1;
+    const double t = tScaled / denominator;  // along the line
+    const double u = uScaled / denominator;  // along the wall
     if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) return -1;
     const double z = from.z + (to.z - from.z) * t;
     if (z < wall.bottom || z > wall.top) return -1;
@@ -164,13 +171,38 @@ int WifiEnvironment::crossingClass(const FloorData& floor, const WallObstacle& w
     return wall.obstacleClass;
 }
 
+namespace {
+
+// "Mailboxing": a wall listed by several cells along a ray is tested once. Each thread stamps
+// the walls it has tested with the number of the ray; numbers only grow, so stamps left by an
+// earlier ray (of any environment) never match the current one.
+struct WallStamps {
+    std::vector<std::uint32_t> stamp;
+    std::uint32_t ray = 0;
+
+    void startRay(std::size_t walls) {
+        if (stamp.size() < walls) stamp.resize(walls, 0);
+        if (++ray == 0) {  // wrapped around: forget every stamp
+            std::fill(stamp.begin(), stamp.end(), 0);
+            ray = 1;
+        }
+    }
+    // True the first time a wall is seen on the current ray.
+    bool firstVisit(std::uint32_t wall) {
+        if (stamp[wall] == ray) return false;
+        stamp[wall] = ray;
+        return true;
+    }
+};
+
+}  // namespace
+
 ObstacleCounts WifiEnvironment::countObstacles(Vec3 from, Vec3 to, bool walls) const {
     ObstacleCounts counts;
     counts.slabs = countSlabs(from, to);
     if (!walls) return counts;
-    // Ids of the walls crossed, with their class in the low byte; a wall listed by several cells
-    // is tested again but counted once.
-    thread_local std::vector<std::uint64_t> hits;
+    thread_local WallStamps stamps;
+    bool started = false;
     const double dz = to.z - from.z;
     for (const FloorData& floor : m_floors) {
         if (floor.walls.empty()) continue;
@@ -188,18 +220,19 @@ ObstacleCounts WifiEnvironment::countObstacles(Vec3 from, Vec3 to, bool walls) c
             t1 = std::min(t1 + kSlack, 1.0);
             if (t0 > t1) continue;
         }
-        hits.clear();
+        if (!started) {
+            stamps.startRay(wallCount());
+            started = true;
+        }
         const Vec3 a = lerp(from, to, t0);
         const Vec3 b = lerp(from, to, t1);
         floor.grid.visitCells(xy(a), xy(b), [&](std::span<const std::uint32_t> ids) {
             for (std::uint32_t id : ids) {
+                if (!stamps.firstVisit(floor.firstWall + id)) continue;
                 const int cls = crossingClass(floor, floor.walls[id], from, to);
-                if (cls >= 0) hits.push_back((std::uint64_t{id} << 8) | static_cast<std::uint64_t>(cls));
+                if (cls >= 0) ++counts.walls[static_cast<std::size_t>(cls)];
             }
         });
-        std::sort(hits.begin(), hits.end());
-        hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
-        for (std::uint64_t h : hits) ++counts.walls[h & 0xff];
     }
     return counts;
 }

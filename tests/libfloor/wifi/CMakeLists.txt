@@ -1,3 +1,9 @@
 floor_add_test(test_wifi
     SOURCES test_obstacles.cpp test_fitting.cpp test_fit_report.cpp test_precompute_heatmap.cpp
-    LIBS libfloor::wifi)
+            test_synthetic_fit.cpp test_interpolation.cpp
+    LIBS libfloor::wifi libfloor::generate libfloor::io libfloor::nav)
+
+# On the real survey beside the checkout (skips when ../shared/data/msilc-site1 is absent).
+floor_add_test(test_wifi_real_data
+    SOURCES test_wifi_real_data.cpp
+    LIBS libfloor::wifi libfloor::import)

@@ -169,6 +169,31 @@ TEST(WifiEnvironment, AcceleratedAndNaiveCountsAgreeOnRandomRays) {
     }
 }
 
+// A wall is tested once per ray however many grid cells list it (per-thread stamps): rays of two
+// environments of different sizes, interleaved on one thread, still count like the naive loop.
+TEST(WifiEnvironment, InterleavedEnvironmentsCountLikeTheNaiveLoop) {
+    const Building large = makeLayout({.floors = 2, .width = 60, .depth = 40, .wallsAcross = 20, .wallsAlong = 10});
+    const Building small = makeLayout({.floors = 1, .width = 20, .depth = 10, .wallsAcross = 3, .wallsAlong = 1});
+    const WifiEnvironment a(large, {.gridCellSize = 0.5});  // long walls listed by many cells
+    const WifiEnvironment b(small, {.gridCellSize = 0.5});
+    std::mt19937_64 rng(11);
+    int crossings = 0;
+    for (int i = 0; i < 5000; ++i) {
+        const WifiEnvironment& env = i % 2 == 0 ? a : b;
+        const Box3& box = env.bounds();
+        auto point = [&] {
+            return Vec3{testing::uniform(rng, box.min.x, box.max.x), testing::uniform(rng, box.min.y, box.max.y),
+                        testing::uniform(rng, box.min.z, box.max.z)};
+        };
+        const Vec3 from = point();
+        const Vec3 to = point();
+        const ObstacleCounts fast = env.countObstacles(from, to);
+        ASSERT_EQ(fast, env.countObstaclesNaive(from, to)) << "ray " << i;
+        for (int n : fast.walls) crossings += n;
+    }
+    EXPECT_GT(crossings, 10000);
+}
+
 TEST(Propagation, LogDistanceWithClampAndAttenuations) {
     const Building b = oneWall();
     const WifiEnvironment env(b);

@@ -31,6 +31,11 @@ struct WifiFitRequest {
     std::uint64_t seed = 1;
     WifiFitOptions fit;
     bool writeBack = true;  // replace the fitted kinds' entries in AccessPoint::models
+    // Fit twice: after the first fit, each training source's (reference's or walk's) mean
+    // residual is taken out of its readings, so that a phone or a way of holding it that reads
+    // a few dB high or low on one walk does not bend the access points' parameters. Held-out
+    // readings are scored as they are. Doubles the fitting time.
+    bool removeSourceOffsets = false;
 };
 
 struct AccessPointReport {

@@ -56,7 +56,7 @@ public:
     const std::vector<std::size_t>& floorsByElevation() const { return m_byElevation; }
     // Of every floor polygon and wall; z from the lowest floor to the top of the highest.
     const Box3& bounds() const { return m_bounds; }
-    std::size_t wallCount() const;
+    std::size_t wallCount() const { return m_wallCount; }
 
     // Slabs and (when `walls`) walls crossed by the straight line from → to, using the grids.
     ObstacleCounts countObstacles(Vec3 from, Vec3 to, bool walls = true) const;
@@ -98,6 +98,7 @@ private:
         std::vector<WallObstacle> walls;
         std::vector<WallOpening> openings;
         SegmentGrid grid;
+        std::uint32_t firstWall = 0;  // of this floor's walls in the building-wide numbering
         double wallBottom = 0.0;
         double wallTop = 0.0;
     };
@@ -113,6 +114,7 @@ private:
     std::vector<FloorData> m_floors;
     std::vector<std::size_t> m_byElevation;
     std::vector<Slab> m_slabs;
+    std::size_t m_wallCount = 0;
     Box3 m_bounds;
     std::vector<Diagnostic> m_diagnostics;
 };

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The models fitted to a real survey: site 1 of the Indoor Location Competition 2.0 sample
+// (../shared/data/msilc-site1, a five-floor mall; walks on F1 and F2, access point positions
+// unknown). Every second walk is held out; the held-out RMSE must stay within the bounds below,
+// measured figures plus a margin (docs/wifi-models.md, "Real data"). Skips without the data.
+#include <libfloor/import/ilc_import.hpp>
+#include <libfloor/model/references.hpp>
+#include <libfloor/wifi/fit_report.hpp>
+#include <libfloor/wifi/observations.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+namespace libfloor {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<Building> importSite(const fs::path& site) {
+    std::vector<std::string> floors;
+    std::vector<std::string> walks;
+    for (const char* name : {"B1", "F1", "F2", "F3", "F4"}) {
+        if (fs::exists(site / name)) floors.push_back((site / name).string());
+        const fs::path paths = site / name / "path_data_files";
+        if (!fs::exists(paths)) continue;
+        std::vector<std::string> files;
+        for (const auto& entry : fs::directory_iterator(paths)) {
+            if (entry.path().extension() == ".txt") files.push_back(entry.path().string());
+        }
+        std::sort(files.begin(), files.end());
+        walks.insert(walks.end(), files.begin(), files.end());
+    }
+    ImportResult layout = importIlcLayout(floors);
+    if (!layout.building) return std::nullopt;
+    ImportResult imported = importIlcWalks(std::move(*layout.building), walks);
+    return std::move(imported.building);
+}
+
+const ModelReport& reportOf(const WifiFitReport& report, WifiModelKind kind) {
+    for (const ModelReport& m : report.models) {
+        if (m.kind == kind) return m;
+    }
+    throw std::logic_error("model not in the report");
+}
+
+// The set-up of docs/wifi-models.md "Real data": BSSIDs with at least 30 readings become access
+// points, a prior weight of 10 dB² pulls P0 and γ towards −40 dBm and 2.5, and the global
+// search uses 120 candidates per floor and 120 evaluations (200/150 give the same figures to
+// 0.01 dB, in 1.5 times the time). Measured (train / held-out): ld 5.99 / 8.13 dB, ldc
+// 5.49 / 7.97 dB over 1367 access points; ld fitted again without the training walks' offsets
+// 5.56 / 8.01 dB.
+TEST(WifiRealData, HeldOutWalksOfSite1) {
+    const fs::path site = fs::path(FLOOR_SHARED_DIR) / "data" / "msilc-site1";
+    if (!fs::exists(site)) GTEST_SKIP() << "the real data " << site.string() << " is not there";
+    std::optional<Building> building = importSite(site);
+    ASSERT_TRUE(building.has_value());
+    ASSERT_EQ(building->walks.size(), 80u);
+    WifiFitRequest request;
+    request.fit.minObservations = 30;
+    request.fit.ridge = 10.0;
+    request.fit.candidatesPerFloor = 120;
+    request.fit.maxEvaluations = 120;
+    request.fit.refinedStarts = 3;
+    const int added = addAccessPointsForUnknownBssids(*building, collectReferenceSamples(*building),
+                                                      request.fit.minObservations);
+    EXPECT_GT(added, 1000);
+    request.kinds = {WifiModelKind::Ld, WifiModelKind::Ldc};
+    request.split = ReferenceSplitMode::ByWalk;
+    request.writeBack = false;
+    const WifiFitReport report = fitWifiModels(*building, request);
+    request.kinds = {WifiModelKind::Ld};
+    request.removeSourceOffsets = true;
+    const WifiFitReport withoutOffsets = fitWifiModels(*building, request);
+    std::cout << added << " access points\n" << formatRmseTable(report) << "ld, training walks' offsets removed:\n"
+              << formatRmseTable(withoutOffsets);
+    EXPECT_EQ(report.testSources.size(), 40u);
+    for (const ModelReport& m : report.models) {
+        SCOPED_TRACE(std::string(toString(m.kind)));
+        EXPECT_GT(m.modelledAccessPoints, 1000);
+        ASSERT_TRUE(m.trainRmse.has_value());
+        ASSERT_TRUE(m.testRmse.has_value());
+        EXPECT_GT(m.testObservations, 100000);
+        EXPECT_LT(*m.trainRmse, 6.5);
+    }
+    const double ld = *reportOf(report, WifiModelKind::Ld).testRmse;
+    const double ldc = *reportOf(report, WifiModelKind::Ldc).testRmse;
+    const double ldWithoutOffsets = *reportOf(withoutOffsets, WifiModelKind::Ld).testRmse;
+    EXPECT_LT(ld, 8.5);
+    EXPECT_LT(ldc, 8.3);
+    EXPECT_LT(ldc, ld);                // the slab between F1 and F2 explains something
+    EXPECT_LT(ldWithoutOffsets, ld);   // so do the walks' offsets
+    EXPECT_LT(ldWithoutOffsets, 8.3);
+}
+
+}  // namespace
+}  // namespace libfloor
