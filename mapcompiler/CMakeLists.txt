@@ -6,13 +6,16 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 set(FLOOR_MAPCOMPILER_NEEDS libfloor::model libfloor::io libfloor::validate libfloor::import libfloor::generate
-    libfloor::geometry libfloor::export libfloor::nav)
+    libfloor::geometry libfloor::export libfloor::nav libfloor::wifi libfloor::bundle)
 
 add_library(floor_mapcompiler STATIC
     src/application.cpp
     src/building_files.cpp
     src/building_summary.cpp
+    src/bundle_summary.cpp
+    src/command_build.cpp
     src/command_export.cpp
+    src/command_fit_wifi.cpp
     src/command_format.cpp
     src/command_generate.cpp
     src/command_import_ilc.cpp

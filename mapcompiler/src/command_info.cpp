@@ -4,13 +4,17 @@
 // for people or as one JSON object.
 #include "building_files.hpp"
 #include "building_summary.hpp"
+#include "bundle_summary.hpp"
 #include "command_error.hpp"
 #include "commands.hpp"
 #include "navigation_summary.hpp"
 #include "output.hpp"
 
+#include <libfloor/io/atomic_file.hpp>
+
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <optional>
 
 namespace libfloor::cli {
@@ -20,8 +24,8 @@ namespace {
 class InfoCommand : public Command {
 public:
     CLI::App* declare(CLI::App& parent) override {
-        CLI::App* app = parent.add_subcommand("info", "Show what a floorplan holds, floor by floor");
-        app->add_option("file", m_file, "The *.floorplan.json to describe")->required();
+        CLI::App* app = parent.add_subcommand("info", "Show what a floorplan (floor by floor) or a map bundle (chunk by chunk) holds");
+        app->add_option("file", m_file, "The *.floorplan.json or *.floorbundle to describe")->required();
         app->add_flag("--json", m_json, "Print one JSON object instead of text");
         app->add_flag("--nav", m_nav, "Also build the walkable surface, navigation mesh and grid and print their sizes");
         app->add_option("--clearance", m_navigation.surface.clearance, "With --nav: distance kept from walls, metres")
@@ -30,6 +34,8 @@ public:
             ->capture_default_str();
         app->add_option("--grid-spacing", m_navigation.grid.spacing, "With --nav: grid spacing gs, metres")
             ->capture_default_str();
+        app->add_option("--nav-svg", m_pictureDirectory,
+                        "With --nav: write nav-mesh-<floor>.svg and nav-grid-<floor>.svg pictures into this existing directory");
         return app;
     }
 
@@ -40,9 +46,14 @@ public:
             throw UsageError("info: --max-edge must be between 0.2 and 100 m");
         if (!(m_navigation.grid.spacing >= 0.01 && m_navigation.grid.spacing <= 5.0))
             throw UsageError("info: --grid-spacing must be between 0.01 and 5 m");
+        if (!m_pictureDirectory.empty() && !m_nav) throw UsageError("info: --nav-svg needs --nav");
+        if (!m_pictureDirectory.empty() && !std::filesystem::is_directory(m_pictureDirectory))
+            throw UsageError("info: --nav-svg: '" + m_pictureDirectory + "' is not a directory");
+        m_navigation.pictures = !m_pictureDirectory.empty();
     }
 
     ExitCode run(Streams& streams) override {
+        if (isBundleFile(m_file)) return describeBundle(m_file, m_json, streams);
         // Load warnings are not this command's data: they go to stderr like any diagnostics.
         const Building building = loadBuildingOrFail(m_file, streams.err);
         const BuildingSummary summary = summarizeBuilding(building);
@@ -50,6 +61,11 @@ public:
         if (m_nav) {
             navigation = summarizeNavigation(building, m_navigation);
             printDiagnostics(streams.err, navigation->diagnostics, m_file);
+            for (const NavigationPicture& picture : navigation->pictures) {
+                const std::string path = (std::filesystem::path(m_pictureDirectory) / picture.fileName).string();
+                std::string error;
+                if (!writeFileAtomically(path, picture.svg, &error)) throw CommandFailure(ExitCode::IoError, "info: " + error);
+            }
         }
         if (m_json) {
             nlohmann::ordered_json report;
@@ -72,6 +88,7 @@ private:
     bool m_json = false;
     bool m_nav = false;
     NavigationOptions m_navigation;
+    std::string m_pictureDirectory;
 };
 
 }  // namespace

@@ -28,7 +28,9 @@ std::vector<DeclaredCommand> declareCommands(CLI::App& root) {
 
     commands.push_back(declareOn(root, makeGenerateCommand()));
     commands.push_back(declareOn(root, makeSurveyCommand()));
+    commands.push_back(declareOn(root, makeFitWifiCommand()));
     commands.push_back(declareOn(root, makeExportCommand()));
+    commands.push_back(declareOn(root, makeBuildCommand()));
     return commands;
 }
 

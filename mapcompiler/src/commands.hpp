@@ -29,6 +29,8 @@ std::unique_ptr<Command> makeImportIlcCommand();
 std::unique_ptr<Command> makeImportIlcWalksCommand();
 std::unique_ptr<Command> makeGenerateCommand();
 std::unique_ptr<Command> makeSurveyCommand();
+std::unique_ptr<Command> makeFitWifiCommand();
 std::unique_ptr<Command> makeExportCommand();
+std::unique_ptr<Command> makeBuildCommand();
 
 }  // namespace libfloor::cli

@@ -26,3 +26,13 @@ add_test(NAME mapcompiler.generate_is_deterministic
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/generate_is_deterministic
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deterministic.cmake)
 set_tests_properties(mapcompiler.generate_is_deterministic PROPERTIES TIMEOUT 300)
+
+# The samples' bundles: the same bytes on every run, and the recorded SHA-256 (see the script).
+add_test(NAME mapcompiler.bundle_hashes
+    COMMAND ${CMAKE_COMMAND}
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/bundle_hashes
+        -DHASH_FILE=${FLOOR_SOURCE_DIR}/tests/data/bundle-hashes.txt
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bundle_hashes.cmake)
+set_tests_properties(mapcompiler.bundle_hashes PROPERTIES TIMEOUT 300)

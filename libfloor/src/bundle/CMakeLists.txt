@@ -1,4 +1,15 @@
 floor_component(bundle
     SOURCES
         bundle_writer.cpp
-    DEPENDS libfloor::model libfloor::runtime)
+        chunk_access_points.cpp
+        chunk_beacons_places.cpp
+        chunk_display.cpp
+        chunk_metadata.cpp
+        chunk_nav_mesh.cpp
+        map_build.cpp
+        model_3d_chunk.cpp
+        sectioned_payload_writer.cpp
+        wifi_stage.cpp
+    DEPENDS libfloor::model libfloor::runtime
+    PRIVATE_DEPENDS libfloor::validate libfloor::nav libfloor::wifi libfloor::geometry libfloor::export libfloor::io)
+target_compile_definitions(floor_bundle PRIVATE FLOOR_VERSION="${PROJECT_VERSION}")

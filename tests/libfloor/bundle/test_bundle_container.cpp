@@ -44,6 +44,31 @@ TEST(Crc32, KnownVector) {
     EXPECT_EQ(rt::crc32({}), 0u);
 }
 
+// The sliced implementation against the one-byte-per-step definition, at every length around
+// the 8-byte blocks and with a running seed (chunks checksummed piece by piece).
+TEST(Crc32, MatchesTheBytewiseDefinitionAtEveryLength) {
+    auto bytewise = [](std::span<const std::byte> bytes, std::uint32_t seed) {
+        std::uint32_t c = seed ^ 0xFFFFFFFFu;
+        for (std::byte b : bytes) {
+            c ^= static_cast<std::uint32_t>(b);
+            for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+        }
+        return c ^ 0xFFFFFFFFu;
+    };
+    std::vector<std::byte> data(300);
+    std::uint32_t x = 12345;
+    for (std::byte& b : data) {
+        x = x * 1103515245u + 12345u;
+        b = static_cast<std::byte>(x >> 24);
+    }
+    for (std::size_t n = 0; n <= data.size(); ++n) {
+        const std::span<const std::byte> part(data.data(), n);
+        ASSERT_EQ(rt::crc32(part), bytewise(part, 0)) << n;
+        const std::uint32_t head = rt::crc32(part.first(n / 3));
+        ASSERT_EQ(rt::crc32(part.subspan(n / 3), head), rt::crc32(part)) << n;
+    }
+}
+
 TEST(ByteWriter, LittleEndian) {
     ByteWriter w;
     w.put(std::uint32_t{0x01020304});

@@ -1,0 +1,3 @@
+floor_add_benchmark(bench_bundle
+    SOURCES bench_bundle.cpp
+    LIBS libfloor::bundle libfloor::io libfloor::generate libfloor::runtime)

@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Map bundle: build time per stage and bundle size per chunk (compare thesis Tables 6.15/6.16:
+// mesh a few hundred KiB for 8 500 m², a 20 cm grid up to 55 MiB), then what the phone pays to
+// open it: BundleFile (mmap) + MapBundle::open time and the resident memory it adds.
+//
+//   bench_bundle            office, museum, generated 5 floors x 100 x 100 m (gs 25 cm and 20 cm)
+//   bench_bundle quick      the two samples only
+#include <libfloor/bundle/map_build.hpp>
+#include <libfloor/generate/building_generator.hpp>
+#include <libfloor/io/atomic_file.hpp>
+#include <libfloor/io/floorplan_json.hpp>
+
+#include <libfloor_rt/bundle_reader.hpp>
+#include <libfloor_rt/map_bundle.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Linux /proc/self/status fields in MiB ("VmRSS:", "VmHWM:"); 0 where unknown.
+double statusMiB(const char* field) {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    while (status >> key) {
+        if (key == field) {
+            double kib = 0.0;
+            status >> kib;
+            return kib / 1024.0;
+        }
+        std::getline(status, key);
+    }
+    return 0.0;
+}
+
+double kib(std::size_t bytes) { return static_cast<double>(bytes) / 1024.0; }
+
+void measureOpen(const std::string& path) {
+    // Open repeatedly: the first run pays the page faults, the median is the warm figure.
+    std::vector<double> times;
+    double rssAdded = 0.0;
+    for (int run = 0; run < 7; ++run) {
+        const double rssBefore = statusMiB("VmRSS:");
+        const auto t0 = Clock::now();
+        libfloor::rt::BundleFile file;
+        libfloor::rt::MapBundle bundle;
+        if (file.open(path) != libfloor::rt::Status::Ok || bundle.open(file.bytes()) != libfloor::rt::Status::Ok) {
+            std::printf("  open FAILED: %s\n", bundle.detail().c_str());
+            return;
+        }
+        times.push_back(secondsSince(t0));
+        if (run == 0) rssAdded = statusMiB("VmRSS:") - rssBefore;
+    }
+    // The container alone (header, table and every chunk's CRC-32), to tell checksums from decoding.
+    std::vector<double> containerTimes;
+    libfloor::rt::BundleFile file;
+    if (file.open(path) != libfloor::rt::Status::Ok) return;
+    for (int run = 0; run < 7; ++run) {
+        const auto t0 = Clock::now();
+        libfloor::rt::BundleReader reader;
+        if (reader.open(file.bytes()) != libfloor::rt::Status::Ok) return;
+        containerTimes.push_back(secondsSince(t0));
+    }
+    std::sort(containerTimes.begin(), containerTimes.end());
+    const double first = times.front();
+    std::sort(times.begin(), times.end());
+    std::printf("  runtime open (mmap + checksums + decode): first %.2f ms, median %.2f ms (container checks alone %.2f ms); "
+                "resident memory added %.1f MiB\n",
+                first * 1e3, times[times.size() / 2] * 1e3, containerTimes[containerTimes.size() / 2] * 1e3, rssAdded);
+}
+
+void measure(const std::string& name, const libfloor::Building& building, const libfloor::MapBuildOptions& options) {
+    const auto t0 = Clock::now();
+    const libfloor::MapBuildResult result = libfloor::buildMapBundle(building, options);
+    const double total = secondsSince(t0);
+    if (!result.ok) {
+        std::printf("%s: build FAILED\n", name.c_str());
+        for (const auto& d : result.diagnostics)
+            if (d.severity == libfloor::Severity::Error) std::printf("  %s\n", d.message.c_str());
+        return;
+    }
+    const auto& c = result.counts;
+    std::printf("%s: gs %.2f m, %zu floors, build %.2f s, bundle %.1f KiB, peak RSS so far %.1f MiB\n", name.c_str(),
+                options.gridSpacing, c.floors, total, kib(result.bundle.size()), statusMiB("VmHWM:"));
+    std::printf("  stages:");
+    for (const auto& t : result.timings) std::printf(" %s %.3f s;", t.stage.c_str(), t.seconds);
+    std::printf("\n  chunks:");
+    for (const auto& chunk : result.chunks) std::printf(" %s %.1f KiB;", chunk.id.c_str(), kib(chunk.bytes));
+    std::printf("\n  mesh %zu triangles / %zu vertices; grid %zu vertices / %zu edges; %zu of %zu APs modelled%s; "
+                "%zu mesh + %zu grid prediction values\n",
+                c.meshTriangles, c.meshVertices, c.gridVertices, c.gridEdges, c.modelledAccessPoints, c.accessPoints,
+                c.fitted ? " (fitted)" : "", c.meshPredictions, c.gridPredictions);
+    for (const auto& chunk : result.chunks) {
+        if (chunk.id == "NMSH" && c.meshTriangles > 0)
+            std::printf("  NMSH %.1f B per triangle; ", static_cast<double>(chunk.bytes) / static_cast<double>(c.meshTriangles));
+        if (chunk.id == "NGRD" && c.gridVertices > 0)
+            std::printf("NGRD %.1f B per grid vertex; ", static_cast<double>(chunk.bytes) / static_cast<double>(c.gridVertices));
+        if (chunk.id == "WPGV" && c.gridVertices > 0)
+            std::printf("WPGV %.1f B per grid vertex", static_cast<double>(chunk.bytes) / static_cast<double>(c.gridVertices));
+    }
+    std::printf("\n");
+
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / ("bench_bundle-" + name + ".floorbundle");
+    const std::string_view bytes(reinterpret_cast<const char*>(result.bundle.data()), result.bundle.size());
+    if (!libfloor::writeFileAtomically(path.string(), bytes)) {
+        std::printf("  cannot write %s\n", path.string().c_str());
+        return;
+    }
+    measureOpen(path.string());
+    std::filesystem::remove(path);
+}
+
+libfloor::Building sample(const char* relative) {
+    auto loaded = libfloor::loadFloorplan(std::string(FLOOR_SOURCE_DIR) + "/" + relative);
+    if (!loaded.building) {
+        std::fprintf(stderr, "cannot load %s\n", relative);
+        std::exit(1);
+    }
+    return std::move(*loaded.building);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const bool quick = argc > 1 && std::string(argv[1]) == "quick";
+    const libfloor::MapBuildOptions defaults;
+    measure("office", sample("samples/office/office.floorplan.json"), defaults);
+    measure("museum", sample("samples/museum/museum.floorplan.json"), defaults);
+    if (quick) return 0;
+
+    libfloor::GeneratorOptions generator;  // 5 floors, 100 x 100 m, 50 APs with known positions
+    libfloor::Building generated = libfloor::generateBuilding(generator);
+    libfloor::SurveyOptions survey;
+    survey.count = 250;
+    libfloor::synthesizeReferences(generated, survey);
+    measure("generated-5x100x100", generated, defaults);
+    libfloor::MapBuildOptions fine = defaults;
+    fine.gridSpacing = 0.20;
+    measure("generated-5x100x100", generated, fine);
+    return 0;
+}

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The build pipeline: a building model in, one map bundle (docs/bundle-format.md) out.
+//
+//   validate → walkable surface → navigation mesh → navigation grid → Wi-Fi (fit when there are
+//   references and no parameters; predict at mesh and grid vertices; quantize) → 3D model
+//   (optional) → chunks → container
+//
+// An error in any stage stops the build: `ok` is false, `bundle` is empty and the diagnostics
+// name the element at fault. The bundle depends only on the building and the options (no time
+// stamps, no thread-order effects); the timings beside it do not go into the file.
+
+#include <libfloor/diagnostics.hpp>
+#include <libfloor/model/building.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace libfloor {
+
+struct MapBuildOptions {
+    double clearance = 0.25;            // walkable-surface erosion radius, metres
+    double maxEdgeLength = 2.0;         // navigation-mesh refinement bound, metres
+    double gridSpacing = 0.25;          // gs, metres: a whole number of centimetres
+    double gridVerticalSpacing = 0.05;  // gsz, metres
+    bool includeGrid = true;            // NGRD and WPGV chunks
+    std::string wifiModel = "ldcw";     // a model kind name (wifi/model_kind.hpp)
+    bool fitWhenMissing = true;         // fit the model when references exist and no AP has its parameters
+    int predictionThreshold = -100;     // dBm; weaker predictions are not stored
+    double predictionHeight = 1.2;      // metres above the walking surface (a phone in the hand)
+    bool embedGlb = false;              // GLB3 chunk: the 3D building as binary glTF
+};
+
+// What one stage took, for the summary; not part of the bundle.
+struct MapBuildStageTime {
+    std::string stage;  // "validate", "walkable-surface", "nav-mesh", "nav-grid", "wifi-fit", "wifi-predict", "model-3d", "write"
+    double seconds = 0.0;
+};
+
+struct MapBuildChunkSize {
+    std::string id;  // "NMSH"
+    std::size_t bytes = 0;
+};
+
+struct MapBuildCounts {
+    std::size_t floors = 0;
+    std::size_t meshVertices = 0;
+    std::size_t meshTriangles = 0;
+    std::size_t elevatorStops = 0;
+    std::size_t gridVertices = 0;
+    std::size_t gridEdges = 0;
+    std::size_t accessPoints = 0;
+    std::size_t modelledAccessPoints = 0;  // with a model of the chosen kind (predictions stored)
+    bool fitted = false;                   // the parameters were fitted during this build
+    std::size_t meshPredictions = 0;       // stored values (above the threshold)
+    std::size_t gridPredictions = 0;
+    std::size_t beacons = 0;
+    std::size_t places = 0;
+    std::size_t walls = 0;
+};
+
+struct MapBuildResult {
+    std::vector<std::byte> bundle;  // the complete file; empty when !ok
+    std::vector<MapBuildStageTime> timings;
+    std::vector<MapBuildChunkSize> chunks;  // in file order
+    MapBuildCounts counts;
+    std::vector<std::pair<std::string, std::string>> parameters;  // as stored in META, sorted by key
+    std::vector<Diagnostic> diagnostics;
+    bool ok = false;
+};
+
+// Reported at the start (done == false) and the end (done == true) of every stage.
+struct MapBuildProgress {
+    std::string_view stage;
+    int index = 0;  // 0-based
+    int count = 0;  // stages in this build
+    bool done = false;
+    double seconds = 0.0;  // when done
+};
+using MapBuildProgressCallback = std::function<void(const MapBuildProgress&)>;
+
+// Never throws for bad input or options: they give error diagnostics ("build-option-invalid",
+// the validation codes, the navigation and Wi-Fi stages' codes).
+MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& options = {},
+                              const MapBuildProgressCallback& progress = {});
+
+// The producer field the bundles carry ("libfloor 0.1.0").
+std::string_view bundleProducer();
+
+}  // namespace libfloor

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bundle_chunks.hpp"
+#include "sectioned_payload_writer.hpp"
+
+namespace libfloor {
+
+std::vector<std::byte> accessPointsChunk(const std::vector<rt::BundleAccessPoint>& accessPoints) {
+    SectionedPayloadWriter payload;
+    ByteWriter records;
+    ByteWriter bssids;
+    std::uint32_t bssidCount = 0;
+    for (const rt::BundleAccessPoint& ap : accessPoints) {
+        payload.putString(records, ap.id);
+        payload.putString(records, ap.model);
+        records.put(bssidCount);
+        records.put(static_cast<std::uint32_t>(ap.bssids.size()));
+        for (const std::string& bssid : ap.bssids) payload.putString(bssids, bssid);
+        bssidCount += static_cast<std::uint32_t>(ap.bssids.size());
+        records.put(ap.floor);
+        records.put(static_cast<std::uint8_t>(ap.hasPosition ? 1 : 0));
+        records.put(std::uint8_t{0});
+        records.put(std::uint32_t{0});
+        for (double v : {ap.x, ap.y, ap.z, ap.txPower, ap.exponent, ap.floorAttenuation}) records.put(v);
+        for (float a : ap.wallAttenuation) records.put(a);
+        records.put(ap.doorAttenuation);
+        records.put(std::uint32_t{0});
+    }
+    payload.addSection(static_cast<std::uint32_t>(accessPoints.size()), sizeof(rt::AccessPointRecord), records);
+    payload.addSection(bssidCount, sizeof(rt::StringRef), bssids);
+    return payload.finish();
+}
+
+std::vector<std::byte> predictionsChunk(const QuantizedPredictions& predictions, double height) {
+    SectionedPayloadWriter payload;
+    ByteWriter header;
+    header.put(predictions.threshold);
+    for (int i = 0; i < 3; ++i) header.put(std::uint8_t{0});
+    header.put(static_cast<std::uint32_t>(predictions.pointCount));
+    header.put(static_cast<std::uint32_t>(predictions.modelCount));
+    header.put(static_cast<float>(height));
+    payload.addSection(1, sizeof(rt::PredictionHeaderRecord), header);
+
+    ByteWriter starts;
+    for (std::uint32_t s : predictions.pointStart) starts.put(s);
+    payload.addSection(static_cast<std::uint32_t>(predictions.pointStart.size()), sizeof(std::uint32_t), starts);
+    ByteWriter models;
+    for (std::uint16_t m : predictions.model) models.put(m);
+    payload.addSection(static_cast<std::uint32_t>(predictions.model.size()), sizeof(std::uint16_t), models);
+    ByteWriter rssi;
+    for (std::int8_t r : predictions.rssi) rssi.put(r);
+    payload.addSection(static_cast<std::uint32_t>(predictions.rssi.size()), sizeof(std::int8_t), rssi);
+    return payload.finish();
+}
+
+}  // namespace libfloor

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "wifi_stage.hpp"
+
+#include <libfloor/wifi/fit_report.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace libfloor {
+
+namespace {
+
+bool hasParamsOf(const Building& building, WifiModelKind kind) {
+    for (const AccessPoint& ap : building.accessPoints)
+        for (const WifiModelParams& params : ap.models)
+            if (params.model == toString(kind)) return true;
+    return false;
+}
+
+rt::BundleAccessPoint tableEntry(const Building& building, const WifiEnvironment& environment, const AccessPoint& ap,
+                                 const AccessPointModel* model) {
+    rt::BundleAccessPoint entry;
+    entry.id = ap.id;
+    entry.bssids = ap.bssids;
+    std::optional<std::size_t> floor = environment.floorIndex(ap.floor);
+    const PropagationParams* params = nullptr;
+    if (model != nullptr) {
+        entry.model = std::string(toString(model->kind));
+        params = floor ? model->paramsFor(*floor) : nullptr;
+        if (params == nullptr && model->everywhere) params = &*model->everywhere;
+        for (std::size_t f = 0; params == nullptr && f < model->perFloor.size(); ++f)
+            if (model->perFloor[f]) params = &*model->perFloor[f];
+    }
+    if (params != nullptr) {
+        entry.hasPosition = true;
+        entry.x = params->position.x;
+        entry.y = params->position.y;
+        entry.z = params->position.z;
+        floor = storeyOf(environment, params->position.z);
+        entry.txPower = params->txPower;
+        entry.exponent = params->exponent;
+        entry.floorAttenuation = params->slabAttenuation;
+        for (std::size_t m = 0; m < kWallMaterialCount; ++m) entry.wallAttenuation[m] = static_cast<float>(params->wallAttenuation[m]);
+        entry.doorAttenuation = static_cast<float>(params->wallAttenuation[kDoorObstacle]);
+    } else if (ap.position && floor) {
+        const Vec3 absolute = environment.toAbsolute(*floor, *ap.position);
+        entry.hasPosition = true;
+        entry.x = absolute.x;
+        entry.y = absolute.y;
+        entry.z = absolute.z;
+    }
+    // The environment's floors are the building's, in order.
+    if (floor) {
+        const std::string& floorId = environment.floorId(*floor);
+        for (std::size_t i = 0; i < building.floors.size(); ++i)
+            if (building.floors[i].id == floorId) entry.floor = static_cast<std::uint16_t>(i);
+    }
+    return entry;
+}
+
+}  // namespace
+
+WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, WifiModelKind kind,
+                             bool fitWhenMissing) {
+    WifiModels result;
+    Building source = building;
+    const bool hasReferences = !building.references.empty() || !building.walks.empty();
+    const bool needsReferences = traitsOf(kind).fitted;
+    if (fitWhenMissing && !building.accessPoints.empty() && !hasParamsOf(building, kind) && (hasReferences || !needsReferences)) {
+        WifiFitRequest request;
+        request.kinds = {kind};
+        request.split = ReferenceSplitMode::None;
+        request.writeBack = true;
+        WifiFitReport report = fitWifiModels(source, request);
+        result.diagnostics.insert(result.diagnostics.end(), report.diagnostics.begin(), report.diagnostics.end());
+        result.fitted = true;
+    }
+    for (std::size_t i = 0; i < source.accessPoints.size(); ++i) {
+        std::vector<Diagnostic> diagnostics;
+        std::optional<AccessPointModel> model = compileAccessPointModel(environment, source, i, kind, diagnostics);
+        // An access point without a model only lacks predictions: the rest of the bundle is fine.
+        for (Diagnostic& d : diagnostics) {
+            d.severity = Severity::Warning;
+            d.hint = "the access point gets no predictions; add references near it or give its parameters";
+            result.diagnostics.push_back(std::move(d));
+        }
+        result.accessPoints.push_back(tableEntry(source, environment, source.accessPoints[i], model ? &*model : nullptr));
+        if (model) {
+            result.models.push_back(std::move(*model));
+            result.accessPointOf.push_back(static_cast<std::uint16_t>(i));
+        }
+    }
+    return result;
+}
+
+QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const WifiModels& models,
+                                       const std::vector<PredictionPoint>& points, int threshold) {
+    constexpr std::size_t kBlock = 1 << 15;
+    const std::size_t apCount = models.accessPoints.size();
+    QuantizedPredictions result;
+    result.threshold = static_cast<std::int8_t>(threshold);
+    result.pointCount = points.size();
+    result.modelCount = apCount;
+    result.pointStart.push_back(0);
+    for (std::size_t first = 0; first < points.size(); first += kBlock) {
+        const std::size_t count = std::min(kBlock, points.size() - first);
+        const std::vector<PredictionPoint> block(points.begin() + static_cast<std::ptrdiff_t>(first),
+                                                 points.begin() + static_cast<std::ptrdiff_t>(first + count));
+        const std::vector<double> values =
+            models.models.empty() ? std::vector<double>{} : predictAtPoints(environment, models.models, block);
+        const QuantizedPredictions q = quantizePredictions(values, models.models.empty() ? 0 : count, models.models.size(), threshold);
+        const auto base = static_cast<std::uint32_t>(result.rssi.size());
+        for (std::size_t p = 0; p < count; ++p) {
+            if (!models.models.empty()) {
+                for (std::uint32_t k = q.pointStart[p]; k < q.pointStart[p + 1]; ++k) {
+                    result.model.push_back(models.accessPointOf[q.model[k]]);
+                    result.rssi.push_back(q.rssi[k]);
+                }
+            }
+            result.pointStart.push_back(models.models.empty() ? base : static_cast<std::uint32_t>(result.rssi.size()));
+        }
+    }
+    return result;
+}
+
+}  // namespace libfloor

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The Wi-Fi stages of the build: the model parameters per access point (fitted to the
+// references when the building has none of the chosen kind), then quantized predictions at the
+// navigation model's vertices.
+
+#include <libfloor/diagnostics.hpp>
+#include <libfloor/model/building.hpp>
+#include <libfloor/wifi/model_kind.hpp>
+#include <libfloor/wifi/precomputed_predictions.hpp>
+#include <libfloor/wifi/propagation_model.hpp>
+#include <libfloor/wifi/wifi_environment.hpp>
+
+#include <libfloor_rt/map_bundle.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace libfloor {
+
+struct WifiModels {
+    std::vector<rt::BundleAccessPoint> accessPoints;  // every access point, building order
+    std::vector<AccessPointModel> models;             // those with a usable model of the kind
+    std::vector<std::uint16_t> accessPointOf;         // per model: its index in accessPoints
+    bool fitted = false;
+    std::vector<Diagnostic> diagnostics;
+};
+
+// Fits on a copy of the building when `fitWhenMissing`, the building has references (or the
+// kind needs none) and no access point has parameters of `kind`. APs left without a model are
+// warnings: they get no predictions, the build goes on.
+WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, WifiModelKind kind,
+                             bool fitWhenMissing);
+
+// Predictions of every model at `points` (absolute positions), indexed by access point, with
+// values below `threshold` left out. Works in blocks of points to bound the memory used.
+QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const WifiModels& models,
+                                       const std::vector<PredictionPoint>& points, int threshold);
+
+}  // namespace libfloor

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// One decoder per chunk (docs/bundle-format.md). Each checks every count, index and string
+// reference against its arrays before using it, and names the record at fault in the detail.
+
+#include "map_bundle/sectioned_payload.hpp"
+
+#include <libfloor_rt/map_bundle.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace libfloor::rt::detail {
+
+DecodeResult decodeMetadata(std::span<const std::byte> payload, BundleMetadata& out);
+DecodeResult decodeDisplay(std::span<const std::byte> payload, std::size_t floorCount, BundleDisplay& out);
+DecodeResult decodeNavMesh(std::span<const std::byte> payload, std::size_t floorCount, NavMeshView& mesh,
+                           std::vector<NavElement>& elements);
+DecodeResult decodeAccessPoints(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundleAccessPoint>& out);
+// `pointCount`: the mesh's or grid's vertex count the predictions must match.
+DecodeResult decodePredictions(std::span<const std::byte> payload, std::uint32_t pointCount, std::uint32_t accessPointCount,
+                               WifiPredictionView& out);
+DecodeResult decodeBeacons(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundleBeacon>& out);
+DecodeResult decodePlaces(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundlePlace>& out);
+
+inline bool allFinite(std::initializer_list<double> values) {
+    for (double v : values)
+        if (!std::isfinite(v)) return false;
+    return true;
+}
+
+// Points of consecutive runs (polygons, outlines): `first` must continue where the previous
+// run ended, so the copies stay linear in the payload.
+DecodeResult pointRun(std::span<const PointRecord> points, std::uint32_t& cursor, std::uint32_t first, std::uint32_t count,
+                      const std::string& what, std::vector<std::pair<float, float>>& out);
+
+}  // namespace libfloor::rt::detail

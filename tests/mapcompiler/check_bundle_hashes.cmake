@@ -1,0 +1,65 @@
+# Builds the samples' bundles twice each and fails unless both runs wrote the same bytes and
+# their SHA-256 matches tests/data/bundle-hashes.txt (cmake -P). A deliberate change of the
+# bundle (format, pipeline, sample) is recorded with FLOOR_UPDATE_GOLDEN=1, which rewrites the
+# hash file instead of comparing; review and commit it with the change.
+# Variables: MAPCOMPILER, SOURCE_DIR, OUT_DIR, HASH_FILE.
+
+foreach(variable MAPCOMPILER SOURCE_DIR OUT_DIR HASH_FILE)
+    if(NOT DEFINED ${variable})
+        message(FATAL_ERROR "check_bundle_hashes.cmake needs -D${variable}=...")
+    endif()
+endforeach()
+
+file(REMOVE_RECURSE ${OUT_DIR})
+file(MAKE_DIRECTORY ${OUT_DIR})
+
+set(samples office museum)
+set(office_source ${SOURCE_DIR}/samples/office/office.floorplan.json)
+set(museum_source ${SOURCE_DIR}/samples/museum/museum.floorplan.json)
+
+set(lines "")
+set(failures "")
+foreach(sample IN LISTS samples)
+    foreach(run a b)
+        execute_process(COMMAND ${MAPCOMPILER} build ${${sample}_source} -o ${OUT_DIR}/${sample}-${run}.floorbundle --no-timings
+                        RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE errors)
+        if(NOT code EQUAL 0)
+            message(FATAL_ERROR "mapcompiler build ${${sample}_source} exited with ${code}: ${errors}")
+        endif()
+    endforeach()
+    file(SHA256 ${OUT_DIR}/${sample}-a.floorbundle hash_a)
+    file(SHA256 ${OUT_DIR}/${sample}-b.floorbundle hash_b)
+    if(NOT hash_a STREQUAL hash_b)
+        string(APPEND failures "two builds of ${sample} differ: ${hash_a} and ${hash_b}\n")
+    endif()
+    string(APPEND lines "${sample} ${hash_a}\n")
+    set(${sample}_hash ${hash_a})
+endforeach()
+
+if("$ENV{FLOOR_UPDATE_GOLDEN}" STREQUAL "1")
+    file(WRITE ${HASH_FILE} "# SHA-256 of the samples' bundles (mapcompiler build with default options).\n# Update: FLOOR_UPDATE_GOLDEN=1 ctest -R bundle_hashes\n${lines}")
+    message("UPDATED: ${HASH_FILE}")
+elseif(NOT EXISTS ${HASH_FILE})
+    string(APPEND failures "${HASH_FILE} is missing; create it with FLOOR_UPDATE_GOLDEN=1 ctest -R bundle_hashes\n")
+else()
+    file(STRINGS ${HASH_FILE} recorded REGEX "^[a-z]+ [0-9a-f]+$")
+    foreach(line IN LISTS recorded)
+        string(REPLACE " " ";" fields "${line}")
+        list(GET fields 0 sample)
+        list(GET fields 1 expected)
+        if(NOT DEFINED ${sample}_hash)
+            string(APPEND failures "${HASH_FILE} names an unknown sample '${sample}'\n")
+        elseif(NOT ${sample}_hash STREQUAL expected)
+            string(APPEND failures "${sample}: bundle SHA-256 ${${sample}_hash}, recorded ${expected}; if the change is intended, run FLOOR_UPDATE_GOLDEN=1 ctest -R bundle_hashes\n")
+        endif()
+    endforeach()
+    list(LENGTH recorded recorded_count)
+    list(LENGTH samples sample_count)
+    if(NOT recorded_count EQUAL sample_count)
+        string(APPEND failures "${HASH_FILE} has ${recorded_count} hashes for ${sample_count} samples\n")
+    endif()
+endif()
+
+if(NOT failures STREQUAL "")
+    message(FATAL_ERROR "${failures}")
+endif()
