@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "route_search.hpp"
+
+#include "funnel.hpp"
+#include "mesh_points.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace libfloor::rt::detail {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Point3 {
+    double x, y, z;
+};
+
+double distance3(Point3 a, Point3 b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)); }
+
+// Per-triangle search state, reused between queries on one thread (a generation stamp marks
+// what belongs to the current query, so nothing is cleared per query).
+struct SearchState {
+    std::vector<std::uint32_t> stamp;
+    std::vector<double> cost;
+    std::vector<Point3> entry;
+    std::vector<std::int32_t> parent;
+    std::vector<std::int32_t> viaLink;  // -1 by portal, else index into the parent's links
+    std::vector<std::uint8_t> settled;
+    std::uint32_t generation = 0;
+
+    void begin(std::size_t n) {
+        if (stamp.size() != n) {
+            stamp.assign(n, 0);
+            cost.resize(n);
+            entry.resize(n);
+            parent.resize(n);
+            viaLink.resize(n);
+            settled.resize(n);
+            generation = 0;
+        }
+        if (++generation == 0) {
+            std::fill(stamp.begin(), stamp.end(), 0);
+            generation = 1;
+        }
+    }
+    bool seen(std::uint32_t t) const { return stamp[t] == generation; }
+    void touch(std::uint32_t t) {
+        if (seen(t)) return;
+        stamp[t] = generation;
+        cost[t] = kInfinity;
+        settled[t] = 0;
+        parent[t] = -1;
+        viaLink[t] = -1;
+    }
+};
+
+Point3 meshPoint(const NavMeshView& mesh, std::uint32_t v) {
+    const MeshPoint p = vertexPoint(mesh, v);
+    return {p.x, p.y, p.z};
+}
+
+// The point of segment [a, b] nearest to p in 2D, with z interpolated along the segment.
+Point3 nearestOnSegment(Point3 a, Point3 b, Point3 p) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    const double s = len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    return {a.x + s * dx, a.y + s * dy, a.z + s * (b.z - a.z)};
+}
+
+double maxSpeed(const RouterSettings& s, RouteProfile profile) {
+    if (profile == RouteProfile::StepFree) return std::max({s.wheelchairSpeed, std::min(s.rampSpeed, s.wheelchairSpeed), 1e-3});
+    return std::max({s.walkingSpeed, s.stairSpeed, s.rampSpeed, s.escalatorSpeed, 1e-3});
+}
+
+}  // namespace
+
+PortalEnds portalBetween(const NavMeshView& mesh, std::uint32_t from, std::uint32_t to) {
+    const NavTriangle& t = mesh.triangles[from];
+    for (int i = 0; i < 3; ++i)
+        if (t.neighbour[i] == static_cast<std::int32_t>(to)) return {t.v[(i + 1) % 3], t.v[i]};
+    return {t.v[0], t.v[0]};
+}
+
+bool directionAllows(const Router& router, std::uint32_t from, std::uint32_t to) {
+    if (!router.hasOneWayElements()) return true;
+    const RoutingMap& map = router.map();
+    const NavMeshView& mesh = map.mesh;
+    auto direction = [&](std::uint32_t t) {
+        const std::uint32_t e = mesh.triangles[t].element;
+        return e < map.directions.size() ? map.directions[e] : TravelDirection::Both;
+    };
+    const TravelDirection a = direction(from), b = direction(to);
+    if (a == TravelDirection::Both && b == TravelDirection::Both) return true;
+    auto centroidZ = [&](std::uint32_t t) { return centroid(mesh, t).z; };
+    // On or onto a one-way escalator the height must not go against its direction.
+    const double rise = centroidZ(to) - centroidZ(from);
+    for (TravelDirection d : {a, b}) {
+        if (d == TravelDirection::UpOnly && rise < -1e-3) return false;
+        if (d == TravelDirection::DownOnly && rise > 1e-3) return false;
+    }
+    return true;
+}
+
+ChannelSearch searchChannel(const Router& router, const std::vector<bool>& allowed, RouteProfile profile,
+                            const NavLocation& start, const NavLocation& goal) {
+    const NavMeshView& mesh = router.map().mesh;
+    const RouterSettings& settings = router.settings();
+    thread_local SearchState state;
+    state.begin(mesh.triangles.size());
+    ChannelSearch result;
+
+    const Point3 goalPoint{goal.position.x, goal.position.y, goal.position.z};
+    const double inverseSpeed = 1.0 / maxSpeed(settings, profile);
+    // Admissible: the faster of walking there flat and climbing there, never more than the cost.
+    auto heuristic = [&](Point3 p) {
+        const double dx = p.x - goalPoint.x, dy = p.y - goalPoint.y;
+        return std::max(std::sqrt(dx * dx + dy * dy) * inverseSpeed, router.verticalTimeBound(goalPoint.z - p.z, profile));
+    };
+
+    using Entry = std::pair<double, std::uint32_t>;  // (cost + heuristic, triangle)
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    state.touch(start.triangle);
+    state.cost[start.triangle] = 0.0;
+    state.entry[start.triangle] = {start.position.x, start.position.y, start.position.z};
+    open.push({heuristic(state.entry[start.triangle]), start.triangle});
+    double bestGoalCost = kInfinity;
+    if (start.triangle == goal.triangle)
+        bestGoalCost = router.travelTime(goal.triangle, distance3(state.entry[start.triangle], goalPoint), profile);
+
+    auto relax = [&](std::uint32_t from, std::uint32_t to, Point3 entry, double cost, std::int32_t link) {
+        state.touch(to);
+        if (state.settled[to] || cost >= state.cost[to]) return;
+        state.cost[to] = cost;
+        state.entry[to] = entry;
+        state.parent[to] = static_cast<std::int32_t>(from);
+        state.viaLink[to] = link;
+        if (to == goal.triangle) bestGoalCost = std::min(bestGoalCost, cost + router.travelTime(to, distance3(entry, goalPoint), profile));
+        open.push({cost + heuristic(entry), to});
+    };
+
+    const double clearance = settings.clearance;
+    while (!open.empty()) {
+        const auto [estimate, t] = open.top();
+        open.pop();
+        if (state.settled[t]) continue;
+        if (estimate >= bestGoalCost) break;
+        state.settled[t] = 1;
+        result.reached.push_back(t);
+        const Point3 here = state.entry[t];
+        const NavTriangle& tri = mesh.triangles[t];
+        for (int i = 0; i < 3; ++i) {
+            const std::int32_t n = tri.neighbour[i];
+            if (n < 0 || !allowed[static_cast<std::size_t>(n)]) continue;
+            const auto next = static_cast<std::uint32_t>(n);
+            if (!directionAllows(router, t, next)) continue;
+            const std::uint32_t leftVertex = tri.v[(i + 1) % 3], rightVertex = tri.v[i];
+            const Point3 l = meshPoint(mesh, leftVertex), r = meshPoint(mesh, rightVertex);
+            const Portal shrunk = shrinkPortal({{l.x, l.y}, {r.x, r.y}}, router.isBoundaryVertex(leftVertex),
+                                               router.isBoundaryVertex(rightVertex), clearance);
+            // z along the original edge at the shrunk ends.
+            const double width = std::sqrt((l.x - r.x) * (l.x - r.x) + (l.y - r.y) * (l.y - r.y));
+            auto zAt = [&](Point2 p) {
+                const double s = width > 0.0 ? std::sqrt((p.x - r.x) * (p.x - r.x) + (p.y - r.y) * (p.y - r.y)) / width : 0.0;
+                return r.z + s * (l.z - r.z);
+            };
+            const Point3 a{shrunk.right.x, shrunk.right.y, zAt(shrunk.right)}, b{shrunk.left.x, shrunk.left.y, zAt(shrunk.left)};
+            const Point3 entry = nearestOnSegment(a, b, here);
+            relax(t, next, entry, state.cost[t] + router.travelTime(t, distance3(here, entry), profile), -1);
+        }
+        const auto& links = router.elevatorLinks(t);
+        for (std::size_t k = 0; k < links.size(); ++k) {
+            const Router::ElevatorLink& link = links[k];
+            if (!allowed[link.toTriangle]) continue;
+            const NavLocation from = router.stopAnchor(link.fromStop), to = router.stopAnchor(link.toStop);
+            const Point3 boarding{from.position.x, from.position.y, from.position.z};
+            const double cost = state.cost[t] + router.travelTime(t, distance3(here, boarding), profile) +
+                                router.elevatorTime(link.fromStop, link.toStop);
+            relax(t, link.toTriangle, {to.position.x, to.position.y, to.position.z}, cost, static_cast<std::int32_t>(k));
+        }
+    }
+    if (bestGoalCost == kInfinity || !state.seen(goal.triangle)) return result;
+
+    result.found = true;
+    for (std::int32_t t = static_cast<std::int32_t>(goal.triangle); t >= 0; t = state.parent[static_cast<std::size_t>(t)]) {
+        ChannelStep step;
+        step.triangle = static_cast<std::uint32_t>(t);
+        const std::int32_t link = state.viaLink[static_cast<std::size_t>(t)];
+        const std::int32_t parent = state.parent[static_cast<std::size_t>(t)];
+        if (link >= 0 && parent >= 0) {
+            const Router::ElevatorLink& l = router.elevatorLinks(static_cast<std::uint32_t>(parent))[static_cast<std::size_t>(link)];
+            step.byElevator = true;
+            step.fromStop = l.fromStop;
+            step.toStop = l.toStop;
+        }
+        result.channel.push_back(step);
+        if (static_cast<std::uint32_t>(t) == start.triangle) break;
+    }
+    std::reverse(result.channel.begin(), result.channel.end());
+    return result;
+}
+
+}  // namespace libfloor::rt::detail

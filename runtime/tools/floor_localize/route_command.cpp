@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: Apache-2.0
+// floor-localize route: a route between two points or places of a map bundle, with instructions
+// a person can follow, as text or JSON, optionally drawn over the floor plans as SVG.
+
+#include <libfloor_rt/bundle_reader.hpp>
+#include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/routing/route_instructions.hpp>
+#include <libfloor_rt/routing/route_places.hpp>
+#include <libfloor_rt/routing/router.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace libfloor::rt;
+
+struct RouteOptions {
+    std::string bundle;
+    std::string from;
+    std::string to;
+    std::string profile = "default";
+    std::vector<std::string> avoid;
+    bool allowRestricted = false;
+    bool json = false;
+    std::string plot;
+};
+
+std::string jsonString(std::string_view s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string xmlText(std::string_view s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '<') out += "&lt;";
+        else if (c == '>') out += "&gt;";
+        else if (c == '&') out += "&amp;";
+        else if (c == '"') out += "&quot;";
+        else out += c;
+    }
+    return out;
+}
+
+// Fixed decimals so the SVG is the same on every run and platform.
+std::string decimals0(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.0f", value);
+    return text;
+}
+std::string decimals1(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", value);
+    return text;
+}
+
+// One panel per floor the route touches, stacked top to bottom from the highest floor; walls,
+// doors and areas from the bundle's display geometry, the route in red.
+std::string routeSvg(const MapBundle& bundle, const Router& router, const RouteResult& route) {
+    std::set<int> floors;
+    for (const RoutePoint& p : route.points) floors.insert(p.floor);
+    // A stair stretch carries its lower floor: include the floor it leads to as well.
+    for (std::size_t i = 0; i + 1 < route.points.size(); ++i) floors.insert(route.points[i + 1].floor);
+    const BundleDisplay& display = bundle.display();
+    double minX = std::numeric_limits<double>::max(), minY = minX, maxX = std::numeric_limits<double>::lowest(), maxY = maxX;
+    auto grow = [&](double x, double y) {
+        minX = std::min(minX, x);
+        minY = std::min(minY, y);
+        maxX = std::max(maxX, x);
+        maxY = std::max(maxY, y);
+    };
+    for (const DisplayPolygon& polygon : display.polygons)
+        if (floors.count(polygon.floor))
+            for (const auto& [x, y] : polygon.points) grow(x, y);
+    for (const DisplayWall& wall : display.walls)
+        if (floors.count(wall.floor)) {
+            grow(wall.x0, wall.y0);
+            grow(wall.x1, wall.y1);
+        }
+    for (const RoutePoint& p : route.points) grow(p.x, p.y);
+    const double margin = 1.0, scale = 20.0, title = 28.0;
+    minX -= margin;
+    minY -= margin;
+    maxX += margin;
+    maxY += margin;
+    const double panelWidth = (maxX - minX) * scale, panelHeight = (maxY - minY) * scale + title;
+    std::ostringstream svg;
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << decimals0(panelWidth) << "\" height=\""
+        << decimals0(panelHeight * static_cast<double>(floors.size())) << "\">\n";
+    svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    int panel = 0;
+    for (auto it = floors.rbegin(); it != floors.rend(); ++it, ++panel) {
+        const int floor = *it;
+        const double top = panel * panelHeight;
+        auto sx = [&](double x) { return decimals1((x - minX) * scale); };
+        auto sy = [&](double y) { return decimals1(top + title + (maxY - y) * scale); };
+        auto line = [&](double x0, double y0, double x1, double y1) {
+            return "x1=\"" + sx(x0) + "\" y1=\"" + sy(y0) + "\" x2=\"" + sx(x1) + "\" y2=\"" + sy(y1) + "\"";
+        };
+        svg << "<g>\n<text x=\"8\" y=\"" << decimals0(top + 20) << "\" font-family=\"sans-serif\" font-size=\"16\">"
+            << xmlText(router.floorLabel(floor)) << "</text>\n";
+        static const char* kFill[] = {"#eeeeee", "#ffffff", "#dff2d8", "#f6dcb4", "#cfe0f5"};
+        for (const DisplayPolygon& polygon : display.polygons) {
+            if (polygon.floor != floor || polygon.points.size() < 3) continue;
+            svg << "<polygon fill=\"" << kFill[std::min<int>(polygon.role, 4)] << "\" stroke=\"#bbbbbb\" stroke-width=\"0.5\" points=\"";
+            for (const auto& [x, y] : polygon.points) svg << sx(x) << ',' << sy(y) << ' ';
+            svg << "\"/>\n";
+        }
+        for (const DisplayWall& wall : display.walls) {
+            if (wall.floor != floor) continue;
+            svg << "<line " << line(wall.x0, wall.y0, wall.x1, wall.y1) << " stroke=\""
+                << (wall.kind == 2 ? "#6fa8dc" : "#333333") << "\" stroke-width=\""
+                << decimals1(std::max(1.0, static_cast<double>(wall.thickness) * scale)) << "\"/>\n";
+        }
+        for (const DisplayOpening& opening : display.openings) {
+            if (opening.floor != floor || !opening.isDoor) continue;
+            svg << "<line " << line(opening.x0, opening.y0, opening.x1, opening.y1) << " stroke=\"#ffffff\" stroke-width=\"6\"/>\n";
+        }
+        for (const BundlePlace& place : bundle.places()) {
+            if (place.floor != floor || place.name.empty()) continue;
+            svg << "<text x=\"" << sx(place.x) << "\" y=\"" << sy(place.y) << "\" font-family=\"sans-serif\" font-size=\"9\" fill=\"#777777\" text-anchor=\"middle\">" << xmlText(place.name)
+                << "</text>\n";
+        }
+        // The route on this floor: stretches that start or end on it (stairs show on both).
+        svg << "<g fill=\"none\" stroke=\"#d62728\" stroke-width=\"3\" stroke-linejoin=\"round\">\n";
+        for (std::size_t i = 0; i + 1 < route.points.size(); ++i) {
+            const RoutePoint &a = route.points[i], &b = route.points[i + 1];
+            if (a.move == RouteMove::Elevator || (a.floor != floor && b.floor != floor)) continue;
+            svg << "<line " << line(a.x, a.y, b.x, b.y) << "/>\n";
+        }
+        svg << "</g>\n";
+        auto marker = [&](const RoutePoint& p, const char* colour) {
+            if (p.floor != floor) return;
+            svg << "<circle cx=\"" << sx(p.x) << "\" cy=\"" << sy(p.y) << "\" r=\"6\" fill=\"" << colour
+                << "\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+        };
+        for (std::size_t i = 0; i + 1 < route.points.size(); ++i)
+            if (route.points[i].move == RouteMove::Elevator) {
+                marker(route.points[i], "#1f77b4");
+                marker(route.points[i + 1], "#1f77b4");
+            }
+        marker(route.points.front(), "#2ca02c");
+        marker(route.points.back(), "#d62728");
+        svg << "</g>\n";
+    }
+    svg << "</svg>\n";
+    return svg.str();
+}
+
+// Written beside the target and renamed over it, so a reader never sees half a file.
+bool writeAtomically(const std::string& path, const std::string& text, std::string& error) {
+    const std::string temporary = path + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.flush();
+        if (!out) {
+            error = "cannot write " + temporary;
+            return false;
+        }
+    }
+    std::error_code code;
+    std::filesystem::rename(temporary, path, code);
+    if (code) {
+        std::filesystem::remove(temporary, code);
+        error = "cannot replace " + path;
+        return false;
+    }
+    return true;
+}
+
+int runRouteCommand(const RouteOptions& options) {
+    BundleFile file;
+    if (const Status status = file.open(options.bundle); status != Status::Ok) {
+        std::fprintf(stderr, "floor-localize route: cannot read %s: %s\n", options.bundle.c_str(), std::string(toString(status)).c_str());
+        return 1;
+    }
+    MapBundle bundle;
+    if (const Status status = bundle.open(file.bytes()); status != Status::Ok) {
+        std::fprintf(stderr, "floor-localize route: %s: %s: %s\n", options.bundle.c_str(), std::string(toString(status)).c_str(),
+                     bundle.detail().c_str());
+        return 1;
+    }
+    const std::optional<RouteProfile> profile = routeProfileFromName(options.profile);
+    if (!profile) {
+        std::fprintf(stderr, "floor-localize route: unknown profile '%s' (default, step-free, avoid-escalators)\n", options.profile.c_str());
+        return 1;
+    }
+    const ResolvedEndpoint from = resolveRouteEndpoint(options.from, bundle.places(), bundle.metadata().floors);
+    const ResolvedEndpoint to = resolveRouteEndpoint(options.to, bundle.places(), bundle.metadata().floors);
+    if (!from.ok || !to.ok) {
+        if (!from.ok) std::fprintf(stderr, "floor-localize route: --from: %s\n", from.message.c_str());
+        if (!to.ok) std::fprintf(stderr, "floor-localize route: --to: %s\n", to.message.c_str());
+        return 1;
+    }
+    const Router router = Router::fromBundle(bundle);
+    RouteQuery query;
+    query.from = from.endpoint;
+    query.to = to.endpoint;
+    query.profile = *profile;
+    query.closedElements = options.avoid;
+    query.allowRestricted = options.allowRestricted;
+    const RouteResult route = router.route(query);
+    const std::vector<RouteInstruction> instructions =
+        describeRoute(router, route, bundle.places(), to.place ? to.label : std::string());
+
+    if (options.json) {
+        std::printf("{\n  \"from\": %s,\n  \"to\": %s,\n  \"profile\": %s,\n  \"status\": %s,\n  \"message\": %s,\n",
+                    jsonString(from.label).c_str(), jsonString(to.label).c_str(), jsonString(toString(*profile)).c_str(),
+                    jsonString(toString(route.status)).c_str(), jsonString(route.message).c_str());
+        std::printf("  \"length_m\": %.3f,\n  \"time_s\": %.1f,\n  \"points\": [", route.length, route.time);
+        for (std::size_t i = 0; i < route.points.size(); ++i) {
+            const RoutePoint& p = route.points[i];
+            const std::string element = p.element < router.map().elements.size() ? router.map().elements[p.element].id : std::string();
+            std::printf("%s\n    {\"x\": %.3f, \"y\": %.3f, \"z\": %.3f, \"floor\": %u, \"move\": %s, \"element\": %s}", i ? "," : "",
+                        p.x, p.y, p.z, static_cast<unsigned>(p.floor), jsonString(toString(p.move)).c_str(), jsonString(element).c_str());
+        }
+        std::printf("%s],\n  \"instructions\": [", route.points.empty() ? "" : "\n  ");
+        for (std::size_t i = 0; i < instructions.size(); ++i)
+            std::printf("%s\n    {\"text\": %s, \"point\": %zu, \"floor\": %u, \"distance_m\": %.1f}", i ? "," : "",
+                        jsonString(instructions[i].text).c_str(), instructions[i].point, static_cast<unsigned>(instructions[i].floor),
+                        instructions[i].distance);
+        std::printf("%s]\n}\n", instructions.empty() ? "" : "\n  ");
+    } else if (route.ok()) {
+        std::printf("route:   %s -> %s (%s)\n", from.label.c_str(), to.label.c_str(), std::string(toString(*profile)).c_str());
+        std::printf("length:  %.1f m, about %.0f s\n", route.length, route.time);
+        for (std::size_t i = 0; i < instructions.size(); ++i) std::printf("%3zu. %s\n", i + 1, instructions[i].text.c_str());
+    }
+    if (!route.ok()) {
+        std::fprintf(stderr, "floor-localize route: %s\n", route.message.c_str());
+        return 1;
+    }
+    if (!options.plot.empty()) {
+        std::string error;
+        if (!writeAtomically(options.plot, routeSvg(bundle, router, route), error)) {
+            std::fprintf(stderr, "floor-localize route: %s\n", error.c_str());
+            return 1;
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+void addRouteCommand(CLI::App& app) {
+    auto options = std::make_shared<RouteOptions>();
+    CLI::App* cmd = app.add_subcommand("route", "A route with instructions between two points or places of a map bundle");
+    cmd->add_option("--bundle", options->bundle, "Map bundle (*.floorbundle)")->required();
+    cmd->add_option("--from", options->from, "Start: X,Y,FLOOR (floor index, id or name) or a room or POI name/id")->required();
+    cmd->add_option("--to", options->to, "Destination: X,Y,FLOOR or a room or POI name/id")->required();
+    cmd->add_option("--profile", options->profile, "default, step-free or avoid-escalators")
+        ->check(CLI::IsMember({"default", "step-free", "avoid-escalators"}));
+    cmd->add_option("--avoid", options->avoid, "Element ids closed for this route (an elevator out of service, a door)");
+    cmd->add_flag("--allow-restricted", options->allowRestricted, "May pass restricted (staff only) areas");
+    cmd->add_flag("--json", options->json, "Print the route as JSON");
+    cmd->add_option("--plot", options->plot, "Write an SVG of the floors with the route");
+    cmd->callback([options]() {
+        const int rc = runRouteCommand(*options);
+        if (rc != 0) throw CLI::RuntimeError(rc);
+    });
+}

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// Routing maps built with libfloor for the router tests: a building's navigation mesh plus the
+// element table the bundle would carry (kind, door width, access, escalator direction).
+
+#include <libfloor/io/floorplan_json.hpp>
+#include <libfloor/model/building.hpp>
+#include <libfloor/nav/nav_mesh.hpp>
+#include <libfloor/nav/walkable_surface.hpp>
+
+#include <libfloor_rt/routing/router.hpp>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace libfloor::test {
+
+struct TestRoutingMap {
+    Building building;
+    NavMesh mesh;  // the router views its arrays: keep this alive and unmoved
+    rt::RoutingMap map() const {
+        std::map<std::string, std::pair<rt::NavElement, rt::TravelDirection>> known;
+        auto add = [&](const std::string& id, rt::NavElementKind kind, bool restricted, double doorWidth = 0.0,
+                       rt::TravelDirection direction = rt::TravelDirection::Both) {
+            known[id] = {rt::NavElement{id, kind, static_cast<float>(doorWidth), restricted}, direction};
+        };
+        for (const Floor& floor : building.floors) {
+            add(floor.id, rt::NavElementKind::Floor, false);
+            for (const FloorPolygon& p : floor.polygons) add(p.id, p.outdoor ? rt::NavElementKind::Outdoor : rt::NavElementKind::Floor, false);
+            for (const Room& room : floor.rooms) add(room.id, rt::NavElementKind::Room, room.access.restricted);
+            for (const Wall& wall : floor.walls)
+                for (const Door& door : wall.doors) add(door.id, rt::NavElementKind::Door, door.access.restricted, door.width);
+        }
+        for (const Stair& stair : building.stairs) {
+            const rt::NavElementKind kind = stair.kind == StairKind::Escalator ? rt::NavElementKind::Escalator
+                                            : stair.kind == StairKind::Ramp    ? rt::NavElementKind::Ramp
+                                                                               : rt::NavElementKind::Stair;
+            rt::TravelDirection direction = rt::TravelDirection::Both;
+            if (stair.kind == StairKind::Escalator && stair.direction == EscalatorDirection::Up) direction = rt::TravelDirection::UpOnly;
+            if (stair.kind == StairKind::Escalator && stair.direction == EscalatorDirection::Down) direction = rt::TravelDirection::DownOnly;
+            add(stair.id, kind, stair.access.restricted, 0.0, direction);
+        }
+        for (const Elevator& e : building.elevators) add(e.id, rt::NavElementKind::Elevator, e.access.restricted);
+        rt::RoutingMap result;
+        result.mesh = mesh.view();
+        for (const std::string& id : mesh.elementIds) {
+            const auto found = known.find(id);
+            result.elements.push_back(found != known.end() ? found->second.first : rt::NavElement{id, rt::NavElementKind::Other, 0.0f, false});
+            result.directions.push_back(found != known.end() ? found->second.second : rt::TravelDirection::Both);
+        }
+        for (const Floor& floor : building.floors) result.floorNames.push_back(floor.id);
+        return result;
+    }
+};
+
+inline std::unique_ptr<TestRoutingMap> routingMapOfBuilding(Building building, const WalkableSurfaceOptions& options = {}) {
+    auto result = std::make_unique<TestRoutingMap>();
+    result->building = std::move(building);
+    result->mesh = buildNavMesh(result->building, computeWalkableSurface(result->building, options));
+    return result;
+}
+
+// A mesh straight from one flat walkable polygon with holes (no erosion), for geometry whose
+// shortest path is known exactly.
+inline std::unique_ptr<TestRoutingMap> routingMapOfPolygon(std::vector<Vec2> outer, std::vector<std::vector<Vec2>> holes) {
+    auto result = std::make_unique<TestRoutingMap>();
+    Floor floor;
+    floor.id = "G";
+    floor.polygons.push_back({"G-area", "", PolygonRole::Add, false, outer});
+    result->building.id = "polygon";
+    result->building.floors.push_back(floor);
+    WalkableSurface surface;
+    SurfaceRegion region;
+    region.floorId = "G";
+    region.elementId = "G-area";
+    region.area.outer = std::move(outer);
+    for (auto& hole : holes) {
+        std::reverse(hole.begin(), hole.end());  // clockwise
+        region.area.holes.push_back(std::move(hole));
+    }
+    surface.regions.push_back(region);
+    result->mesh = buildNavMesh(result->building, surface);
+    return result;
+}
+
+inline std::vector<Vec2> box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+inline Wall wall(std::string id, Vec2 a, Vec2 b) {
+    Wall w;
+    w.id = std::move(id);
+    w.start = a;
+    w.end = b;
+    w.thickness = 0.2;
+    return w;
+}
+
+inline Door door(std::string id, double offset, double width) {
+    Door d;
+    d.id = std::move(id);
+    d.offset = offset;
+    d.width = width;
+    return d;
+}
+
+// 10 m x 6 m, a wall at x = 5 with one door.
+inline Floor twoRoomFloor(const std::string& id, double elevation, double doorWidth) {
+    Floor floor;
+    floor.id = id;
+    floor.elevation = elevation;
+    floor.height = 3.0;
+    floor.polygons.push_back({id + "-outline", "", PolygonRole::Add, false, box(0, 0, 10, 6)});
+    floor.walls.push_back(wall(id + "-south", {0, 0}, {10, 0}));
+    floor.walls.push_back(wall(id + "-east", {10, 0}, {10, 6}));
+    floor.walls.push_back(wall(id + "-north", {10, 6}, {0, 6}));
+    floor.walls.push_back(wall(id + "-west", {0, 6}, {0, 0}));
+    Wall middle = wall(id + "-middle", {5, 0}, {5, 6});
+    middle.doors.push_back(door(id + "-door", 2.5, doorWidth));
+    floor.walls.push_back(middle);
+    return floor;
+}
+
+// Two floors joined by a straight stair and (optionally) an elevator.
+inline Building twoStoreys(bool withElevator, double upperDoorWidth = 0.9) {
+    Building b;
+    b.id = "two-storeys";
+    b.floors.push_back(twoRoomFloor("G", 0.0, 0.9));
+    b.floors.push_back(twoRoomFloor("U", 3.0, upperDoorWidth));
+    b.floors[1].polygons.push_back({"U-stairwell", "", PolygonRole::Remove, false, box(1.0, 2.3, 4.0, 3.7)});
+    Stair stair;
+    stair.id = "stair";
+    stair.lowerFloor = "G";
+    stair.upperFloor = "U";
+    stair.quads = {{{1.0, 3.0, 0.0}, {2.2, 3.0, 1.5}, 1.2}, {{2.2, 3.0, 1.5}, {2.8, 3.0, 1.5}, 1.2}, {{2.8, 3.0, 1.5}, {4.0, 3.0, 3.0}, 1.2}};
+    b.stairs.push_back(stair);
+    if (withElevator) {
+        Elevator elevator;
+        elevator.id = "lift";
+        elevator.shaft = box(6.0, 1.0, 7.5, 2.5);
+        elevator.floors = {"G", "U"};
+        b.elevators.push_back(elevator);
+    }
+    return b;
+}
+
+inline Building loadSampleBuilding(const std::string& name) {
+    LoadResult loaded = loadFloorplan(std::string(FLOOR_SOURCE_DIR) + "/samples/" + name + "/" + name + ".floorplan.json");
+    return loaded.building ? *loaded.building : Building{};
+}
+
+}  // namespace libfloor::test
