@@ -82,14 +82,18 @@ PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEv
     }
     ev.meanPositionErrorM = sumError / static_cast<double>(truth.size());
 
+    // Segments of at least minSegmentM: dense ground truth (a simulator's 2 Hz points) is joined
+    // point by point until the segment is long enough; sparse waypoints give one segment each.
     std::vector<double> absErrors;
-    for (std::size_t i = 1; i < truth.size(); ++i) {
-        const double gx = truth[i].x - truth[i - 1].x;
-        const double gy = truth[i].y - truth[i - 1].y;
+    for (std::size_t a = 0, b = 1; b < truth.size(); ++b) {
+        const double gx = truth[b].x - truth[a].x;
+        const double gy = truth[b].y - truth[a].y;
+        if (std::hypot(gx, gy) < minSegmentM) continue;
         double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
-        aligned(truth[i - 1].tMs, x0, y0);
-        aligned(truth[i].tMs, x1, y1);
-        if (std::hypot(gx, gy) < minSegmentM || std::hypot(x1 - x0, y1 - y0) < minSegmentM / 2.0) continue;
+        aligned(truth[a].tMs, x0, y0);
+        aligned(truth[b].tMs, x1, y1);
+        a = b;
+        if (std::hypot(x1 - x0, y1 - y0) < minSegmentM / 2.0) continue;
         const double e = angleDifference(std::atan2(gy, gx), std::atan2(y1 - y0, x1 - x0));
         absErrors.push_back(std::abs(e));
         ev.finalHeadingErrorRad = e;

@@ -7,8 +7,9 @@
 // `minSegmentM` long) points the same way. Then, over the time the ground truth spans:
 //  - path length of the track vs the polyline through the ground-truth points;
 //  - position error at every ground-truth point, and at the last one;
-//  - heading error per ground-truth segment: the direction of the segment vs the direction of
-//    the track's displacement over the same time.
+//  - heading error per ground-truth segment (consecutive points joined until the segment is at
+//    least `minSegmentM` long): the direction of the segment vs the direction of the track's
+//    displacement over the same time.
 // WGS-84 ground truth is converted to metres around its first point first.
 
 #include <libfloor_rt/sensors/dead_reckoning.hpp>

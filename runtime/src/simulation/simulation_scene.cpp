@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: Apache-2.0
+#include <libfloor_rt/simulation/simulation_scene.hpp>
+
+#include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/sensors/angles.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace libfloor::rt {
+
+int SimulationScene::floorAt(double z) const noexcept {
+    int best = 0;
+    for (std::size_t i = 1; i < floors.size(); ++i) {
+        const double d = std::abs(floors[i].elevation - z);
+        const double bestD = std::abs(floors[static_cast<std::size_t>(best)].elevation - z);
+        if (d < bestD || (d == bestD && floors[i].elevation < floors[static_cast<std::size_t>(best)].elevation)) best = static_cast<int>(i);
+    }
+    return best;
+}
+
+std::array<double, kSimMaterialCount> defaultWallAttenuationDb() noexcept {
+    // concrete, brick, drywall, wood, glass, metallized glass, metal, unknown
+    return {-8.0, -6.0, -1.0, -3.0, -4.0, -12.0, -15.0, -3.0};
+}
+
+SimulationScene sceneFromBundle(const MapBundle& bundle) {
+    SimulationScene scene;
+    const BundleMetadata& meta = bundle.metadata();
+    for (const BundleFloor& f : meta.floors) scene.floors.push_back({f.elevation, f.height > 0.0 ? f.height : 3.0});
+    scene.northAngleRad = meta.northAngleDeg * kDegToRad;
+    scene.groundAltitudeM = meta.groundAltitude;
+    for (const DisplayWall& w : bundle.display().walls) {
+        if (w.kind == 1) continue;  // railings and low walls do not block a signal at chest height
+        scene.walls.push_back({w.floor, w.x0, w.y0, w.x1, w.y1, static_cast<std::uint8_t>(w.material < kSimMaterialCount ? w.material : 7)});
+    }
+    for (const BundleAccessPoint& ap : bundle.accessPoints()) {
+        if (!ap.hasPosition || ap.bssids.empty()) continue;
+        SimAccessPoint s;
+        s.id = ap.id;
+        s.bssids = ap.bssids;
+        s.x = ap.x;
+        s.y = ap.y;
+        s.z = ap.z;
+        s.floor = ap.floor;
+        s.txPower = std::isfinite(ap.txPower) ? ap.txPower : -40.0;
+        s.exponent = std::isfinite(ap.exponent) && ap.exponent > 0.5 ? ap.exponent : 2.5;
+        s.floorAttenuation = std::isfinite(ap.floorAttenuation) ? std::min(ap.floorAttenuation, 0.0) : 0.0;
+        for (std::size_t m = 0; m < kSimMaterialCount; ++m) {
+            const double v = ap.wallAttenuation[m];
+            s.wallAttenuation[m] = std::isfinite(v) ? std::min(v, 0.0) : 0.0;
+        }
+        s.wallsModelled = ap.model == "ldcw" || ap.model == "eld-empiric";
+        s.floorsModelled = !ap.model.empty() && ap.model != "ld";
+        scene.accessPoints.push_back(std::move(s));
+    }
+    for (const BundleBeacon& b : bundle.beacons()) {
+        if (b.uuid.empty() && b.mac.empty()) continue;
+        SimBeacon s;
+        s.uuid = b.uuid;
+        s.major = b.major < 0 ? 0 : b.major;
+        s.minor = b.minor < 0 ? 0 : b.minor;
+        s.mac = b.mac;
+        s.x = b.x;
+        s.y = b.y;
+        s.z = b.z;
+        s.floor = b.floor;
+        s.txPower = std::isfinite(b.txPower) ? b.txPower : -59.0;
+        s.exponent = std::isfinite(b.exponent) && b.exponent > 0.5 ? b.exponent : 2.0;
+        scene.beacons.push_back(std::move(s));
+    }
+    return scene;
+}
+
+}  // namespace libfloor::rt
