@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The editable properties of each element kind and of floors, as text: the property panel
+// shows and edits them, edit scripts set them ("thickness=0.3"). One table per kind keeps the
+// panel, the scripts and the undo commands in agreement.
+//
+// Text forms: numbers in the shortest form that reads back exactly; booleans "true"/"false";
+// enums by their file names ("drywall"); a point "x, y" (or "x, y, z"); a point list
+// "x, y; x, y; ..."; a text list "a, b"; stair quads "sx, sy, sz, ex, ey, ez, width; ...".
+// An empty text unsets an optional value.
+
+#include "core/element_value.hpp"
+#include "core/floor_properties.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace libfloor::editor {
+
+enum class PropertyType {
+    Text,
+    Number,
+    OptionalNumber,
+    OptionalInteger,
+    Bool,
+    Choice,     // one of `choices`
+    FloorRef,   // the id of a floor
+    Point,
+    Point3,
+    OptionalPoint3,
+    Points,
+    TextList,
+    StairQuads,
+};
+
+struct PropertyInfo {
+    std::string key;    // "thickness", "access.wheelchair", "background.opacity"
+    PropertyType type = PropertyType::Text;
+    std::vector<std::string> choices;  // Choice only
+};
+
+std::vector<PropertyInfo> elementProperties(ElementKind kind);
+std::vector<PropertyInfo> floorProperties();
+
+// nullopt when the kind has no such property.
+std::optional<std::string> elementProperty(const ElementValue& value, std::string_view key);
+std::optional<std::string> floorProperty(const FloorProperties& floor, std::string_view key);
+
+// Sets a property from text. Returns "" on success, otherwise a message saying what is wrong
+// with the text (the value is then unchanged). Ids are only checked for being non-empty here.
+std::string setElementProperty(ElementValue& value, std::string_view key, std::string_view text);
+std::string setFloorProperty(FloorProperties& floor, std::string_view key, std::string_view text);
+
+// Shortest text that reads back to the same double.
+std::string formatNumber(double value);
+
+}  // namespace libfloor::editor

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "gui/building_view_3d.hpp"
+
+#include <libfloor/export/display_palette.hpp>
+#include <libfloor/geometry/building_mesh.hpp>
+
+#include <QMouseEvent>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace libfloor::editor {
+namespace {
+
+// Plain Lambert shading with a head light and some ambient; flat normals per triangle.
+constexpr const char* kVertexShader = R"(
+attribute vec3 position;
+attribute vec3 normal;
+attribute vec4 colour;
+uniform mat4 mvp;
+varying vec4 shade;
+void main() {
+    vec3 light = normalize(vec3(0.4, 0.3, 0.85));
+    float lambert = 0.45 + 0.55 * abs(dot(normalize(normal), light));
+    shade = vec4(colour.rgb * lambert, colour.a);
+    gl_Position = mvp * vec4(position, 1.0);
+}
+)";
+constexpr const char* kFragmentShader = R"(
+varying vec4 shade;
+void main() { gl_FragColor = shade; }
+)";
+
+}  // namespace
+
+BuildingView3D::BuildingView3D(QWidget* parent) : QOpenGLWidget(parent) { setMinimumSize(200, 150); }
+
+BuildingView3D::~BuildingView3D() {
+    makeCurrent();
+    m_buffer.destroy();
+    doneCurrent();
+}
+
+void BuildingView3D::setBuilding(const Building& building) {
+    const BuildingMesh mesh = buildBuildingMesh(building);
+    m_vertices.clear();
+    m_ranges.clear();
+    QVector3D low(1e9f, 1e9f, 1e9f), high(-1e9f, -1e9f, -1e9f);
+    for (const MeshPart& part : mesh.parts) {
+        const DisplayMaterial look = displayMaterial(part.meshClass, part.material);
+        const auto channel = [](int value) { return static_cast<float>(value) / 255.0f; };
+        const float r = channel(look.colour.red), g = channel(look.colour.green), b = channel(look.colour.blue);
+        const float a = static_cast<float>(std::max(look.opacity, 0.35));
+        Range range{part.floorId, static_cast<int>(m_vertices.size() / 10), 0, look.opacity < 1.0};
+        for (const auto& triangle : part.triangles) {
+            if (triangle[0] >= part.vertices.size() || triangle[1] >= part.vertices.size() || triangle[2] >= part.vertices.size()) continue;
+            const Vec3 p0 = part.vertices[triangle[0]], p1 = part.vertices[triangle[1]], p2 = part.vertices[triangle[2]];
+            const Vec3 n = cross(p1 - p0, p2 - p0);
+            for (const Vec3& p : {p0, p1, p2}) {
+                m_vertices.insert(m_vertices.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
+                                                     static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z), r, g, b, a});
+                const QVector3D q(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+                low = QVector3D(std::min(low.x(), q.x()), std::min(low.y(), q.y()), std::min(low.z(), q.z()));
+                high = QVector3D(std::max(high.x(), q.x()), std::max(high.y(), q.y()), std::max(high.z(), q.z()));
+            }
+            range.count += 3;
+        }
+        if (range.count > 0) m_ranges.push_back(range);
+    }
+    if (!m_vertices.empty()) {
+        m_centre = (low + high) / 2.0f;
+        m_radius = std::max(1.0f, (high - low).length() / 2.0f);
+        if (!m_framed) resetCamera();
+    }
+    m_dirty = true;
+    update();
+}
+
+void BuildingView3D::setIsolatedFloor(const std::string& floorId) {
+    m_isolated = floorId;
+    update();
+}
+
+void BuildingView3D::resetCamera() {
+    m_yaw = -35.0f;
+    m_pitch = 35.0f;
+    m_distance = m_radius * 2.2f;
+    m_framed = !m_vertices.empty();
+    update();
+}
+
+void BuildingView3D::initializeGL() {
+    initializeOpenGLFunctions();
+    m_program.addShaderFromSourceCode(QOpenGLShader::Vertex, kVertexShader);
+    m_program.addShaderFromSourceCode(QOpenGLShader::Fragment, kFragmentShader);
+    m_program.bindAttributeLocation("position", 0);
+    m_program.bindAttributeLocation("normal", 1);
+    m_program.bindAttributeLocation("colour", 2);
+    m_program.link();
+    m_buffer.create();
+    m_dirty = true;
+    resetCamera();
+}
+
+void BuildingView3D::upload() {
+    m_buffer.bind();
+    m_buffer.allocate(m_vertices.data(), static_cast<int>(m_vertices.size() * sizeof(float)));
+    m_buffer.release();
+    m_dirty = false;
+}
+
+void BuildingView3D::resizeGL(int, int) {}
+
+void BuildingView3D::paintGL() {
+    glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (m_vertices.empty() || !m_program.isLinked()) return;
+    if (m_dirty) upload();
+    glEnable(GL_DEPTH_TEST);
+    QMatrix4x4 projection;
+    projection.perspective(40.0f, static_cast<float>(width()) / static_cast<float>(std::max(1, height())), m_radius * 0.02f, m_radius * 20.0f);
+    QMatrix4x4 view;
+    const float yaw = qDegreesToRadians(m_yaw), pitch = qDegreesToRadians(m_pitch);
+    const QVector3D eye = m_centre + m_distance * QVector3D(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    view.lookAt(eye, m_centre, QVector3D(0, 0, 1));  // z up, as the building frame
+    m_program.bind();
+    m_program.setUniformValue("mvp", projection * view);
+    m_buffer.bind();
+    m_program.enableAttributeArray(0);
+    m_program.enableAttributeArray(1);
+    m_program.enableAttributeArray(2);
+    m_program.setAttributeBuffer(0, GL_FLOAT, 0, 3, 10 * sizeof(float));
+    m_program.setAttributeBuffer(1, GL_FLOAT, 3 * sizeof(float), 3, 10 * sizeof(float));
+    m_program.setAttributeBuffer(2, GL_FLOAT, 6 * sizeof(float), 4, 10 * sizeof(float));
+    // Opaque parts first, then glass with blending and without depth writes.
+    for (bool transparent : {false, true}) {
+        if (transparent) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+        }
+        for (const Range& range : m_ranges)
+            if (range.transparent == transparent && (m_isolated.empty() || range.floorId == m_isolated))
+                glDrawArrays(GL_TRIANGLES, range.first, range.count);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    m_buffer.release();
+    m_program.release();
+}
+
+void BuildingView3D::mousePressEvent(QMouseEvent* event) { m_lastMouse = event->position().toPoint(); }
+
+void BuildingView3D::mouseMoveEvent(QMouseEvent* event) {
+    const QPoint delta = event->position().toPoint() - m_lastMouse;
+    m_lastMouse = event->position().toPoint();
+    if (!(event->buttons() & Qt::LeftButton)) return;
+    m_yaw -= static_cast<float>(delta.x()) * 0.4f;
+    m_pitch = std::clamp(m_pitch + static_cast<float>(delta.y()) * 0.4f, -5.0f, 89.0f);
+    update();
+}
+
+void BuildingView3D::wheelEvent(QWheelEvent* event) {
+    m_distance = std::clamp(m_distance * std::pow(0.85f, static_cast<float>(event->angleDelta().y()) / 120.0f), m_radius * 0.2f, m_radius * 10.0f);
+    update();
+}
+
+}  // namespace libfloor::editor

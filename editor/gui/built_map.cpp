@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "gui/built_map.hpp"
+
+#include <algorithm>
+
+namespace libfloor::editor {
+
+std::vector<QPolygonF> BuiltMap::navTriangles(const std::string& floorId) const {
+    std::vector<QPolygonF> triangles;
+    const int floor = ok ? bundle.floorIndex(floorId) : -1;
+    if (floor < 0) return triangles;
+    const rt::NavMeshView& mesh = bundle.navMesh();
+    for (const rt::NavTriangle& t : mesh.triangles) {
+        if (t.floor != floor) continue;
+        QPolygonF polygon;
+        for (std::uint32_t v : t.v) polygon << QPointF(mesh.vertices[v].x, -mesh.vertices[v].y);
+        triangles.push_back(polygon);
+    }
+    return triangles;
+}
+
+std::vector<QPointF> BuiltMap::gridPoints(const std::string& floorId) const {
+    std::vector<QPointF> points;
+    const int floor = ok && bundle.hasNavGrid() ? bundle.floorIndex(floorId) : -1;
+    if (floor < 0) return points;
+    const rt::NavGridView& grid = bundle.navGrid();
+    for (const rt::NavGridVertex& v : grid.vertices) {
+        if (v.floorIndex != floor) continue;
+        const double x = (grid.header.originXCm + v.xCm) / 100.0;
+        const double y = (grid.header.originYCm + v.yCm) / 100.0;
+        points.emplace_back(x, -y);
+    }
+    return points;
+}
+
+std::vector<std::pair<QPolygonF, QColor>> BuiltMap::heatmap(const std::string& floorId,
+                                                           const std::string& accessPointId) const {
+    std::vector<std::pair<QPolygonF, QColor>> cells;
+    const int floor = ok ? bundle.floorIndex(floorId) : -1;
+    const auto& aps = bundle.accessPoints();
+    const auto ap = std::find_if(aps.begin(), aps.end(), [&](const rt::BundleAccessPoint& a) { return a.id == accessPointId; });
+    const rt::WifiPredictionView& predictions = bundle.meshPredictions();
+    if (floor < 0 || ap == aps.end() || predictions.pointCount == 0) return cells;
+    const auto apIndex = static_cast<std::uint32_t>(ap - aps.begin());
+    const rt::NavMeshView& mesh = bundle.navMesh();
+    for (const rt::NavTriangle& t : mesh.triangles) {
+        if (t.floor != floor) continue;
+        QPolygonF polygon;
+        double sum = 0.0;
+        for (std::uint32_t v : t.v) {
+            polygon << QPointF(mesh.vertices[v].x, -mesh.vertices[v].y);
+            sum += predictions.at(v, apIndex);
+        }
+        cells.emplace_back(polygon, rssiColour(sum / 3.0));
+    }
+    return cells;
+}
+
+QColor rssiColour(double dbm) {
+    const double t = std::clamp((dbm + 100.0) / 70.0, 0.0, 1.0);
+    return QColor::fromHsvF(static_cast<float>(0.66 * (1.0 - t)), 0.85f, 0.95f);
+}
+
+}  // namespace libfloor::editor

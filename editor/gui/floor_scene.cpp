@@ -1,0 +1,430 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "gui/floor_scene.hpp"
+
+#include "core/document.hpp"
+#include "gui/background_image.hpp"
+#include "gui/element_style.hpp"
+#include "gui/scene_coordinates.hpp"
+
+#include <libfloor/geometry/wall_footprints.hpp>
+
+#include <QDir>
+#include <QFileInfo>
+#include <QGraphicsPathItem>
+#include <QGraphicsPixmapItem>
+#include <QGraphicsSimpleTextItem>
+#include <QPainterPath>
+#include <QPen>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace libfloor::editor {
+namespace {
+
+// Stacking order of the layers.
+constexpr double kBackgroundZ = -100, kFaintZ = -50, kPolygonZ = -40, kRoomZ = -30, kHeatmapZ = -20,
+                 kWallZ = 0, kStairZ = 5, kOpeningZ = 10, kPointZ = 20, kOverlayZ = 30, kLabelZ = 40,
+                 kSelectionZ = 50;
+
+constexpr int kSelectionRole = 1;  // marks the highlight items
+
+QPen cosmetic(const QColor& colour, double width = 1.0, Qt::PenStyle style = Qt::SolidLine) {
+    QPen pen(colour, width, style);
+    pen.setCosmetic(true);
+    return pen;
+}
+
+QGraphicsPathItem* addShape(QGraphicsScene& scene, const QPainterPath& path, const QPen& pen, const QBrush& brush,
+                           double z, const std::string& id) {
+    auto* item = scene.addPath(path, pen, brush);
+    item->setZValue(z);
+    if (!id.empty()) item->setData(FloorScene::kIdRole, QString::fromStdString(id));
+    return item;
+}
+
+QPainterPath polygonPath(const std::vector<Vec2>& points) {
+    QPainterPath path;
+    path.addPolygon(toScene(points));
+    path.closeSubpath();
+    return path;
+}
+
+QPainterPath wallQuad(const Wall& wall) {
+    const Vec2 along = wall.end - wall.start;
+    const double len = length(along);
+    if (len <= 0.0) return {};
+    const Vec2 n = perpendicularLeft(along) * (wall.thickness / 2.0 / len);
+    return polygonPath({wall.start + n, wall.end + n, wall.end - n, wall.start - n});
+}
+
+Vec2 centroid(const std::vector<Vec2>& points) {
+    Vec2 sum;
+    for (Vec2 p : points) sum = sum + p;
+    return points.empty() ? sum : sum * (1.0 / static_cast<double>(points.size()));
+}
+
+void addLabel(QGraphicsScene& scene, const QString& text, Vec2 at, const QColor& colour) {
+    if (text.isEmpty()) return;
+    auto* label = scene.addSimpleText(text);
+    label->setBrush(colour);
+    label->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    const QRectF box = label->boundingRect();
+    label->setPos(toScene(at));
+    label->setTransformOriginPoint(box.center());
+    // Centred on the point: ignoring transformations, the offset is in pixels.
+    label->setTransform(QTransform::fromTranslate(-box.width() / 2, -box.height() / 2));
+    label->setZValue(kLabelZ);
+}
+
+// A door: the opening cut into the wall, the leaf and its swing.
+QPainterPath doorPath(const Wall& wall, const Door& door) {
+    const Vec2 along = wall.end - wall.start;
+    const double len = length(along);
+    QPainterPath path;
+    if (len <= 0.0) return path;
+    const Vec2 u = along * (1.0 / len);
+    const Vec2 n = perpendicularLeft(u);
+    const Vec2 a = wall.start + u * door.offset;
+    const Vec2 b = wall.start + u * (door.offset + door.width);
+    const Vec2 h = n * (wall.thickness / 2.0);
+    path.addPolygon(toScene(std::vector<Vec2>{a + h, b + h, b - h, a - h}));
+    path.closeSubpath();
+    if (door.kind == DoorKind::Swing || door.kind == DoorKind::DoubleSwing) {
+        const int leaves = door.kind == DoorKind::DoubleSwing ? 2 : 1;
+        const double leafWidth = door.width / leaves;
+        for (int leaf = 0; leaf < leaves; ++leaf) {
+            const bool atEnd = leaves == 2 ? leaf == 1 : door.hingeAtEnd;
+            const Vec2 hinge = atEnd ? b : a;
+            const Vec2 towards = atEnd ? u * -1.0 : u;
+            const Vec2 side = door.opensLeft ? n : n * -1.0;
+            const Vec2 open = hinge + side * leafWidth;
+            path.moveTo(toScene(hinge + side * (wall.thickness / 2.0)));
+            path.lineTo(toScene(open));
+            // Quarter arc from the open leaf back to the closed position.
+            const int steps = 12;
+            for (int i = 0; i <= steps; ++i) {
+                const double t = (std::numbers::pi / 2.0) * i / steps;
+                const Vec2 p = hinge + side * (leafWidth * std::cos(t)) + towards * (leafWidth * std::sin(t));
+                if (i == 0) path.moveTo(toScene(p));
+                else path.lineTo(toScene(p));
+            }
+        }
+    }
+    return path;
+}
+
+QPainterPath windowPath(const Wall& wall, const Window& window) {
+    const Vec2 along = wall.end - wall.start;
+    const double len = length(along);
+    QPainterPath path;
+    if (len <= 0.0) return path;
+    const Vec2 u = along * (1.0 / len);
+    const Vec2 h = perpendicularLeft(u) * (wall.thickness / 2.0);
+    const Vec2 a = wall.start + u * window.offset;
+    const Vec2 b = wall.start + u * (window.offset + window.width);
+    path.addPolygon(toScene(std::vector<Vec2>{a + h, b + h, b - h, a - h}));
+    path.closeSubpath();
+    path.moveTo(toScene(a));
+    path.lineTo(toScene(b));
+    return path;
+}
+
+QPainterPath markerPath(Vec2 at, ElementKind kind) {
+    QPainterPath path;
+    const QPointF c = toScene(at);
+    const double r = 0.25;
+    switch (kind) {
+    case ElementKind::AccessPoint:  // a diamond
+        path.moveTo(c + QPointF(0, -r * 1.3));
+        path.lineTo(c + QPointF(r * 1.3, 0));
+        path.lineTo(c + QPointF(0, r * 1.3));
+        path.lineTo(c + QPointF(-r * 1.3, 0));
+        path.closeSubpath();
+        break;
+    case ElementKind::Beacon:  // a triangle
+        path.moveTo(c + QPointF(0, -r * 1.2));
+        path.lineTo(c + QPointF(r * 1.1, r * 0.8));
+        path.lineTo(c + QPointF(-r * 1.1, r * 0.8));
+        path.closeSubpath();
+        break;
+    case ElementKind::GroundTruth:  // a square
+        path.addRect(QRectF(c - QPointF(r, r), c + QPointF(r, r)));
+        break;
+    case ElementKind::Reference:
+        path.addEllipse(c, r * 0.6, r * 0.6);
+        break;
+    default:
+        path.addEllipse(c, r, r);
+        break;
+    }
+    return path;
+}
+
+}  // namespace
+
+FloorScene::FloorScene(Document& document, std::string floorId, QObject* parent)
+    : QGraphicsScene(parent), m_document(document), m_floorId(std::move(floorId)) {
+    rebuild();
+}
+
+void FloorScene::rebuild() {
+    clear();
+    m_contentRect = QRectF();
+    m_backgroundRect = QRectF();
+    addBackground();
+    if (m_showFaint) {
+        // The floors next to this one in elevation, to line up walls and stairs.
+        const Building& building = m_document.building();
+        const Floor* self = findFloor(building, m_floorId);
+        const Floor* below = nullptr;
+        const Floor* above = nullptr;
+        for (const Floor& floor : building.floors) {
+            if (!self || floor.id == m_floorId) continue;
+            if (floor.elevation < self->elevation && (!below || floor.elevation > below->elevation)) below = &floor;
+            if (floor.elevation > self->elevation && (!above || floor.elevation < above->elevation)) above = &floor;
+        }
+        if (below) addFaintFloor(below->id, QColor(150, 150, 150, 90));
+        if (above) addFaintFloor(above->id, QColor(80, 120, 220, 70));
+    }
+    addElements();
+    addOverlays();
+    applySelection();
+    // An empty floor fits its background (a plan about to be traced), or 10 m around the origin.
+    if (m_contentRect.isNull()) m_contentRect = m_backgroundRect.isNull() ? QRectF(-5, -5, 10, 10) : m_backgroundRect;
+    // Room around the content so that the view can pan past the edges.
+    setSceneRect(m_contentRect.adjusted(-50, -50, 50, 50));
+}
+
+void FloorScene::addBackground() {
+    const Floor* floor = findFloor(m_document.building(), m_floorId);
+    if (!floor || !floor->background || !floor->background->visible) return;
+    const FloorBackground& background = *floor->background;
+    QString path = QString::fromStdString(background.path);
+    if (QFileInfo(path).isRelative() && !m_document.filePath().isEmpty())
+        path = QFileInfo(m_document.filePath()).absoluteDir().filePath(path);
+    const QString key = path + '#' + QString::number(background.page);
+    if (!m_backgroundCache.contains(key)) m_backgroundCache.insert(key, loadBackgroundImage(path, background.page, nullptr));
+    const QImage& image = m_backgroundCache[key];
+    if (image.isNull() || background.width <= 0 || background.height <= 0) return;
+    auto* item = addPixmap(QPixmap::fromImage(image));
+    QTransform transform;
+    transform.translate(background.position.x, -background.position.y);
+    transform.rotate(-background.rotationDeg);
+    transform.translate(0, -background.height);
+    transform.scale(background.width / image.width(), background.height / image.height());
+    item->setTransform(transform);
+    item->setOpacity(background.opacity);
+    item->setTransformationMode(Qt::SmoothTransformation);
+    item->setZValue(kBackgroundZ);
+    m_backgroundRect = item->sceneBoundingRect();
+}
+
+void FloorScene::addFaintFloor(const std::string& floorId, const QColor& colour) {
+    const Floor* floor = findFloor(m_document.building(), floorId);
+    if (!floor) return;
+    QPainterPath path;
+    for (const Wall& wall : floor->walls) path.addPath(wallQuad(wall));
+    addShape(*this, path, Qt::NoPen, colour, kFaintZ, {});
+}
+
+void FloorScene::addElements() {
+    const Building& building = m_document.building();
+    const Floor* floor = findFloor(building, m_floorId);
+    if (!floor) return;
+    QRectF content;
+    auto grow = [&](QGraphicsItem* item) { content = content.united(item->sceneBoundingRect()); };
+
+    // Over a visible background the slab is only tinted, so the plan image shows through for tracing.
+    const bool traced = floor->background && floor->background->visible;
+    for (const FloorPolygon& polygon : floor->polygons) {
+        const bool remove = polygon.role == PolygonRole::Remove;
+        QColor fill = remove ? QColor(255, 255, 255, 220) : polygon.outdoor ? QColor(225, 240, 220) : kindColour(ElementKind::FloorPolygon);
+        if (traced) fill.setAlpha(remove ? 90 : 60);
+        grow(addShape(*this, polygonPath(polygon.points), cosmetic(remove ? QColor(200, 80, 80) : QColor(180, 170, 150), 1, remove ? Qt::DashLine : Qt::SolidLine),
+                     fill, kPolygonZ + (remove ? 1 : 0), polygon.id));
+    }
+    for (const Room& room : floor->rooms) {
+        QColor fill = kindColour(ElementKind::Room);
+        fill.setAlpha(room.walkable ? 35 : 90);
+        grow(addShape(*this, polygonPath(room.points), cosmetic(kindColour(ElementKind::Room)), fill, kRoomZ, room.id));
+        addLabel(*this, QString::fromStdString(room.name), centroid(room.points), QColor(40, 60, 100));
+    }
+
+    // Walls as libfloor joins them; a wall without a footprint (zero length, covered) as its plain quad.
+    const FloorFootprints footprints = computeWallFootprints(*floor);
+    std::vector<QPainterPath> wallPaths(floor->walls.size());
+    for (const WallFootprint& footprint : footprints.walls) {
+        if (footprint.wallIndex >= wallPaths.size()) continue;
+        wallPaths[footprint.wallIndex].addPolygon(toScene(footprint.outline));
+        wallPaths[footprint.wallIndex].closeSubpath();
+    }
+    for (std::size_t i = 0; i < floor->walls.size(); ++i) {
+        const Wall& wall = floor->walls[i];
+        QPainterPath path = wallPaths[i].isEmpty() ? wallQuad(wall) : wallPaths[i];
+        if (path.isEmpty()) {  // zero length: a dot, so that it can still be selected and fixed
+            path.addEllipse(toScene(wall.start), 0.15, 0.15);
+        }
+        QColor fill = wallColour(wall.material);
+        if (wall.kind == WallKind::Partition || wall.kind == WallKind::Handrail) fill.setAlpha(150);
+        grow(addShape(*this, path, cosmetic(fill.darker(160)), fill, kWallZ, wall.id));
+        for (const Door& door : wall.doors)
+            addShape(*this, doorPath(wall, door), cosmetic(kindColour(ElementKind::Door), 1.5), Qt::white, kOpeningZ, door.id);
+        for (const Window& window : wall.windows)
+            addShape(*this, windowPath(wall, window), cosmetic(kindColour(ElementKind::Window), 1.5),
+                    QColor(200, 235, 250), kOpeningZ, window.id);
+    }
+    for (const PointOfInterest& poi : floor->pois) {
+        grow(addShape(*this, markerPath(poi.position, ElementKind::Poi), cosmetic(Qt::white), kindColour(ElementKind::Poi), kPointZ, poi.id));
+        addLabel(*this, QString::fromStdString(poi.name), poi.position + Vec2{0, -0.6}, kindColour(ElementKind::Poi).darker(130));
+    }
+
+    for (const Stair& stair : building.stairs) {
+        const bool lower = stair.lowerFloor == m_floorId;
+        if (!lower && stair.upperFloor != m_floorId) continue;
+        QPainterPath path;
+        for (const StairQuad& quad : stair.quads) {
+            const Vec2 along = xy(quad.end) - xy(quad.start);
+            const double len = length(along);
+            if (len <= 0.0) continue;
+            const Vec2 u = along * (1.0 / len);
+            const Vec2 n = perpendicularLeft(u) * (quad.width / 2.0);
+            const Vec2 s = xy(quad.start), e = xy(quad.end);
+            path.addPolygon(toScene(std::vector<Vec2>{s + n, e + n, e - n, s - n}));
+            path.closeSubpath();
+            // Treads across sloped quads; an arrow up the centre line.
+            if (quad.end.z != quad.start.z && stair.treadDepth > 0.0) {
+                for (double t = stair.treadDepth; t < len; t += stair.treadDepth) {
+                    path.moveTo(toScene(s + u * t + n));
+                    path.lineTo(toScene(s + u * t - n));
+                }
+            }
+            path.moveTo(toScene(s));
+            path.lineTo(toScene(e));
+        }
+        QColor fill = kindColour(ElementKind::Stair);
+        fill.setAlpha(lower ? 70 : 30);
+        grow(addShape(*this, path, cosmetic(kindColour(ElementKind::Stair), 1, lower ? Qt::SolidLine : Qt::DashLine), fill, kStairZ, stair.id));
+    }
+    for (const Elevator& elevator : building.elevators) {
+        if (std::find(elevator.floors.begin(), elevator.floors.end(), m_floorId) == elevator.floors.end()) continue;
+        QPainterPath path = polygonPath(elevator.shaft);
+        if (elevator.shaft.size() >= 4) {  // the usual cross through the shaft
+            path.moveTo(toScene(elevator.shaft[0]));
+            path.lineTo(toScene(elevator.shaft[2]));
+            path.moveTo(toScene(elevator.shaft[1]));
+            path.lineTo(toScene(elevator.shaft[3]));
+        }
+        grow(addShape(*this, path, cosmetic(kindColour(ElementKind::Elevator), 1.5), QColor(90, 90, 90, 50), kStairZ, elevator.id));
+    }
+    auto addPoint = [&](const std::string& id, const std::string& floorId, Vec2 at, ElementKind kind) {
+        if (floorId != m_floorId) return;
+        grow(addShape(*this, markerPath(at, kind), cosmetic(Qt::white), kindColour(kind), kPointZ, id));
+    };
+    for (const AccessPoint& ap : building.accessPoints)
+        if (ap.position) addPoint(ap.id, ap.floor, xy(*ap.position), ElementKind::AccessPoint);
+    for (const Beacon& beacon : building.beacons) addPoint(beacon.id, beacon.floor, xy(beacon.position), ElementKind::Beacon);
+    for (const ReferenceMeasurement& ref : building.references) addPoint(ref.id, ref.floor, xy(ref.position), ElementKind::Reference);
+    for (const GroundTruthPoint& gt : building.groundTruth) addPoint(gt.id, gt.floor, xy(gt.position), ElementKind::GroundTruth);
+    m_contentRect = content;
+}
+
+void FloorScene::addOverlays() {
+    for (const auto& [polygon, colour] : m_heatCells) {
+        auto* item = addPolygon(polygon, QPen(colour, 0), colour);
+        item->setOpacity(0.7);
+        item->setZValue(kHeatmapZ);
+    }
+    if (!m_navTriangles.empty()) {
+        QPainterPath path;
+        for (const QPolygonF& triangle : m_navTriangles) {
+            path.addPolygon(triangle);
+            path.closeSubpath();
+        }
+        addShape(*this, path, cosmetic(QColor(0, 150, 90, 160)), QColor(0, 200, 120, 40), kOverlayZ, {});
+    }
+    if (!m_gridPoints.empty()) {
+        QPainterPath path;
+        for (const QPointF& p : m_gridPoints) path.addRect(QRectF(p - QPointF(0.03, 0.03), QSizeF(0.06, 0.06)));
+        addShape(*this, path, Qt::NoPen, QColor(0, 90, 200, 150), kOverlayZ, {});
+    }
+    if (!m_route.isEmpty()) {
+        QPainterPath path;
+        path.addPolygon(m_route);
+        addShape(*this, path, cosmetic(QColor(230, 0, 120), 4), Qt::NoBrush, kOverlayZ + 1, {});
+    }
+}
+
+void FloorScene::applySelection() {
+    for (QGraphicsItem* item : items())
+        if (item->data(kSelectionRole).toBool()) {
+            removeItem(item);
+            delete item;
+        }
+    if (m_selected.empty()) return;
+    QPainterPath highlight;
+    for (QGraphicsItem* item : items()) {
+        const QString id = item->data(kIdRole).toString();
+        if (id.isEmpty() || std::find(m_selected.begin(), m_selected.end(), id.toStdString()) == m_selected.end()) continue;
+        highlight.addPath(item->sceneTransform().map(item->shape()));
+    }
+    auto* item = addPath(highlight, cosmetic(selectionColour(), 2.5), QColor(255, 140, 0, 50));
+    item->setZValue(kSelectionZ);
+    item->setData(kSelectionRole, true);
+}
+
+void FloorScene::setSelectedIds(std::vector<std::string> ids) {
+    if (ids == m_selected) return;
+    m_selected = std::move(ids);
+    applySelection();
+    emit selectionIdsChanged();
+}
+
+std::string FloorScene::elementAt(QPointF scenePoint, double tolerance) const {
+    const QRectF probe(scenePoint - QPointF(tolerance, tolerance), QSizeF(2 * tolerance, 2 * tolerance));
+    for (QGraphicsItem* item : items(probe, Qt::IntersectsItemShape, Qt::DescendingOrder)) {
+        const QString id = item->data(kIdRole).toString();
+        if (!id.isEmpty()) return id.toStdString();
+    }
+    return {};
+}
+
+std::vector<std::string> FloorScene::elementsInside(const QRectF& sceneRect) const {
+    std::vector<std::string> ids;
+    for (QGraphicsItem* item : items(sceneRect, Qt::ContainsItemShape, Qt::AscendingOrder)) {
+        const std::string id = item->data(kIdRole).toString().toStdString();
+        if (!id.empty() && std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+    }
+    return ids;
+}
+
+void FloorScene::setNavMeshOverlay(std::vector<QPolygonF> triangles) {
+    m_navTriangles = std::move(triangles);
+    rebuild();
+}
+
+void FloorScene::setNavGridOverlay(std::vector<QPointF> points) {
+    m_gridPoints = std::move(points);
+    rebuild();
+}
+
+void FloorScene::setHeatmapOverlay(std::vector<std::pair<QPolygonF, QColor>> cells) {
+    m_heatCells = std::move(cells);
+    rebuild();
+}
+
+void FloorScene::setRouteOverlay(const QPolygonF& route) {
+    m_route = route;
+    rebuild();
+}
+
+void FloorScene::setShowFaintFloors(bool show) {
+    if (show == m_showFaint) return;
+    m_showFaint = show;
+    rebuild();
+}
+
+QRectF FloorScene::contentRect() const { return m_contentRect; }
+
+}  // namespace libfloor::editor

@@ -1,0 +1,492 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "gui/main_window.hpp"
+
+#include "core/autosaver.hpp"
+#include "core/document.hpp"
+#include "core/element_store.hpp"
+#include "core/recovery_store.hpp"
+#include "gui/build_controller.hpp"
+#include "gui/building_view_3d.hpp"
+#include "gui/built_map.hpp"
+#include "gui/calibrate_tool.hpp"
+#include "gui/floor_scene.hpp"
+#include "gui/floor_view.hpp"
+#include "gui/floors_panel.hpp"
+#include "gui/issues_panel.hpp"
+#include "gui/opening_tool.hpp"
+#include "gui/point_tool.hpp"
+#include "gui/polygon_tool.hpp"
+#include "gui/property_panel.hpp"
+#include "gui/route_tool.hpp"
+#include "gui/select_tool.hpp"
+#include "gui/stair_tool.hpp"
+#include "gui/wall_tool.hpp"
+
+#include <libfloor/model/enum_names.hpp>
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QGraphicsItem>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+namespace libfloor::editor {
+
+MainWindow::MainWindow(QString recoveryDirectory, QWidget* parent)
+    : QMainWindow(parent),
+      m_recoveryDirectory(recoveryDirectory.isEmpty() ? RecoveryStore::defaultDirectory() : std::move(recoveryDirectory)),
+      m_tabs(new QTabWidget(this)), m_stack(new QStackedWidget), m_view3d(nullptr), m_page3d(new QWidget),
+      m_isolateFloor(new QComboBox), m_floors(new FloorsPanel), m_properties(new PropertyPanel),
+      m_issues(new IssuesPanel), m_validationTimer(new QTimer(this)), m_toolActions(new QActionGroup(this)),
+      m_build(new BuildController(this)) {
+    auto* layout3d = new QVBoxLayout(m_page3d);
+    layout3d->setContentsMargins(0, 0, 0, 0);
+    layout3d->addWidget(m_isolateFloor);
+    m_tabs->addTab(m_stack, QStringLiteral("Plan"));
+    m_tabs->addTab(m_page3d, QStringLiteral("3D"));
+    setCentralWidget(m_tabs);
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this](int index) {
+        if (index == 1) update3d();
+    });
+    connect(m_isolateFloor, &QComboBox::activated, this, [this](int index) {
+        view3d()->setIsolatedFloor(m_isolateFloor->itemData(index).toString().toStdString());
+    });
+
+    m_validationTimer->setSingleShot(true);
+    m_validationTimer->setInterval(300);
+    connect(m_validationTimer, &QTimer::timeout, this, [this] {
+        if (m_document) m_issues->setDiagnostics(m_document->diagnostics());
+    });
+
+    createTools();
+    createActions();
+    createDocks();
+    connect(m_build, &BuildController::finished, this, [this](std::shared_ptr<BuiltMap> map) { applyBuiltMap(std::move(map)); });
+    connect(m_build, &BuildController::canceled, this, [this] { showStatus(QStringLiteral("Build canceled")); });
+    resize(1400, 900);
+    setDocument(std::make_unique<Document>());
+}
+
+MainWindow::~MainWindow() {
+    for (Tool* t : m_tools) t->deactivate();
+    // Views and panels refer to the document: take them down first.
+    m_properties->setDocument(nullptr);
+    m_floors->setDocument(nullptr);
+    for (auto& [id, view] : m_views) delete view;
+    m_views.clear();
+}
+
+void MainWindow::createTools() {
+    auto add = [&](Tool* t) {
+        t->setParent(this);
+        m_tools.push_back(t);
+        connect(t, &Tool::status, this, &MainWindow::showStatus);
+    };
+    add(new SelectTool);
+    add(new WallTool(m_defaults));
+    add(new OpeningTool(true, m_defaults));
+    add(new OpeningTool(false, m_defaults));
+    add(new PolygonTool(PolygonTool::Target::FloorArea));
+    add(new PolygonTool(PolygonTool::Target::FloorCutout));
+    add(new PolygonTool(PolygonTool::Target::Room));
+    add(new StairTool(m_defaults));
+    add(new PolygonTool(PolygonTool::Target::Elevator));
+    add(new PointTool(ElementKind::Poi, m_defaults));
+    add(new PointTool(ElementKind::AccessPoint, m_defaults));
+    add(new PointTool(ElementKind::Beacon, m_defaults));
+    add(new PointTool(ElementKind::Reference, m_defaults));
+    add(new PointTool(ElementKind::GroundTruth, m_defaults));
+    add(new CalibrateTool);
+    auto* route = new RouteTool([this] { return std::shared_ptr<const BuiltMap>(m_builtMap); });
+    add(route);
+    connect(route, &RouteTool::routeFound, this, [this](const rt::RouteResult& result, std::shared_ptr<const BuiltMap> map) {
+        m_routeByFloor.clear();
+        if (result.ok()) {
+            const auto& floors = map->bundle.metadata().floors;
+            for (const rt::RoutePoint& p : result.points)
+                if (p.floor < floors.size()) m_routeByFloor[floors[p.floor].id] << QPointF(p.x, -p.y);
+        }
+        refreshOverlays();
+    });
+}
+
+Tool* MainWindow::tool(const QString& name) const {
+    for (Tool* t : m_tools)
+        if (t->name() == name) return t;
+    return nullptr;
+}
+
+void MainWindow::selectTool(const QString& name) {
+    Tool* next = tool(name);
+    if (!next) return;
+    m_currentTool = next;
+    for (QAction* action : m_toolActions->actions())
+        if (action->data().toString() == name) action->setChecked(true);
+    for (auto& [id, view] : m_views) view->setTool(nullptr);
+    if (FloorView* view = currentView()) view->setTool(next);
+}
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(QStringLiteral("&File"));
+    file->addAction(QStringLiteral("&New"), QKeySequence::New, this, &MainWindow::newDocument);
+    file->addAction(QStringLiteral("&Open…"), QKeySequence::Open, this, &MainWindow::open);
+    file->addAction(QStringLiteral("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(QStringLiteral("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addSeparator();
+    file->addAction(QStringLiteral("&Import ILC layout…"), this, &MainWindow::importIlc);
+    file->addAction(QStringLiteral("Export &glTF…"), this, &MainWindow::exportGltf);
+    file->addAction(QStringLiteral("Export &SVG of this floor…"), this, &MainWindow::exportSvg);
+    file->addSeparator();
+    file->addAction(QStringLiteral("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(QStringLiteral("&Edit"));
+    QAction* undo = edit->addAction(QStringLiteral("&Undo"), QKeySequence::Undo, this, [this] { m_document->undoStack()->undo(); });
+    QAction* redo = edit->addAction(QStringLiteral("&Redo"), QKeySequence::Redo, this, [this] { m_document->undoStack()->redo(); });
+    undo->setObjectName(QStringLiteral("undo"));
+    redo->setObjectName(QStringLiteral("redo"));
+    edit->addSeparator();
+    edit->addAction(QStringLiteral("&Copy"), QKeySequence::Copy, this, &MainWindow::copySelection);
+    edit->addAction(QStringLiteral("&Paste onto this floor"), QKeySequence::Paste, this, &MainWindow::pasteClipboard);
+    edit->addAction(QStringLiteral("&Delete"), QKeySequence::Delete, this, &MainWindow::deleteSelection);
+    edit->addAction(QStringLiteral("Select &all on this floor"), QKeySequence::SelectAll, this, &MainWindow::selectAll);
+    edit->addSeparator();
+    edit->addAction(QStringLiteral("Rotate 90° left"), QKeySequence(Qt::CTRL | Qt::Key_L), this, [this] { rotateSelection(90); });
+    edit->addAction(QStringLiteral("Rotate 90° right"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] { rotateSelection(-90); });
+    edit->addAction(QStringLiteral("Rotate 15° left"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L), this, [this] { rotateSelection(15); });
+
+    QMenu* view = menuBar()->addMenu(QStringLiteral("&View"));
+    view->addAction(QStringLiteral("Zoom &in"), QKeySequence::ZoomIn, this, [this] { if (currentView()) currentView()->zoomBy(1.25); });
+    view->addAction(QStringLiteral("Zoom &out"), QKeySequence::ZoomOut, this, [this] { if (currentView()) currentView()->zoomBy(0.8); });
+    view->addAction(QStringLiteral("Zoom to &fit"), QKeySequence(Qt::CTRL | Qt::Key_0), this, [this] { if (currentView()) currentView()->zoomToFit(); });
+    auto toggle = [&](const QString& text, bool* flag) {
+        QAction* action = view->addAction(text);
+        action->setCheckable(true);
+        action->setChecked(*flag);
+        connect(action, &QAction::toggled, this, [this, flag](bool on) {
+            *flag = on;
+            refreshOverlays();
+        });
+    };
+    QAction* faint = view->addAction(QStringLiteral("Floors below and above"));
+    faint->setCheckable(true);
+    faint->setChecked(true);
+    connect(faint, &QAction::toggled, this, [this](bool on) {
+        for (auto& [id, v] : m_views) v->floorScene()->setShowFaintFloors(on);
+    });
+    toggle(QStringLiteral("Navigation &mesh"), &m_showNavMesh);
+    toggle(QStringLiteral("Navigation &grid"), &m_showNavGrid);
+    toggle(QStringLiteral("Wi-Fi &heatmap of the selected access point"), &m_showHeatmap);
+    view->actions().back()->setObjectName(QStringLiteral("heatmap"));
+
+    QMenu* build = menuBar()->addMenu(QStringLiteral("&Build"));
+    build->addAction(QStringLiteral("&Build map"), QKeySequence(Qt::CTRL | Qt::Key_B), this, &MainWindow::startBuild);
+    build->addAction(QStringLiteral("&Save map bundle…"), this, &MainWindow::saveBundle);
+
+    QToolBar* tools = addToolBar(QStringLiteral("Tools"));
+    tools->setObjectName(QStringLiteral("tools"));
+    const QList<QPair<QString, QKeySequence>> shortcuts{
+        {QStringLiteral("Select"), Qt::Key_S},       {QStringLiteral("Wall"), Qt::Key_W},
+        {QStringLiteral("Door"), Qt::Key_D},         {QStringLiteral("Window"), Qt::Key_N},
+        {QStringLiteral("Floor area"), Qt::Key_F},   {QStringLiteral("Floor cut-out"), Qt::Key_X},
+        {QStringLiteral("Room"), Qt::Key_R},         {QStringLiteral("Stair"), Qt::Key_T},
+        {QStringLiteral("Elevator"), Qt::Key_E},     {QStringLiteral("poi"), Qt::Key_I},
+        {QStringLiteral("access-point"), Qt::Key_A}, {QStringLiteral("beacon"), Qt::Key_B},
+        {QStringLiteral("reference"), Qt::Key_M},    {QStringLiteral("ground-truth"), Qt::Key_G},
+        {QStringLiteral("Calibrate background"), QKeySequence()}, {QStringLiteral("Route"), Qt::Key_U}};
+    for (const auto& [name, key] : shortcuts) {
+        QAction* action = tools->addAction(name);
+        action->setCheckable(true);
+        action->setData(name);
+        action->setShortcut(key);
+        action->setToolTip(QStringLiteral("%1 (%2)").arg(name, key.toString()));
+        m_toolActions->addAction(action);
+        connect(action, &QAction::triggered, this, [this, name = name] { selectTool(name); });
+    }
+
+    QToolBar* draw = addToolBar(QStringLiteral("Drawing"));
+    draw->setObjectName(QStringLiteral("drawing"));
+    auto* thickness = new QDoubleSpinBox;
+    thickness->setObjectName(QStringLiteral("wallThickness"));
+    thickness->setRange(0.01, 2.0);
+    thickness->setSingleStep(0.05);
+    thickness->setDecimals(2);
+    thickness->setSuffix(QStringLiteral(" m"));
+    thickness->setValue(m_defaults.wallThickness);
+    connect(thickness, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_defaults.wallThickness = v; });
+    draw->addWidget(new QLabel(QStringLiteral(" Wall ")));
+    draw->addWidget(thickness);
+    auto* material = new QComboBox;
+    material->setObjectName(QStringLiteral("wallMaterial"));
+    for (std::string_view name : enumNames<WallMaterial>()) material->addItem(QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size())));
+    connect(material, &QComboBox::currentTextChanged, this, [this](const QString& text) {
+        if (auto m = enumFromString<WallMaterial>(text.toStdString())) m_defaults.wallMaterial = *m;
+    });
+    draw->addWidget(material);
+    auto* stairKind = new QComboBox;
+    for (std::string_view name : enumNames<StairKind>()) stairKind->addItem(QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size())));
+    connect(stairKind, &QComboBox::currentTextChanged, this, [this](const QString& text) {
+        if (auto k = enumFromString<StairKind>(text.toStdString())) m_defaults.stairKind = *k;
+    });
+    draw->addWidget(new QLabel(QStringLiteral(" Stair ")));
+    draw->addWidget(stairKind);
+    draw->addSeparator();
+    QAction* snap = draw->addAction(QStringLiteral("Snap"));
+    snap->setCheckable(true);
+    snap->setChecked(true);
+    snap->setToolTip(QStringLiteral("Snap to corners, midpoints, walls, 15° steps and the grid (hold Ctrl to place freely)"));
+    connect(snap, &QAction::toggled, this, [this](bool on) { m_snap.enabled = on; });
+    auto* grid = new QComboBox;
+    for (const char* step : {"0.01", "0.05", "0.1", "0.25", "0.5", "1"}) grid->addItem(QString::fromLatin1(step));
+    grid->setCurrentText(QStringLiteral("0.1"));
+    grid->setToolTip(QStringLiteral("Grid step for snapping (m)"));
+    connect(grid, &QComboBox::currentTextChanged, this, [this](const QString& text) { m_snap.gridStep = text.toDouble(); });
+    draw->addWidget(grid);
+}
+
+void MainWindow::createDocks() {
+    auto dock = [&](const QString& title, QWidget* widget, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(title);
+        d->setWidget(widget);
+        addDockWidget(area, d);
+        return d;
+    };
+    dock(QStringLiteral("Floors"), m_floors, Qt::LeftDockWidgetArea);
+    dock(QStringLiteral("Properties"), m_properties, Qt::RightDockWidgetArea);
+    dock(QStringLiteral("Issues"), m_issues, Qt::BottomDockWidgetArea);
+    connect(m_floors, &FloorsPanel::currentFloorChanged, this, [this](const std::string& id) { setCurrentFloor(id); });
+    connect(m_floors, &FloorsPanel::status, this, &MainWindow::showStatus);
+    connect(m_floors, &FloorsPanel::backgroundRequested, this, &MainWindow::setBackground);
+    connect(m_floors, &FloorsPanel::calibrationRequested, this, [this] { selectTool(QStringLiteral("Calibrate background")); });
+    connect(m_properties, &PropertyPanel::status, this, &MainWindow::showStatus);
+    connect(m_issues, &IssuesPanel::elementActivated, this, &MainWindow::activateElement);
+}
+
+void MainWindow::setDocument(std::unique_ptr<Document> document) {
+    for (Tool* t : m_tools) t->deactivate();
+    m_autosaver.reset();
+    m_properties->setDocument(nullptr);
+    m_floors->setDocument(nullptr);
+    for (auto& [id, view] : m_views) delete view;
+    m_views.clear();
+    m_builtMap.reset();
+    m_routeByFloor.clear();
+    m_document = std::move(document);
+    connect(m_document.get(), &Document::changed, this, &MainWindow::onDocumentChanged);
+    connect(m_document.get(), &Document::dirtyChanged, this, &MainWindow::updateTitle);
+    connect(m_document.get(), &Document::filePathChanged, this, &MainWindow::updateTitle);
+    m_autosaver = std::make_unique<Autosaver>(*m_document, RecoveryStore(m_recoveryDirectory), 20'000);
+    m_properties->setDocument(m_document.get());
+    m_floors->setDocument(m_document.get());
+    rebuildViews();
+    m_3dStale = true;
+    if (m_view3d) m_view3d->frameNextBuilding();
+    if (m_tabs->currentIndex() == 1) update3d();
+    m_issues->setDiagnostics(m_document->diagnostics());
+    if (!m_currentTool) selectTool(QStringLiteral("Select"));
+    else selectTool(m_currentTool->name());
+    updateTitle();
+}
+
+void MainWindow::rebuildViews() {
+    const std::string current = m_floors->currentFloor();
+    for (Tool* t : m_tools) t->deactivate();
+    // Later: a floor change may come from an undo shortcut delivered to one of these views.
+    for (auto& [id, view] : m_views) {
+        m_stack->removeWidget(view);
+        view->deleteLater();
+    }
+    m_views.clear();
+    m_stale.clear();
+    for (const Floor& floor : m_document->building().floors) {
+        auto* scene = new FloorScene(*m_document, floor.id);
+        auto* view = new FloorView(scene, &m_snap);
+        scene->setParent(view);
+        connect(scene, &FloorScene::selectionIdsChanged, this, &MainWindow::onSelectionChanged);
+        m_stack->addWidget(view);
+        m_views[floor.id] = view;
+    }
+    m_isolateFloor->clear();
+    m_isolateFloor->addItem(QStringLiteral("All floors"), QString());
+    for (const Floor& floor : m_document->building().floors)
+        m_isolateFloor->addItem(QStringLiteral("Only %1 (%2)").arg(QString::fromStdString(floor.name), QString::fromStdString(floor.id)),
+                                QString::fromStdString(floor.id));
+    if (m_view3d) m_view3d->setIsolatedFloor({});
+    refreshOverlays();
+    setCurrentFloor(current.empty() && !m_document->building().floors.empty() ? m_document->building().floors.front().id : current);
+    for (auto& [id, view] : m_views) QTimer::singleShot(0, view, [view] { view->zoomToFit(); });
+}
+
+FloorView* MainWindow::currentView() const {
+    return qobject_cast<FloorView*>(m_stack->currentWidget());
+}
+
+FloorScene* MainWindow::currentScene() const {
+    FloorView* view = currentView();
+    return view ? view->floorScene() : nullptr;
+}
+
+std::string MainWindow::currentFloor() const {
+    FloorScene* scene = currentScene();
+    return scene ? scene->floorId() : std::string{};
+}
+
+void MainWindow::setCurrentFloor(const std::string& floorId) {
+    const auto it = m_views.find(floorId);
+    if (it == m_views.end()) return;
+    if (m_stale[floorId]) {
+        it->second->floorScene()->rebuild();
+        m_stale[floorId] = false;
+    }
+    if (FloorView* old = currentView(); old && old != it->second) old->setTool(nullptr);
+    m_stack->setCurrentWidget(it->second);
+    if (m_currentTool) it->second->setTool(m_currentTool);
+    m_floors->setCurrentFloor(floorId);
+    onSelectionChanged();
+}
+
+void MainWindow::onDocumentChanged(const ChangeEvent& event) {
+    if (event.type != ChangeEvent::Type::Elements) {
+        // Floors were added, removed or reordered, or their properties changed.
+        bool sameFloors = m_views.size() == m_document->building().floors.size();
+        for (const Floor& floor : m_document->building().floors) sameFloors = sameFloors && m_views.count(floor.id);
+        if (!sameFloors) rebuildViews();
+    }
+    // Every floor's drawing can show a neighbour (faint floors), so all go stale; the visible one redraws now.
+    for (auto& [id, view] : m_views) m_stale[id] = true;
+    if (FloorScene* scene = currentScene()) {
+        // Drop selected ids that no longer exist (deleted, undone).
+        std::vector<std::string> kept;
+        for (const std::string& id : scene->selectedIds())
+            if (findElement(m_document->building(), id)) kept.push_back(id);
+        scene->rebuild();
+        scene->setSelectedIds(kept);
+        m_stale[scene->floorId()] = false;
+    }
+    m_properties->refresh();
+    m_floors->refresh();
+    m_validationTimer->start();
+    m_3dStale = true;
+    if (m_tabs->currentIndex() == 1) update3d();
+}
+
+BuildingView3D* MainWindow::view3d() {
+    if (!m_view3d) {
+        m_view3d = new BuildingView3D;
+        m_page3d->layout()->addWidget(m_view3d);
+    }
+    return m_view3d;
+}
+
+void MainWindow::update3d() {
+    if (!m_3dStale || !m_document) return;
+    view3d()->setBuilding(m_document->building());
+    m_3dStale = false;
+}
+
+void MainWindow::onSelectionChanged() {
+    FloorScene* scene = currentScene();
+    m_properties->setSelection(scene ? scene->selectedIds() : std::vector<std::string>{});
+    if (m_showHeatmap) refreshOverlays();
+}
+
+void MainWindow::refreshOverlays() {
+    std::string heatmapAp;
+    if (FloorScene* scene = currentScene())
+        for (const std::string& id : scene->selectedIds())
+            if (const auto placed = findElement(m_document->building(), id); placed && kindOf(placed->value) == ElementKind::AccessPoint)
+                heatmapAp = id;
+    for (auto& [id, view] : m_views) {
+        FloorScene* scene = view->floorScene();
+        const bool built = m_builtMap && m_builtMap->ok;
+        scene->setNavMeshOverlay(built && m_showNavMesh ? m_builtMap->navTriangles(id) : std::vector<QPolygonF>{});
+        scene->setNavGridOverlay(built && m_showNavGrid ? m_builtMap->gridPoints(id) : std::vector<QPointF>{});
+        scene->setHeatmapOverlay(built && m_showHeatmap && !heatmapAp.empty() ? m_builtMap->heatmap(id, heatmapAp)
+                                                                              : std::vector<std::pair<QPolygonF, QColor>>{});
+        const auto route = m_routeByFloor.find(id);
+        scene->setRouteOverlay(route == m_routeByFloor.end() ? QPolygonF() : route->second);
+    }
+}
+
+void MainWindow::startBuild() {
+    if (m_build->isRunning()) return;
+    auto* dialog = new QProgressDialog(QStringLiteral("Building the map…"), QStringLiteral("Cancel"), 0, 100, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setMinimumDuration(300);
+    dialog->setValue(0);
+    connect(m_build, &BuildController::progress, dialog, [dialog](int percent, const QString& stage) {
+        dialog->setValue(percent);
+        dialog->setLabelText(QStringLiteral("Building the map: %1").arg(stage));
+    });
+    connect(dialog, &QProgressDialog::canceled, m_build, &BuildController::cancel);
+    connect(m_build, &BuildController::finished, dialog, &QProgressDialog::close);
+    connect(m_build, &BuildController::canceled, dialog, &QProgressDialog::close);
+    showStatus(QStringLiteral("Building the map…"));
+    m_build->start(m_document->building());
+}
+
+void MainWindow::applyBuiltMap(std::shared_ptr<BuiltMap> map) {
+    m_builtMap = std::move(map);
+    m_routeByFloor.clear();
+    std::vector<Diagnostic> diagnostics = m_document->diagnostics();
+    for (const Diagnostic& d : m_builtMap->diagnostics)
+        if (std::find(diagnostics.begin(), diagnostics.end(), d) == diagnostics.end()) diagnostics.push_back(d);
+    m_issues->setDiagnostics(diagnostics);
+    refreshOverlays();
+    showStatus(QString::fromStdString(m_builtMap->summary));
+}
+
+void MainWindow::activateElement(const std::string& id) {
+    const auto placed = findElement(m_document->building(), id);
+    std::string floor;
+    if (placed) floor = floorOfElement(m_document->building(), placed->value);
+    else if (findFloor(m_document->building(), id)) floor = id;
+    if (placed && kindOf(placed->value) == ElementKind::Elevator) {
+        const auto& floors = std::get<Elevator>(placed->value).floors;
+        if (!floors.empty()) floor = floors.front();
+    }
+    if (!floor.empty()) setCurrentFloor(floor);
+    m_tabs->setCurrentIndex(0);
+    if (FloorScene* scene = currentScene(); scene && placed) {
+        scene->setSelectedIds({id});
+        for (QGraphicsItem* item : scene->items())
+            if (item->data(FloorScene::kIdRole).toString().toStdString() == id) currentView()->ensureVisible(item);
+    }
+    showStatus(placed ? QStringLiteral("Selected %1").arg(QString::fromStdString(id))
+                      : QStringLiteral("'%1' is not an element of the building").arg(QString::fromStdString(id)));
+}
+
+void MainWindow::showStatus(const QString& message) {
+    if (!message.isEmpty()) statusBar()->showMessage(message, 8000);
+}
+
+void MainWindow::updateTitle() {
+    const QString path = m_document->filePath();
+    const QString name = path.isEmpty() ? QStringLiteral("untitled") : QFileInfo(path).fileName();
+    setWindowTitle(QStringLiteral("%1%2 — floor-editor").arg(name, m_document->isDirty() ? QStringLiteral(" *") : QString()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    // A deliberate close: the recovery file of this document is no longer needed.
+    RecoveryStore(m_recoveryDirectory).discard(m_document->filePath());
+    event->accept();
+}
+
+}  // namespace libfloor::editor

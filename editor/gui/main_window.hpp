@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The editor window: one floor view per floor (stacked, the floors panel picks one), the 3D
+// view, the tools, the panels (floors, properties, issues) and the file, edit, view and build
+// menus. It owns the open Document; panels and tools read it and edit it only through its
+// commands.
+
+#include "gui/draw_defaults.hpp"
+#include "gui/snapping.hpp"
+
+#include <QMainWindow>
+#include <QPolygonF>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QActionGroup;
+class QLabel;
+class QStackedWidget;
+class QTabWidget;
+class QComboBox;
+class QTimer;
+
+namespace libfloor::editor {
+
+class Autosaver;
+class BuildController;
+class BuildingView3D;
+class Document;
+class FloorScene;
+class FloorView;
+class FloorsPanel;
+class IssuesPanel;
+class PropertyPanel;
+class Tool;
+struct BuiltMap;
+struct ChangeEvent;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    // `recoveryDirectory` empty: the default (RecoveryStore::defaultDirectory()).
+    explicit MainWindow(QString recoveryDirectory = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    bool openFile(const QString& path);
+    void setDocument(std::unique_ptr<Document> document);
+    Document* document() const { return m_document.get(); }
+
+    // Offers the recovery files of an earlier session; true when one was restored.
+    bool offerRecovery();
+
+    FloorView* currentView() const;
+    FloorScene* currentScene() const;
+    std::string currentFloor() const;
+    void setCurrentFloor(const std::string& floorId);
+    void selectTool(const QString& name);
+    Tool* tool(const QString& name) const;
+    // Created when first shown: an OpenGL widget in the window needs a platform with OpenGL.
+    BuildingView3D* view3d();
+    BuildController* buildController() const { return m_build; }
+    std::shared_ptr<const BuiltMap> builtMap() const { return m_builtMap; }
+
+    // Writes <stem>-<floor>-2d.png for every floor, <stem>-3d.png and <stem>-<floor>-3d.png (the
+    // floor isolated in 3D) into `directory`.
+    bool saveScreenshots(const QString& directory, const QString& stem, QString* error);
+
+    void startBuild();
+    void applyBuiltMap(std::shared_ptr<BuiltMap> map);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createActions();
+    void createTools();
+    void createDocks();
+    void rebuildViews();
+    void onDocumentChanged(const ChangeEvent& event);
+    void onSelectionChanged();
+    void refreshOverlays();
+    void updateTitle();
+    void update3d();
+    void showStatus(const QString& message);
+    void activateElement(const std::string& id);
+
+    bool maybeSave();
+    bool save();
+    bool saveAs();
+    void newDocument();
+    void open();
+    void importIlc();
+    void exportGltf();
+    void exportSvg();
+    void setBackground();
+    void saveBundle();
+
+    void copySelection();
+    void pasteClipboard();
+    void deleteSelection();
+    void rotateSelection(double degrees);
+    void selectAll();
+
+    std::unique_ptr<Document> m_document;
+    std::unique_ptr<Autosaver> m_autosaver;
+    QString m_recoveryDirectory;
+    DrawDefaults m_defaults;
+    SnapSettings m_snap;
+    std::map<std::string, FloorView*> m_views;
+    std::map<std::string, bool> m_stale;
+    QTabWidget* m_tabs;
+    QStackedWidget* m_stack;
+    BuildingView3D* m_view3d;
+    QWidget* m_page3d;
+    QComboBox* m_isolateFloor;
+    bool m_3dStale = true;
+    FloorsPanel* m_floors;
+    PropertyPanel* m_properties;
+    IssuesPanel* m_issues;
+    QTimer* m_validationTimer;
+    QActionGroup* m_toolActions;
+    std::vector<Tool*> m_tools;
+    Tool* m_currentTool = nullptr;
+    BuildController* m_build;
+    std::shared_ptr<BuiltMap> m_builtMap;
+    bool m_showNavMesh = true;
+    bool m_showNavGrid = false;
+    bool m_showHeatmap = false;
+    std::map<std::string, QPolygonF> m_routeByFloor;
+};
+
+}  // namespace libfloor::editor

@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MainWindow: files (open, save, recovery, import, export), the clipboard and screenshots.
+#include "gui/main_window.hpp"
+
+#include "core/clipboard_json.hpp"
+#include "core/document.hpp"
+#include "core/document_edits.hpp"
+#include "core/element_store.hpp"
+#include "core/recovery_store.hpp"
+#include "gui/background_image.hpp"
+#include "gui/build_controller.hpp"
+#include "gui/building_view_3d.hpp"
+#include "gui/built_map.hpp"
+#include "gui/floor_scene.hpp"
+#include "gui/floor_view.hpp"
+#include "gui/scene_coordinates.hpp"
+
+#include <libfloor/export/floor_svg.hpp>
+#include <libfloor/export/mesh_export.hpp>
+#include <libfloor/geometry/building_mesh.hpp>
+#include <libfloor/import/ilc_import.hpp>
+#include <libfloor/io/atomic_file.hpp>
+#include <libfloor/io/floorplan_json.hpp>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QDateTime>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QTabWidget>
+
+namespace libfloor::editor {
+namespace {
+
+constexpr const char* kFloorplanFilter = "Floorplans (*.floorplan.json);;JSON (*.json)";
+
+QString describe(const std::vector<Diagnostic>& diagnostics, const QString& file, std::size_t limit = 8) {
+    QStringList lines;
+    for (std::size_t i = 0; i < diagnostics.size() && i < limit; ++i)
+        lines << QString::fromStdString(formatDiagnostic(diagnostics[i], QFileInfo(file).fileName().toStdString()));
+    if (diagnostics.size() > limit) lines << QStringLiteral("… and %1 more").arg(diagnostics.size() - limit);
+    return lines.join('\n');
+}
+
+}  // namespace
+
+bool MainWindow::maybeSave() {
+    if (!m_document || !m_document->isDirty()) return true;
+    const auto answer = QMessageBox::warning(this, QStringLiteral("Unsaved changes"),
+                                             QStringLiteral("The building has unsaved changes. Save them?"),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+bool MainWindow::save() {
+    if (m_document->filePath().isEmpty()) return saveAs();
+    QString error;
+    if (!m_document->save(m_document->filePath(), &error)) {
+        QMessageBox::critical(this, QStringLiteral("Save failed"), error);
+        return false;
+    }
+    showStatus(QStringLiteral("Saved %1").arg(m_document->filePath()));
+    return true;
+}
+
+bool MainWindow::saveAs() {
+    QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Save floorplan"), m_document->filePath(),
+                                                QString::fromLatin1(kFloorplanFilter));
+    if (path.isEmpty()) return false;
+    if (!path.endsWith(QLatin1String(".json"))) path += QStringLiteral(".floorplan.json");
+    const QString previous = m_document->filePath();
+    QString error;
+    if (!m_document->save(path, &error)) {
+        QMessageBox::critical(this, QStringLiteral("Save failed"), error);
+        return false;
+    }
+    RecoveryStore(m_recoveryDirectory).discard(previous);
+    showStatus(QStringLiteral("Saved %1").arg(path));
+    return true;
+}
+
+void MainWindow::newDocument() {
+    if (!maybeSave()) return;
+    RecoveryStore(m_recoveryDirectory).discard(m_document->filePath());
+    Building building;
+    building.id = "building";
+    building.name = "New building";
+    Floor floor;
+    floor.id = "F0";
+    floor.name = "Ground floor";
+    building.floors.push_back(floor);
+    setDocument(std::make_unique<Document>(std::move(building)));
+}
+
+void MainWindow::open() {
+    if (!maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Open floorplan"), QString(),
+                                                      QString::fromLatin1(kFloorplanFilter));
+    if (!path.isEmpty()) openFile(path);
+}
+
+bool MainWindow::openFile(const QString& path) {
+    std::vector<Diagnostic> diagnostics;
+    auto document = Document::open(path, &diagnostics);
+    if (!document) {
+        QMessageBox::critical(this, QStringLiteral("Cannot open %1").arg(QFileInfo(path).fileName()), describe(diagnostics, path));
+        return false;
+    }
+    RecoveryStore(m_recoveryDirectory).discard(m_document->filePath());
+    setDocument(std::move(document));
+    showStatus(QStringLiteral("Opened %1").arg(path));
+    return true;
+}
+
+bool MainWindow::offerRecovery() {
+    const RecoveryStore store(m_recoveryDirectory);
+    for (const RecoveryEntry& entry : store.entries()) {
+        const QString when = QFileInfo(entry.recoveryFile).lastModified().toString(Qt::ISODate);
+        const QString what = entry.documentPath.isEmpty() ? QStringLiteral("an unsaved building") : entry.documentPath;
+        const auto answer = QMessageBox::question(
+            this, QStringLiteral("Recover unsaved work?"),
+            QStringLiteral("The editor found unsaved work on %1 from %2.\nRecover it? (No discards it.)").arg(what, when),
+            QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel);
+        if (answer == QMessageBox::Cancel) return false;
+        if (answer == QMessageBox::No) {
+            store.discard(entry.documentPath);
+            continue;
+        }
+        const LoadResult loaded = loadFloorplan(entry.recoveryFile.toStdString());
+        if (!loaded.building) {
+            QMessageBox::critical(this, QStringLiteral("Recovery failed"), describe(loaded.diagnostics, entry.recoveryFile));
+            continue;
+        }
+        auto document = std::make_unique<Document>(*loaded.building, entry.documentPath);
+        document->markUnsaved();
+        setDocument(std::move(document));
+        showStatus(QStringLiteral("Recovered unsaved work; save it to keep it"));
+        return true;
+    }
+    return false;
+}
+
+void MainWindow::importIlc() {
+    if (!maybeSave()) return;
+    const QString root = QFileDialog::getExistingDirectory(this, QStringLiteral("ILC site folder (holding one folder per floor)"));
+    if (root.isEmpty()) return;
+    std::vector<std::string> floors;
+    for (const QFileInfo& info : QDir(root).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
+        if (QFileInfo::exists(info.filePath() + QStringLiteral("/geojson_map.json"))) floors.push_back(info.filePath().toStdString());
+    if (floors.empty()) {
+        QMessageBox::critical(this, QStringLiteral("Import failed"),
+                              QStringLiteral("%1 holds no floor folders with a geojson_map.json.").arg(root));
+        return;
+    }
+    IlcLayoutOptions options;
+    options.outputDirectory = root.toStdString();
+    ImportResult result = importIlcLayout(floors, options);
+    if (!result.building) {
+        QMessageBox::critical(this, QStringLiteral("Import failed"), describe(result.diagnostics, root));
+        return;
+    }
+    auto document = std::make_unique<Document>(std::move(*result.building));
+    document->markUnsaved();
+    setDocument(std::move(document));
+    showStatus(QStringLiteral("Imported %1 floors from %2 (%3 warnings); save it as a floorplan")
+                   .arg(floors.size()).arg(root).arg(result.diagnostics.size()));
+}
+
+void MainWindow::exportGltf() {
+    QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Export 3D model"), QString(),
+                                                QStringLiteral("glTF binary (*.glb);;glTF (*.gltf);;Wavefront OBJ (*.obj)"));
+    if (path.isEmpty()) return;
+    const auto format = meshFormatFromPath(path.toStdString());
+    if (!format) {
+        QMessageBox::critical(this, QStringLiteral("Export failed"), QStringLiteral("Use the extension .glb, .gltf or .obj."));
+        return;
+    }
+    const BuildingMesh mesh = buildBuildingMesh(m_document->building());
+    std::string error;
+    if (!exportMesh(mesh, m_document->building(), *format, path.toStdString(), {}, &error)) {
+        QMessageBox::critical(this, QStringLiteral("Export failed"), QString::fromStdString(error));
+        return;
+    }
+    showStatus(QStringLiteral("Exported %1").arg(path));
+}
+
+void MainWindow::exportSvg() {
+    const std::string floor = currentFloor();
+    QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Export plan of %1").arg(QString::fromStdString(floor)),
+                                                QString::fromStdString(floor) + QStringLiteral(".svg"), QStringLiteral("SVG (*.svg)"));
+    if (path.isEmpty()) return;
+    std::vector<Diagnostic> diagnostics;
+    const std::string svg = renderFloorSvg(m_document->building(), floor, {}, &diagnostics);
+    std::string error;
+    if (svg.empty() || !writeFileAtomically(path.toStdString(), svg, &error)) {
+        QMessageBox::critical(this, QStringLiteral("Export failed"), svg.empty() ? describe(diagnostics, path) : QString::fromStdString(error));
+        return;
+    }
+    showStatus(QStringLiteral("Exported %1").arg(path));
+}
+
+void MainWindow::setBackground() {
+    const std::string floorId = currentFloor();
+    if (floorId.empty()) return;
+    const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Background of %1").arg(QString::fromStdString(floorId)),
+                                                      QString(), backgroundFileFilter());
+    if (path.isEmpty()) return;
+    QString error;
+    const QImage image = loadBackgroundImage(path, 0, &error);
+    if (image.isNull()) {
+        QMessageBox::critical(this, QStringLiteral("Background"), error);
+        return;
+    }
+    FloorBackground background;
+    // Stored relative to the floorplan once it has a file, so the two can move together.
+    const QString base = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
+    background.path = (base.isEmpty() ? path : QDir(base).relativeFilePath(path)).toStdString();
+    // 5 cm per pixel until calibrated: a typical scanned plan then comes out building-sized.
+    background.width = image.width() * 0.05;
+    background.height = image.height() * 0.05;
+    background.locked = false;
+    showStatus(setFloorBackground(*m_document, floorId, background));
+    showStatus(QStringLiteral("Background set; calibrate it with two points of known distance"));
+}
+
+void MainWindow::saveBundle() {
+    if (!m_builtMap || !m_builtMap->ok) {
+        QMessageBox::information(this, QStringLiteral("Map bundle"), QStringLiteral("Build the map first (Build ▸ Build map)."));
+        return;
+    }
+    const QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Save map bundle"), QString(), QStringLiteral("Map bundles (*.fmap);;All files (*)"));
+    if (path.isEmpty()) return;
+    std::string error;
+    const std::string_view bytes(reinterpret_cast<const char*>(m_builtMap->bytes.data()), m_builtMap->bytes.size());
+    if (!writeFileAtomically(path.toStdString(), bytes, &error)) QMessageBox::critical(this, QStringLiteral("Save failed"), QString::fromStdString(error));
+    else showStatus(QStringLiteral("Saved %1").arg(path));
+}
+
+void MainWindow::copySelection() {
+    FloorScene* scene = currentScene();
+    if (!scene || scene->selectedIds().empty()) return;
+    const std::string text = copyElements(m_document->building(), scene->floorId(), scene->selectedIds());
+    QApplication::clipboard()->setText(QString::fromStdString(text));
+    showStatus(QStringLiteral("Copied %1 elements").arg(scene->selectedIds().size()));
+}
+
+void MainWindow::pasteClipboard() {
+    FloorScene* scene = currentScene();
+    if (!scene) return;
+    std::vector<std::string> ids;
+    const std::string text = QApplication::clipboard()->text().toStdString();
+    // Pasting onto the floor it came from puts the copy beside the original; onto another floor, in place.
+    const bool sameFloor = copiedFromFloor(text) == scene->floorId();
+    const QString error = pasteElements(*m_document, text, scene->floorId(), sameFloor ? Vec2{1, -1} : Vec2{}, &ids);
+    if (!error.isEmpty()) {
+        showStatus(error);
+        return;
+    }
+    scene->setSelectedIds(ids);
+}
+
+void MainWindow::deleteSelection() {
+    FloorScene* scene = currentScene();
+    if (!scene || scene->selectedIds().empty()) return;
+    showStatus(removeElements(*m_document, scene->selectedIds()));
+}
+
+void MainWindow::rotateSelection(double degrees) {
+    FloorScene* scene = currentScene();
+    if (!scene || scene->selectedIds().empty()) return;
+    showStatus(rotateElements(*m_document, scene->selectedIds(), degrees));
+}
+
+void MainWindow::selectAll() {
+    if (FloorScene* scene = currentScene()) scene->setSelectedIds(elementsOnFloor(m_document->building(), scene->floorId()));
+}
+
+bool MainWindow::saveScreenshots(const QString& directory, const QString& stem, QString* error) {
+    if (!QDir().mkpath(directory)) {
+        if (error) *error = QStringLiteral("Cannot create %1").arg(directory);
+        return false;
+    }
+    m_tabs->setCurrentIndex(0);
+    for (const Floor& floor : m_document->building().floors) {
+        setCurrentFloor(floor.id);
+        QApplication::processEvents();
+        currentView()->zoomToFit();
+        QApplication::processEvents();
+        const QString file = QDir(directory).filePath(QStringLiteral("%1-%2-2d.png").arg(stem, QString::fromStdString(floor.id)));
+        if (!grab().save(file)) {
+            if (error) *error = QStringLiteral("Cannot write %1").arg(file);
+            return false;
+        }
+    }
+    m_tabs->setCurrentIndex(1);
+    QApplication::processEvents();
+    const QString file = QDir(directory).filePath(QStringLiteral("%1-3d.png").arg(stem));
+    if (!view3d()->grabFramebuffer().save(file)) {
+        if (error) *error = QStringLiteral("Cannot write %1").arg(file);
+        return false;
+    }
+    // Each floor on its own, as the floor isolation shows it.
+    for (const Floor& floor : m_document->building().floors) {
+        view3d()->setIsolatedFloor(floor.id);
+        const QString isolated = QDir(directory).filePath(QStringLiteral("%1-%2-3d.png").arg(stem, QString::fromStdString(floor.id)));
+        if (!view3d()->grabFramebuffer().save(isolated)) {
+            if (error) *error = QStringLiteral("Cannot write %1").arg(isolated);
+            return false;
+        }
+    }
+    view3d()->setIsolatedFloor({});
+    m_tabs->setCurrentIndex(0);
+    return true;
+}
+
+}  // namespace libfloor::editor

@@ -1,0 +1,25 @@
+# The editor: the document and command layer with GoogleTest (no widgets), the widgets with
+# QTest under QT_QPA_PLATFORM=offscreen.
+floor_add_test(test_editor_core
+    SOURCES
+        test_edit_cases.cpp
+        test_commands.cpp
+        test_element_properties.cpp
+        test_recovery.cpp
+    LIBS floor_editor_core)
+
+# Widget tests: QTest, offscreen (no display needed). The 3D view needs OpenGL and is covered
+# by scripts/editor-screenshots.sh under xvfb instead.
+if(TARGET floor_editor_gui)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+    add_executable(test_editor_widgets test_editor_widgets.cpp)
+    set_target_properties(test_editor_widgets PROPERTIES AUTOMOC ON)
+    target_link_libraries(test_editor_widgets PRIVATE floor_editor_gui Qt6::Test)
+    target_compile_features(test_editor_widgets PRIVATE cxx_std_20)
+    target_compile_definitions(test_editor_widgets PRIVATE
+        FLOOR_SOURCE_DIR="${FLOOR_SOURCE_DIR}" FLOOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_test(NAME test_editor_widgets COMMAND test_editor_widgets)
+    set_tests_properties(test_editor_widgets PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/editor/runtime"
+        TIMEOUT 120)
+endif()

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The command layer beyond the golden cases: merging, dirty state, saving, error messages.
+
+#include "core/clipboard_json.hpp"
+#include "core/document.hpp"
+#include "core/document_edits.hpp"
+#include "core/edit_script.hpp"
+#include "core/element_store.hpp"
+
+#include <libfloor/io/atomic_file.hpp>
+#include <libfloor/io/floorplan_json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using namespace libfloor;
+using namespace libfloor::editor;
+
+namespace {
+
+Building twoFloors() {
+    const fs::path input = fs::path(FLOOR_SOURCE_DIR) / "tests/editor/cases/set-properties/input.floorplan.json";
+    LoadResult loaded = loadFloorplan(input.string());
+    EXPECT_TRUE(loaded.building);
+    return loaded.building.value_or(Building{});
+}
+
+fs::path scratchDir(const std::string& name) {
+    const fs::path dir = fs::path(FLOOR_BINARY_DIR) / "tests/editor/scratch" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+TEST(Commands, DragIsOneUndoStepAndTwoDragsAreTwo) {
+    Document document(twoFloors());
+    EditScript script(document);
+    ASSERT_EQ(script.run("drag F0-room-1 1 0 8\ndrag F0-room-1 0 1 5").toStdString(), "");
+    EXPECT_EQ(document.undoStack()->count(), 2);
+    const auto room = std::get<Room>(findElement(document.building(), "F0-room-1")->value);
+    EXPECT_DOUBLE_EQ(room.points[0].x, 1.0);
+    EXPECT_DOUBLE_EQ(room.points[0].y, 1.0);
+    document.undoStack()->undo();
+    const auto afterUndo = std::get<Room>(findElement(document.building(), "F0-room-1")->value);
+    EXPECT_DOUBLE_EQ(afterUndo.points[0].x, 1.0);
+    EXPECT_DOUBLE_EQ(afterUndo.points[0].y, 0.0);
+}
+
+TEST(Commands, MergeableMovesOfOtherElementsStaySeparate) {
+    Document document(twoFloors());
+    ASSERT_TRUE(moveElements(document, {"F0-wall-1"}, {1, 0}).isEmpty());
+    ASSERT_TRUE(moveElements(document, {"F0-wall-2"}, {1, 0}, true).isEmpty());
+    EXPECT_EQ(document.undoStack()->count(), 2);
+}
+
+TEST(Commands, SaveIsAtomicAndMakesTheDocumentClean) {
+    const fs::path dir = scratchDir("save");
+    Document document(twoFloors());
+    ASSERT_TRUE(setProperty(document, {"F0-wall-1"}, "thickness", "0.4").isEmpty());
+    EXPECT_TRUE(document.isDirty());
+    QString error;
+    const QString path = QString::fromStdString((dir / "saved.floorplan.json").string());
+    ASSERT_TRUE(document.save(path, &error)) << error.toStdString();
+    EXPECT_FALSE(document.isDirty());
+    EXPECT_EQ(document.filePath(), path);
+    EXPECT_EQ(readFile(path.toStdString()).value_or(""), serializeFloorplan(document.building()));
+
+    // Undo after a save makes it dirty again; redo returns to the saved state.
+    document.undoStack()->undo();
+    EXPECT_TRUE(document.isDirty());
+    document.undoStack()->redo();
+    EXPECT_FALSE(document.isDirty());
+
+    // A save that cannot be written reports the path and leaves the document dirty.
+    ASSERT_TRUE(setProperty(document, {"F0-wall-1"}, "thickness", "0.5").isEmpty());
+    const QString bad = QString::fromStdString((dir / "missing-folder" / "x.floorplan.json").string());
+    EXPECT_FALSE(document.save(bad, &error));
+    EXPECT_TRUE(error.contains("missing-folder")) << error.toStdString();
+    EXPECT_TRUE(document.isDirty());
+    EXPECT_EQ(document.filePath(), path);
+}
+
+TEST(Commands, OpenReportsWhyAFileCannotBeRead) {
+    const fs::path dir = scratchDir("open");
+    ASSERT_TRUE(writeFileAtomically((dir / "broken.floorplan.json").string(), "{ \"formatVersion\": 1, "));
+    std::vector<Diagnostic> diagnostics;
+    EXPECT_EQ(Document::open(QString::fromStdString((dir / "broken.floorplan.json").string()), &diagnostics), nullptr);
+    ASSERT_FALSE(diagnostics.empty());
+    EXPECT_EQ(diagnostics.front().code, "json-syntax");
+}
+
+TEST(Commands, BadPropertyTextNamesElementAndKeyAndChangesNothing) {
+    Document document(twoFloors());
+    const QString error = setProperty(document, {"F0-wall-1"}, "thickness", "thick");
+    EXPECT_EQ(error.toStdString(), "wall 'F0-wall-1': thickness: 'thick' is not a number");
+    EXPECT_EQ(setProperty(document, {"F0-wall-1"}, "thickness", "-1").toStdString(),
+              "wall 'F0-wall-1': thickness: must be greater than 0");
+    EXPECT_EQ(setProperty(document, {"F0-wall-1"}, "material", "cardboard").toStdString(),
+              "wall 'F0-wall-1': material: 'cardboard' is not one of concrete, brick, drywall, wood, glass, "
+              "metallized-glass, metal, unknown");
+    EXPECT_EQ(setProperty(document, {"F0-wall-1"}, "id", "F0-wall-2").toStdString(),
+              "The id 'F0-wall-2' is already used; choose another one.");
+    EXPECT_EQ(document.undoStack()->count(), 0);
+    EXPECT_FALSE(document.isDirty());
+}
+
+TEST(Commands, PasteGivesFreshIdsOnTheTargetFloor) {
+    Document document(twoFloors());
+    const std::string copied = copyElements(document.building(), "F0", {"F0-wall-1", "F0-room-1", "ap-1"});
+    std::vector<std::string> ids;
+    ASSERT_TRUE(pasteElements(document, copied, "F1", {0, 0}, &ids).isEmpty());
+    EXPECT_EQ(ids, (std::vector<std::string>{"F1-wall-1", "F1-room-1", "ap-2"}));
+    const auto wall = std::get<Wall>(findElement(document.building(), "F1-wall-1")->value);
+    ASSERT_EQ(wall.doors.size(), 1u);
+    EXPECT_EQ(wall.doors[0].id, "F1-door-1");
+    EXPECT_EQ(std::get<AccessPoint>(findElement(document.building(), "ap-2")->value).floor, "F1");
+    EXPECT_EQ(copiedFromFloor(copied), "F0");
+    EXPECT_EQ(copiedFromFloor("not json"), "");
+    // Pasting the same again onto F0 does not reuse any id.
+    ASSERT_TRUE(pasteElements(document, copied, "F0", {1, 1}, &ids).isEmpty());
+    EXPECT_EQ(ids, (std::vector<std::string>{"F0-wall-5", "F0-room-2", "ap-3"}));
+    EXPECT_EQ(document.undoStack()->count(), 2);
+}
+
+TEST(Commands, PasteRefusesTextThatIsNotCopiedElements) {
+    Document document(twoFloors());
+    EXPECT_TRUE(pasteElements(document, "hello", "F0", {0, 0}).startsWith("The clipboard does not hold floorplan elements"));
+    EXPECT_EQ(pasteElements(document, copyElements(document.building(), "F0", {}), "F0", {0, 0}).toStdString(),
+              "The clipboard holds no elements to paste.");
+    EXPECT_EQ(pasteElements(document, "{}", "F9", {0, 0}).toStdString(), "There is no floor 'F9' to paste onto.");
+    EXPECT_EQ(document.undoStack()->count(), 0);
+}
+
+TEST(Commands, ScriptErrorsNameTheLine) {
+    Document document(twoFloors());
+    EditScript script(document);
+    EXPECT_EQ(script.run("# fine\nmove F0-wall-1 1 0\nfrobnicate").toStdString(), "line 3: unknown command 'frobnicate'");
+    EXPECT_EQ(script.run("move F0-wall-9 1 0").toStdString(), "line 1: There is no element 'F0-wall-9'.");
+    EXPECT_EQ(script.run("add wall F7 start=0,0 end=1,0").toStdString(),
+              "line 1: There is no floor 'F7' to add the wall to.");
+    EXPECT_EQ(script.run("add wall F0 start=0,0,1").toStdString(),
+              "line 1: start: expected 2 numbers separated by commas, got '0,0,1'");
+    EXPECT_EQ(script.run("undo 5").toStdString(), "line 1: nothing to undo");
+}
+
+TEST(Commands, DiagnosticsFollowTheEdits) {
+    Document document(twoFloors());
+    auto namesWall = [&] {
+        for (const Diagnostic& d : document.diagnostics())
+            if (d.elementId == "F0-wall-5") return d.pointer;
+        return std::string{};
+    };
+    EXPECT_EQ(namesWall(), "");
+    EditScript script(document);
+    ASSERT_EQ(script.run("add wall F0 id=F0-wall-5 start=3,3 end=3,3").toStdString(), "");
+    EXPECT_EQ(namesWall(), "/floors/0/walls/4");
+    document.undoStack()->undo();
+    EXPECT_EQ(namesWall(), "");
+}
+
+TEST(Commands, CalibrationNeedsAnUnlockedBackground) {
+    Document document(twoFloors());
+    EXPECT_EQ(calibrateFloorBackground(document, "F0", {0, 0}, {1, 0}, 2).toStdString(),
+              "Floor 'F0' has no background to calibrate.");
+    FloorBackground background;
+    background.path = "plan.png";
+    background.width = 10;
+    background.height = 8;
+    ASSERT_TRUE(setFloorBackground(document, "F0", background).isEmpty());  // locked by default
+    EXPECT_EQ(calibrateFloorBackground(document, "F0", {0, 0}, {1, 0}, 2).toStdString(),
+              "The background of floor 'F0' is locked; unlock it (background.locked) to calibrate it.");
+    ASSERT_TRUE(setFloorProperty(document, "F0", "background.locked", "false").isEmpty());
+    EXPECT_EQ(calibrateFloorBackground(document, "F0", {1, 1}, {1, 1}, 2).toStdString(),
+              "Calibration of floor 'F0': the two calibration points coincide; click two points some distance apart");
+    ASSERT_TRUE(calibrateFloorBackground(document, "F0", {0, 0}, {1, 0}, 2).isEmpty());
+    EXPECT_DOUBLE_EQ(findFloor(document.building(), "F0")->background->width, 20.0);
+    EXPECT_EQ(document.undoStack()->count(), 3);
+}
+
+TEST(Commands, RemovingAFloorAndUndoingRestoresItsElements) {
+    Document document(twoFloors());
+    const std::string before = serializeFloorplan(document.building());
+    ASSERT_TRUE(removeFloor(document, "F0").isEmpty());
+    EXPECT_FALSE(findElement(document.building(), "F0-wall-1"));
+    document.undoStack()->undo();
+    EXPECT_EQ(serializeFloorplan(document.building()), before);
+    EXPECT_EQ(removeFloor(document, "F5").toStdString(), "There is no floor 'F5'.");
+}
+
+}  // namespace
