@@ -13,3 +13,7 @@ endfunction()
 
 add_subdirectory(wifi)
 add_subdirectory(nav)
+add_subdirectory(routing)
+add_subdirectory(bundle)
+add_subdirectory(localizer)
+add_subdirectory(simulation)

@@ -5,9 +5,42 @@ add_library(floor_runtime STATIC
     src/bundle_reader.cpp
     src/crc32.cpp
     src/ilc_walk_reader.cpp
+    src/c_api/floor_localizer.cpp
+    src/localizer/estimators.cpp
+    src/localizer/fixed_lag_smoother.cpp
+    src/localizer/localizer.cpp
+    src/localizer/localizer_map.cpp
+    src/localizer/motion_models.cpp
+    src/localizer/observation_likelihoods.cpp
+    src/localizer/parallel_runner.cpp
+    src/localizer/particle_filter.cpp
+    src/localizer/resampling.cpp
+    src/localizer/track_evaluation.cpp
+    src/localizer/track_plot.cpp
+    src/localizer/wifi_residuals.cpp
+    src/map_bundle.cpp
+    src/map_bundle/decode_access_points.cpp
+    src/map_bundle/decode_beacons.cpp
+    src/map_bundle/decode_display.cpp
+    src/map_bundle/decode_metadata.cpp
+    src/map_bundle/decode_nav_mesh.cpp
+    src/map_bundle/decode_places.cpp
+    src/map_bundle/decode_wifi_predictions.cpp
+    src/map_bundle/sectioned_payload.cpp
     src/nav_mesh_locator.cpp
     src/nav_mesh_sampler.cpp
     src/nav_grid.cpp
+    src/routing/destination_field.cpp
+    src/routing/funnel.cpp
+    src/routing/grid_distance_field.cpp
+    src/routing/line_walk.cpp
+    src/routing/route_assembly.cpp
+    src/routing/route_failure.cpp
+    src/routing/route_instructions.cpp
+    src/routing/route_places.cpp
+    src/routing/route_profile.cpp
+    src/routing/route_search.cpp
+    src/routing/router.cpp
     src/logs/ilc_sensor_events.cpp
     src/logs/ipin_log_reader.cpp
     src/logs/log_read_result.cpp
@@ -28,6 +61,18 @@ add_library(floor_runtime STATIC
     src/sensors/step_detector.cpp
     src/sensors/step_length.cpp
     src/sensors/wifi_observation.cpp
+    src/simulation/barometer_synthesis.cpp
+    src/simulation/bundle_walk.cpp
+    src/simulation/imu_synthesis.cpp
+    src/simulation/magnetometer_synthesis.cpp
+    src/simulation/phone_pose.cpp
+    src/simulation/radio_propagation.cpp
+    src/simulation/radio_synthesis.cpp
+    src/simulation/simulation_scene.cpp
+    src/simulation/trajectory.cpp
+    src/simulation/walk_plan.cpp
+    src/simulation/walk_simulator.cpp
+    src/simulation/waypoint_file.cpp
     src/status.cpp)
 add_library(libfloor::runtime ALIAS floor_runtime)
 target_include_directories(floor_runtime PUBLIC
@@ -35,5 +80,12 @@ target_include_directories(floor_runtime PUBLIC
     $<INSTALL_INTERFACE:include>)
 target_include_directories(floor_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 floor_target(floor_runtime)
+# The localizer runs prediction and evaluation on worker threads.
+find_package(Threads REQUIRED)
+target_link_libraries(floor_runtime PUBLIC Threads::Threads)
 
 add_subdirectory(tools/floor_localize)
+
+if(FLOOR_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
+endif()

@@ -11,3 +11,51 @@ floor_add_test(test_runtime_sensor_logs
     SOURCES sensors/test_log_readers.cpp sensors/test_sensor_pdr_real_walks.cpp
     LIBS libfloor::runtime)
 floor_add_test(test_runtime_nav_mesh SOURCES test_nav_mesh_locator.cpp LIBS libfloor::runtime)
+floor_add_test(test_runtime_routing
+    SOURCES routing/test_router.cpp routing/test_destination_field.cpp routing/test_route_bundle.cpp
+    LIBS libfloor::bundle libfloor::nav libfloor::io libfloor::runtime)
+add_test(NAME runtime.floor_localize_route
+    COMMAND ${CMAKE_COMMAND}
+        -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_route
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/routing/check_floor_localize_route.cmake)
+floor_add_test(test_runtime_simulation
+    SOURCES simulation/test_sim_gait.cpp simulation/test_sim_sensors.cpp
+    LIBS libfloor::runtime)
+floor_add_test(test_runtime_localizer_real
+    SOURCES localizer/test_localizer_real_ilc.cpp
+    LIBS libfloor::core libfloor::runtime)
+floor_add_test(test_runtime_localizer
+    SOURCES localizer/test_c_api.cpp localizer/test_filter_core.cpp localizer/test_localizer_simulated.cpp
+    LIBS libfloor::core libfloor::runtime)
+floor_add_test(test_runtime_simulation_bundle
+    SOURCES simulation/test_sim_bundle.cpp
+    LIBS libfloor::bundle libfloor::io libfloor::runtime)
+
+# MapBundle::open under libFuzzer + AddressSanitizer for a bounded time, in its own small build
+# of the runtime alone (runtime/fuzz); skipped without clang.
+add_test(NAME runtime.fuzz_map_bundle
+    COMMAND ${CMAKE_COMMAND}
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DBUILD_DIR=${PROJECT_BINARY_DIR}/fuzz-runtime
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSECONDS=20
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+set_tests_properties(runtime.fuzz_map_bundle PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 600)
+
+add_test(NAME runtime.floor_localize_info
+    COMMAND ${CMAKE_COMMAND}
+        -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_info
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_floor_localize_info.cmake)
+add_test(NAME runtime.floor_localize_simulate
+    COMMAND ${CMAKE_COMMAND}
+        -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_simulate
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/simulation/check_floor_localize_simulate.cmake)

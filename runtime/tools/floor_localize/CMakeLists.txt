@@ -4,7 +4,11 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(floor_localize
     main.cpp
-    pdr_command.cpp)
+    info_command.cpp
+    pdr_command.cpp
+    replay_command.cpp
+    route_command.cpp
+    simulate_command.cpp)
 set_target_properties(floor_localize PROPERTIES OUTPUT_NAME floor-localize)
 target_link_libraries(floor_localize PRIVATE libfloor::runtime CLI11::CLI11)
 floor_target(floor_localize)

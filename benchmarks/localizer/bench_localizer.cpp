@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The particle filter's cost per update (thesis 5.4: several thousand particles on a phone):
+// 1 000, 5 000 and 10 000 particles on a generated office building, every update a step with a
+// gyroscope turn, the eCompass, activity, barometer and a Wi-Fi scan of 30 access points, on one
+// thread and on every hardware thread; plus the same without Wi-Fi, and the filter's memory.
+// Prints a table; timing is never asserted anywhere.
+#include <libfloor/bundle/map_build.hpp>
+#include <libfloor/generate/building_generator.hpp>
+
+#include <libfloor_rt/localizer/localizer_map.hpp>
+#include <libfloor_rt/localizer/particle_filter.hpp>
+#include <libfloor_rt/map_bundle.hpp>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+namespace {
+
+using namespace libfloor::rt;
+using Clock = std::chrono::steady_clock;
+
+long peakRssKiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss;
+}
+
+// The 30 strongest predicted APs at a walkable point, as a scan with a little noise.
+WifiObservation scanAt(const LocalizerMap& map, const NavMeshLocator& locator, double x, double y, double z, std::size_t aps) {
+    WifiObservation scan;
+    const auto at = locator.locate({x, y, z});
+    if (!at) return scan;
+    const NavTriangle& t = map.mesh.triangles[at->triangle];
+    std::vector<std::pair<double, std::uint32_t>> values;
+    for (std::uint32_t ap = 0; ap < map.meshPredictions.accessPointCount; ++ap) {
+        double v = 0.0;
+        for (int i = 0; i < 3; ++i) v += at->barycentric[i] * map.meshPredictions.at(t.v[i], ap);
+        values.emplace_back(v, ap);
+    }
+    std::sort(values.begin(), values.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    values.resize(std::min(aps, values.size()));
+    for (std::size_t k = 0; k < values.size(); ++k)
+        scan.readings.push_back({values[k].second, values[k].first + ((k % 5) - 2.0), 1});
+    std::sort(scan.readings.begin(), scan.readings.end(), [](const ApReading& a, const ApReading& b) { return a.apIndex < b.apIndex; });
+    return scan;
+}
+
+struct Figures {
+    double msPerUpdate = 0.0;
+    std::size_t bytes = 0;
+};
+
+Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_t particles, unsigned threads) {
+    LocalizerConfig config;
+    config.particleCount = particles;
+    config.threads = threads;
+    ParticleFilter filter(map, config);
+    filter.initializeUniform();
+    constexpr int kWarmUp = 5, kUpdates = 60;
+    double seconds = 0.0;
+    for (int k = 0; k < kWarmUp + kUpdates; ++k) {
+        FilterObservations o;
+        o.tMs = 550 * (k + 1);
+        o.motion.step = true;
+        o.motion.strength = 0.9;
+        o.motion.headingChange = k % 8 == 0 ? 0.4 : 0.0;
+        o.compassHeading = 0.0;
+        o.activity = Activity::Walking;
+        o.barometricAltitudeM = 0.0;
+        o.wifi = scan;
+        const auto t0 = Clock::now();
+        filter.update(o);
+        if (k >= kWarmUp) seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    return {seconds * 1e3 / kUpdates, filter.workingSetBytes()};
+}
+
+}  // namespace
+
+int main() {
+    libfloor::GeneratorOptions generator;
+    generator.floors = 3;
+    generator.width = 80.0;
+    generator.depth = 60.0;
+    generator.accessPoints = 45;
+    const auto t0 = Clock::now();
+    const libfloor::MapBuildResult built = libfloor::buildMapBundle(libfloor::generateBuilding(generator));
+    if (!built.ok) {
+        std::fprintf(stderr, "bench_localizer: the generated building did not compile\n");
+        return 1;
+    }
+    MapBundle bundle;
+    if (bundle.open(built.bundle) != Status::Ok) {
+        std::fprintf(stderr, "bench_localizer: %s\n", bundle.detail().c_str());
+        return 1;
+    }
+    const LocalizerMap map = localizerMapOf(bundle);
+    const NavMeshLocator locator(map.mesh);
+    // A point in the middle of the ground floor's hall.
+    const WifiObservation scan = scanAt(map, locator, generator.width / 2.0, generator.depth / 2.0, map.floorElevations[0], 30);
+    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    std::printf("building: generated, %d floors %.0f x %.0f m, %zu APs, mesh %zu triangles / %zu vertices (built in %.1f s)\n",
+                generator.floors, generator.width, generator.depth, map.accessPointBssids.size(), map.mesh.triangles.size(),
+                map.mesh.vertices.size(), std::chrono::duration<double>(Clock::now() - t0).count());
+    std::printf("scan: %zu visible APs; every update is a step with a turn, compass, activity, barometer%s\n",
+                scan.readings.size(), scan.readings.empty() ? " (no scan: the point is off the mesh)" : " and this scan");
+    std::printf("hardware threads: %u; sizeof(Particle) = %zu B\n\n", hardware, sizeof(Particle));
+    std::printf("%10s  %8s  %16s  %16s  %14s\n", "particles", "threads", "ms/update Wi-Fi", "ms/update no Wi-Fi", "filter memory");
+    for (const std::size_t n : {1000u, 5000u, 10000u}) {
+        for (const unsigned threads : {1u, hardware}) {
+            const Figures wifi = measure(map, &scan, n, threads);
+            const Figures none = measure(map, nullptr, n, threads);
+            std::printf("%10zu  %8u  %16.3f  %16.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate, none.msPerUpdate,
+                        static_cast<double>(wifi.bytes) / 1024.0);
+            if (hardware == 1) break;
+        }
+    }
+    std::printf("\npeak resident set of the whole benchmark (map, bundle, filters): %.1f MiB\n", static_cast<double>(peakRssKiB()) / 1024.0);
+    return 0;
+}

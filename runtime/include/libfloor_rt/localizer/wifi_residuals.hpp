@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Wi-Fi evaluation against precomputed predictions (thesis 5.4.1, L9490-9499): for one scan, the
+// residuals (measured − predicted dBm) of the seen APs at the prediction points (mesh or grid
+// vertices) the particles need, computed once per scan and point; a particle inside a triangle
+// then interpolates the three corner predictions barycentrically, which is the same as
+// interpolating the residuals since the weights sum to one:
+//     log p = −Σ_ap (Σ_i b_i r_i,ap)² / (2σ²)      ((2.111), a Gaussian per AP).
+// Points are gathered serially (markPoint), the residual rows filled in parallel (fillRow, one
+// row per call, independent), the particles evaluated in parallel (rows are read only).
+
+#include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/sensors/wifi_observation.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace libfloor::rt {
+
+class WifiResiduals {
+public:
+    // Starts a scan: forgets the previous scan's rows. `view` must stay valid until the next begin.
+    void begin(const WifiPredictionView& view, const WifiObservation& observation);
+
+    // Serial: makes sure point p gets a row.
+    void markPoint(std::uint32_t point);
+    std::size_t markedCount() const noexcept { return m_marked.size(); }
+    // Thread-safe for distinct i < markedCount(): computes the row of the i-th marked point.
+    void fillRow(std::size_t i) noexcept;
+
+    std::size_t apCount() const noexcept { return m_apIndex.size(); }
+    // The residual row of a marked point (apCount() values).
+    std::span<const float> row(std::uint32_t point) const noexcept {
+        return {m_rows.data() + static_cast<std::size_t>(m_rowOf[point]) * m_apIndex.size(), m_apIndex.size()};
+    }
+
+    // Σ over APs of the squared interpolated residual at barycentric weights b on three points.
+    double squaredResidual(const std::uint32_t points[3], const float b[3]) const noexcept;
+    double squaredResidual(std::uint32_t point) const noexcept;
+
+    std::size_t workingSetBytes() const noexcept {
+        return (m_apIndex.capacity() + m_stamp.capacity() + m_rowOf.capacity() + m_marked.capacity()) * 4 +
+               (m_measured.capacity() + m_rows.capacity()) * sizeof(float);
+    }
+
+private:
+    WifiPredictionView m_view;
+    std::vector<std::uint32_t> m_apIndex;  // the scan's APs, ascending
+    std::vector<float> m_measured;
+    std::vector<std::uint32_t> m_stamp;    // per point: scan number when marked
+    std::vector<std::uint32_t> m_rowOf;    // per point
+    std::vector<std::uint32_t> m_marked;
+    std::vector<float> m_rows;
+    std::uint32_t m_scan = 0;
+};
+
+}  // namespace libfloor::rt

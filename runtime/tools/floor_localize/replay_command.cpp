@@ -1,0 +1,348 @@
+// SPDX-License-Identifier: Apache-2.0
+// floor-localize replay: the particle filter on a map bundle over a recorded sensor log; writes
+// the track as CSV, and where the log has ground truth scores it and plots it
+// (docs/floor-localize.md, docs/localizer.md).
+
+#include <libfloor_rt/bundle_reader.hpp>
+#include <libfloor_rt/localizer/localizer.hpp>
+#include <libfloor_rt/localizer/track_evaluation.hpp>
+#include <libfloor_rt/localizer/track_plot.hpp>
+#include <libfloor_rt/logs/ilc_sensor_events.hpp>
+#include <libfloor_rt/logs/sensor_log_file.hpp>
+#include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/sensors/angles.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace {
+
+using namespace libfloor::rt;
+
+struct ReplayOptions {
+    std::string bundle;
+    std::string log;
+    std::string format = "auto";
+    std::vector<double> start;
+    std::uint64_t seed = 1;
+    std::size_t particles = 5000;
+    unsigned threads = 1;
+    std::string estimator = "cluster";
+    std::string transition = "mesh";
+    std::size_t smoothLag = 0;
+    std::string truthFloors = "auto";
+    std::vector<std::string> disable;
+    double wifiSigma = 10.0;
+    double wifiReseed = 0.02;
+    std::string output;
+    std::string plot;
+    bool json = false;
+};
+
+struct Row {
+    PositionEstimate estimate;
+    UpdateReport report;
+};
+
+// Written next to the target and renamed over it, so a reader never sees half a file.
+bool saveAtomically(const std::string& path, const std::string& text, std::string& error) {
+    const std::filesystem::path target(path);
+    const std::filesystem::path temporary = target.string() + ".partial";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        if (!out) {
+            error = "cannot write " + temporary.string();
+            return false;
+        }
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        out.flush();
+        if (!out) {
+            error = "writing " + temporary.string() + " failed";
+            std::filesystem::remove(temporary);
+            return false;
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, target, ec);
+    if (ec) {
+        error = "cannot replace " + path + ": " + ec.message();
+        std::filesystem::remove(temporary, ec);
+        return false;
+    }
+    return true;
+}
+
+std::string jsonString(std::string_view s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+// Ground-truth floor numbers -> bundle floor indices. Native and IPIN logs written for a bundle
+// (the simulator) carry the index; ILC walks carry the floor's name as a number (F1 -> 0,
+// B1 -> -1), which the bundle's floor ids or names give back.
+std::map<int, int> truthFloorMapping(const MapBundle& bundle, bool named) {
+    std::map<int, int> mapping;
+    const auto& floors = bundle.metadata().floors;
+    for (std::size_t i = 0; i < floors.size(); ++i) {
+        if (!named) {
+            mapping[static_cast<int>(i)] = static_cast<int>(i);
+            continue;
+        }
+        std::optional<int> number = floorFromName(floors[i].name);
+        if (!number) number = floorFromName(floors[i].id);
+        if (number) mapping[*number] = static_cast<int>(i);
+    }
+    return mapping;
+}
+
+// The format readSensorLogFile detected, from the file's first lines.
+LogFormat detectedFormat(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(8192, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return detectLogFormat(head).value_or(LogFormat::Native);
+}
+
+std::string csvOf(const std::vector<Row>& rows) {
+    std::string csv = "t_ms,x,y,z,floor,heading_deg,sigma_m,floor_probability,ess,lost,wifi_used,wifi_best_rms_db,compass_deg,resampled,blocked\n";
+    char line[256];
+    for (const Row& r : rows) {
+        const PositionEstimate& e = r.estimate;
+        std::snprintf(line, sizeof line, "%lld,%.3f,%.3f,%.3f,%d,%.1f,%.3f,%.3f,%.0f,%d,%d,%.1f,%s,%d,%zu\n", static_cast<long long>(e.tMs),
+                      e.x, e.y, e.z, e.floor, e.heading * kRadToDeg, e.sigmaM, e.floorProbability, e.effectiveSampleSize,
+                      e.lost ? 1 : 0, r.report.wifiUsed ? 1 : 0, r.report.wifiUsed ? r.report.wifiBestRmsDb : 0.0,
+                      r.report.compassUsed ? std::to_string(std::lround(r.report.compassHeading * kRadToDeg)).c_str() : "",
+                      r.report.resampled ? 1 : 0, r.report.blocked);
+        csv += line;
+    }
+    return csv;
+}
+
+int runReplayCommand(const ReplayOptions& o) {
+    const char* me = "floor-localize replay";
+    BundleFile file;
+    if (const Status s = file.open(o.bundle); s != Status::Ok) {
+        std::fprintf(stderr, "%s: %s: cannot read the bundle (%s)\n", me, o.bundle.c_str(), std::string(toString(s)).c_str());
+        return 1;
+    }
+    MapBundle bundle;
+    if (const Status s = bundle.open(file.bytes()); s != Status::Ok) {
+        std::fprintf(stderr, "%s: %s: %s: %s\n", me, o.bundle.c_str(), std::string(toString(s)).c_str(), bundle.detail().c_str());
+        return 1;
+    }
+    std::optional<LogFormat> format;
+    if (o.format != "auto") format = logFormatFromName(o.format);
+    const LogReadResult read = readSensorLogFile(o.log, format);
+    if (!read.ok()) {
+        std::fprintf(stderr, "%s: %s\n", me, read.error.c_str());
+        return 1;
+    }
+
+    const LocalizerMap map = localizerMapOf(bundle);
+    LocalizerConfig config;
+    config.seed = o.seed;
+    config.particleCount = o.particles;
+    config.threads = o.threads;
+    config.estimator = o.estimator == "mean" ? EstimatorKind::WeightedMean : EstimatorKind::BestCluster;
+    config.transition = o.transition == "grid" ? TransitionModel::GridRandomWalk : TransitionModel::Mesh;
+    config.smoothingLag = o.smoothLag;
+    config.wifiSigmaDb = o.wifiSigma;
+    config.wifiReseedShare = o.wifiReseed;
+    for (const std::string& d : o.disable) {
+        if (d == "compass") config.useCompass = false;
+        if (d == "activity") config.useActivity = false;
+        if (d == "barometer") config.useBarometer = false;
+        if (d == "wifi") config.useWifi = false;
+        if (d == "ble") config.useBle = false;
+        if (d == "gps") config.useGps = false;
+        if (d == "recovery") config.recover = false;
+    }
+    Localizer localizer(map, config);
+    if (localizer.status() != Status::Ok) {
+        std::fprintf(stderr, "%s: %s: %s\n", me, o.bundle.c_str(), localizer.detail().c_str());
+        return 1;
+    }
+    if (!o.start.empty()) {
+        if (o.start.size() != 3 || std::round(o.start[2]) != o.start[2]) {
+            std::fprintf(stderr, "%s: --start must be X,Y,FLOOR (metres, metres, floor index), got %zu values\n", me, o.start.size());
+            return 1;
+        }
+        if (localizer.startAt(o.start[0], o.start[1], static_cast<int>(o.start[2])) != Status::Ok) {
+            std::fprintf(stderr, "%s: --start %g,%g,%g: %s\n", me, o.start[0], o.start[1], o.start[2], localizer.detail().c_str());
+            return 1;
+        }
+    }
+
+    std::vector<Row> rows;
+    std::map<std::uint64_t, std::size_t> rowOfUpdate;
+    std::size_t lostUpdates = 0, reseeds = 0, rides = 0;
+    for (const SensorEvent& e : read.log.events) {
+        if (!localizer.push(e)) continue;
+        rowOfUpdate[localizer.updateCount()] = rows.size();
+        rows.push_back({localizer.estimate(), localizer.lastReport()});
+        lostUpdates += localizer.lastReport().lost;
+        reseeds += localizer.lastReport().lost && localizer.lastReport().reseeded > 0;
+        rides += localizer.lastReport().elevatorRides;
+        if (o.smoothLag > 0)
+            if (const auto s = localizer.smoothedEstimate()) rows[rowOfUpdate[s->update]].estimate = s->estimate;
+    }
+    if (o.smoothLag > 0)
+        for (const auto& s : localizer.flushSmoothed()) rows[rowOfUpdate[s.update]].estimate = s.estimate;
+    // The smoothed estimate knows nothing of the lost flag: keep the filter's.
+    std::string error;
+    if (!o.output.empty() && !saveAtomically(o.output, csvOf(rows), error)) {
+        std::fprintf(stderr, "%s: %s\n", me, error.c_str());
+        return 1;
+    }
+
+    // Ground truth in the plan frame with bundle floor indices.
+    const LogFormat usedFormat = format ? *format : detectedFormat(o.log);
+    const bool named = o.truthFloors == "named" || (o.truthFloors == "auto" && usedFormat == LogFormat::Ilc);
+    const std::map<int, int> floorMap = truthFloorMapping(bundle, named);
+    std::vector<TruthPoint> truth;
+    std::size_t unmappedFloors = 0, geoWithoutReference = 0;
+    for (const GroundTruthEvent& g : groundTruthOf(read.log)) {
+        TruthPoint t;
+        t.tMs = g.time.tMs;
+        if (g.frame == GroundTruthFrame::Wgs84) {
+            if (!map.geo) {
+                ++geoWithoutReference;
+                continue;
+            }
+            const PlanPosition p = toPlan(*map.geo, g.y, g.x, map.geo->altitudeM);
+            t.x = p.x;
+            t.y = p.y;
+        } else {
+            t.x = g.x;
+            t.y = g.y;
+        }
+        if (g.floor) {
+            const auto it = floorMap.find(*g.floor);
+            if (it != floorMap.end()) t.floor = it->second;
+            else ++unmappedFloors;
+        }
+        truth.push_back(t);
+    }
+    std::vector<TrackPoint> track;
+    for (const Row& r : rows) track.push_back({r.estimate.tMs, r.estimate.x, r.estimate.y, r.estimate.floor, r.report.lost});
+    const TrackEvaluation ev = evaluateTrack(track, truth);
+
+    if (!o.plot.empty()) {
+        TrackPlotInput plot;
+        plot.display = &bundle.display();
+        for (const BundleFloor& f : bundle.metadata().floors) plot.floorNames.push_back(f.name.empty() ? f.id : f.name);
+        plot.track = track;
+        plot.truth = truth;
+        plot.evaluation = truth.empty() ? nullptr : &ev;
+        plot.title = "floor-localize replay " + std::filesystem::path(o.log).filename().string() + " on " + bundle.metadata().buildingId;
+        if (!saveAtomically(o.plot, trackPlotSvg(plot), error)) {
+            std::fprintf(stderr, "%s: %s\n", me, error.c_str());
+            return 1;
+        }
+    }
+    if (geoWithoutReference > 0)
+        std::fprintf(stderr, "%s: warning: %zu ground-truth points are WGS-84 but the bundle has no georeference; not scored\n", me,
+                     geoWithoutReference);
+    if (unmappedFloors > 0)
+        std::fprintf(stderr, "%s: warning: %zu ground-truth points name a floor the bundle does not have; scored without floor\n", me,
+                     unmappedFloors);
+
+    const double duration = rows.empty() ? 0.0 : static_cast<double>(rows.back().estimate.tMs - rows.front().estimate.tMs) / 1000.0;
+    if (o.json) {
+        std::printf("{\n  \"bundle\": %s,\n  \"log\": %s,\n  \"format\": %s,\n  \"events\": %zu,\n  \"particles\": %zu,\n"
+                    "  \"seed\": %llu,\n  \"start\": %s,\n  \"updates\": %zu,\n  \"duration_s\": %.1f,\n  \"lost_updates\": %zu,\n"
+                    "  \"reseeds\": %zu,\n  \"elevator_rides\": %zu,\n",
+                    jsonString(o.bundle).c_str(), jsonString(o.log).c_str(), jsonString(toString(usedFormat)).c_str(),
+                    read.log.events.size(), config.particleCount, static_cast<unsigned long long>(o.seed),
+                    o.start.empty() ? "\"unknown\"" : "\"given\"", rows.size(), duration, lostUpdates, reseeds, rides);
+        if (ev.points.empty()) {
+            std::printf("  \"ground_truth\": null\n}\n");
+        } else {
+            std::printf("  \"ground_truth\": {\n    \"points\": %zu,\n    \"median_m\": %.3f,\n    \"p75_m\": %.3f,\n"
+                        "    \"p90_m\": %.3f,\n    \"mean_m\": %.3f,\n    \"max_m\": %.3f,\n    \"floor_hit_rate\": %.4f,\n"
+                        "    \"lost_share\": %.4f\n  }\n}\n",
+                        ev.points.size(), ev.medianM, ev.p75M, ev.p90M, ev.meanM, ev.maxM, ev.floorHitRate, ev.lostShare);
+        }
+        return 0;
+    }
+    std::printf("bundle:              %s (%s, %zu floors)\n", o.bundle.c_str(), bundle.metadata().buildingId.c_str(),
+                bundle.metadata().floors.size());
+    std::printf("log:                 %s (%s, %zu events)\n", o.log.c_str(), std::string(toString(usedFormat)).c_str(),
+                read.log.events.size());
+    std::printf("particles:           %zu, seed %llu, start %s\n", config.particleCount, static_cast<unsigned long long>(o.seed),
+                o.start.empty() ? "unknown (uniform over every floor)" : "given");
+    std::printf("updates:             %zu over %.1f s (%zu flagged lost, %zu re-seeds, %zu elevator rides)\n", rows.size(), duration,
+                lostUpdates, reseeds, rides);
+    if (ev.points.empty()) {
+        std::printf("ground truth:        none\n");
+        return 0;
+    }
+    std::printf("ground truth points: %zu\n", ev.points.size());
+    std::printf("error:               median %.2f m, p75 %.2f m, p90 %.2f m, mean %.2f m, max %.2f m\n", ev.medianM, ev.p75M, ev.p90M,
+                ev.meanM, ev.maxM);
+    std::printf("floor:               %.1f %% right\n", 100.0 * ev.floorHitRate);
+    std::printf("lost:                %.1f %% of the time\n", 100.0 * ev.lostShare);
+    return 0;
+}
+
+}  // namespace
+
+void addReplayCommand(CLI::App& app) {
+    auto options = std::make_shared<ReplayOptions>();
+    CLI::App* cmd = app.add_subcommand("replay", "The particle filter on a map bundle over a recorded log, scored against its ground truth");
+    cmd->add_option("--bundle", options->bundle, "Map bundle (.floorbundle)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--log", options->log, "Sensor log file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--format", options->format, "Log format: auto, native, ilc or ipin")
+        ->check(CLI::IsMember({"auto", "native", "ilc", "ipin"}));
+    cmd->add_option("--start", options->start, "Known start X,Y,FLOOR (metres, floor index); default: unknown")
+        ->delimiter(',')
+        ->expected(3);
+    cmd->add_option("--seed", options->seed, "Random seed (same seed, same track)");
+    cmd->add_option("--particles", options->particles, "Number of particles")->check(CLI::Range(1, 1000000));
+    cmd->add_option("--threads", options->threads, "Worker threads (0: one per core)")->check(CLI::Range(0, 64));
+    cmd->add_option("--estimator", options->estimator, "Estimate: cluster (densest place) or mean (weighted average)")
+        ->check(CLI::IsMember({"cluster", "mean"}));
+    cmd->add_option("--transition", options->transition, "Movement model: mesh or grid (random walks, Algorithm 1)")
+        ->check(CLI::IsMember({"mesh", "grid"}));
+    cmd->add_option("--smooth-lag", options->smoothLag, "Fixed-lag smoothing over N updates (0: off)")->check(CLI::Range(0, 100));
+    cmd->add_option("--truth-floors", options->truthFloors,
+                    "How the log's ground-truth floors are numbered: index (bundle floor index), named (F1 = 0, B1 = -1), auto")
+        ->check(CLI::IsMember({"auto", "index", "named"}));
+    cmd->add_option("--wifi-sigma", options->wifiSigma, "σ of the Wi-Fi likelihood per access point, dB (thesis: 10)")
+        ->check(CLI::Range(1.0, 50.0));
+    cmd->add_option("--wifi-reseed", options->wifiReseed, "Share of particles drawn from every Wi-Fi scan's likelihood (0: off)")
+        ->check(CLI::Range(0.0, 0.5));
+    cmd->add_option("--disable", options->disable, "Leave sensors or stages out: compass, activity, barometer, wifi, ble, gps, recovery")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"compass", "activity", "barometer", "wifi", "ble", "gps", "recovery"}));
+    cmd->add_option("-o,--output", options->output, "Track CSV (t_ms,x,y,z,floor,...), one row per update");
+    cmd->add_option("--plot", options->plot, "SVG of the estimated and true paths on the plan and the error over time");
+    cmd->add_flag("--json", options->json, "Print JSON instead of text");
+    cmd->callback([options]() {
+        const int rc = runReplayCommand(*options);
+        if (rc != 0) throw CLI::RuntimeError(rc);
+    });
+}
