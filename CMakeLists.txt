@@ -28,13 +28,16 @@ add_subdirectory(libfloor)
 add_subdirectory(mapcompiler)
 
 if(NOT FLOOR_BUILD_EDITOR STREQUAL "OFF")
-    find_package(Qt6 6.4 QUIET COMPONENTS Widgets)
+    # Every component the editor links (editor/CMakeLists.txt), so AUTO never half-configures it.
+    find_package(Qt6 6.4 QUIET COMPONENTS Widgets OpenGLWidgets Concurrent)
     if(Qt6_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/editor/CMakeLists.txt)
         add_subdirectory(editor)
     elseif(FLOOR_BUILD_EDITOR STREQUAL "ON")
-        message(FATAL_ERROR "FLOOR_BUILD_EDITOR=ON but Qt 6 (Widgets) was not found")
+        message(FATAL_ERROR "FLOOR_BUILD_EDITOR=ON but Qt 6 (Widgets, OpenGLWidgets, Concurrent) was not found: "
+                            "install qt6-base-dev and libqt6opengl6-dev (scripts/install-deps.sh)")
     else()
-        message(STATUS "Qt 6 not found: the editor is not built")
+        message(STATUS "Qt 6 (Widgets, OpenGLWidgets, Concurrent) not found: the editor is not built "
+                       "(scripts/install-deps.sh installs it)")
     endif()
 endif()
 

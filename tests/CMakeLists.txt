@@ -22,3 +22,8 @@ foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloo
             libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav mapcompiler runtime)
     add_subdirectory(${dir})
 endforeach()
+
+# The editor's tests exist only when the editor is built (Qt 6 found).
+if(TARGET floor_editor_core)
+    add_subdirectory(editor)
+endif()
