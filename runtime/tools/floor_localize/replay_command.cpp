@@ -274,7 +274,7 @@ int runReplayCommand(const ReplayOptions& o) {
     if (o.json) {
         std::printf("{\n  \"bundle\": %s,\n  \"log\": %s,\n  \"format\": %s,\n  \"events\": %zu,\n  \"particles\": %zu,\n"
                     "  \"seed\": %llu,\n  \"start\": %s,\n  \"updates\": %zu,\n  \"duration_s\": %.1f,\n  \"lost_updates\": %zu,\n"
-                    "  \"reseeds\": %zu,\n  \"elevator_rides\": %zu,\n",
+                    "  \"reseeds\": %zu,\n  \"particle_elevator_moves\": %zu,\n",
                     jsonString(o.bundle).c_str(), jsonString(o.log).c_str(), jsonString(toString(usedFormat)).c_str(),
                     read.log.events.size(), config.particleCount, static_cast<unsigned long long>(o.seed),
                     o.start.empty() ? "\"unknown\"" : "\"given\"", rows.size(), duration, lostUpdates, reseeds, rides);
@@ -294,7 +294,7 @@ int runReplayCommand(const ReplayOptions& o) {
                 read.log.events.size());
     std::printf("particles:           %zu, seed %llu, start %s\n", config.particleCount, static_cast<unsigned long long>(o.seed),
                 o.start.empty() ? "unknown (uniform over every floor)" : "given");
-    std::printf("updates:             %zu over %.1f s (%zu flagged lost, %zu re-seeds, %zu elevator rides)\n", rows.size(), duration,
+    std::printf("updates:             %zu over %.1f s (%zu flagged lost, %zu re-seeds, %zu particle elevator moves)\n", rows.size(), duration,
                 lostUpdates, reseeds, rides);
     if (ev.points.empty()) {
         std::printf("ground truth:        none\n");
