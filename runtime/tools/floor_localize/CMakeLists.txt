@@ -4,6 +4,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(floor_localize
     main.cpp
+    tool_output.cpp
     info_command.cpp
     pdr_command.cpp
     replay_command.cpp

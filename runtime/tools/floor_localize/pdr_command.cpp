@@ -7,6 +7,8 @@
 #include <libfloor_rt/sensors/dead_reckoning.hpp>
 #include <libfloor_rt/sensors/pdr_evaluation.hpp>
 
+#include "tool_output.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -14,6 +16,9 @@
 #include <string>
 
 namespace {
+
+using libfloor::rt::tool::jsonString;
+using libfloor::rt::tool::saveAtomically;
 
 using namespace libfloor::rt;
 
@@ -23,23 +28,6 @@ struct PdrOptions {
     std::string stepLength = "fixed";
     bool json = false;
 };
-
-std::string jsonString(std::string_view s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
 
 void printSkips(const LogReadStats& stats, bool json) {
     if (json) {

@@ -12,6 +12,8 @@
 #include <libfloor_rt/map_bundle.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
+#include "tool_output.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -26,6 +28,9 @@
 #include <vector>
 
 namespace {
+
+using libfloor::rt::tool::jsonString;
+using libfloor::rt::tool::saveAtomically;
 
 using namespace libfloor::rt;
 
@@ -53,51 +58,6 @@ struct Row {
     PositionEstimate estimate;
     UpdateReport report;
 };
-
-// Written next to the target and renamed over it, so a reader never sees half a file.
-bool saveAtomically(const std::string& path, const std::string& text, std::string& error) {
-    const std::filesystem::path target(path);
-    const std::filesystem::path temporary = target.string() + ".partial";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            error = "cannot write " + temporary.string();
-            return false;
-        }
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        out.flush();
-        if (!out) {
-            error = "writing " + temporary.string() + " failed";
-            std::filesystem::remove(temporary);
-            return false;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, target, ec);
-    if (ec) {
-        error = "cannot replace " + path + ": " + ec.message();
-        std::filesystem::remove(temporary, ec);
-        return false;
-    }
-    return true;
-}
-
-std::string jsonString(std::string_view s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
 
 // Ground-truth floor numbers -> bundle floor indices. Native and IPIN logs written for a bundle
 // (the simulator) carry the index; ILC walks carry the floor's name as a number (F1 -> 0,

@@ -8,6 +8,8 @@
 #include <libfloor_rt/routing/route_places.hpp>
 #include <libfloor_rt/routing/router.hpp>
 
+#include "tool_output.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -23,6 +25,9 @@
 
 namespace {
 
+using libfloor::rt::tool::jsonString;
+using libfloor::rt::tool::saveAtomically;
+
 using namespace libfloor::rt;
 
 struct RouteOptions {
@@ -35,23 +40,6 @@ struct RouteOptions {
     bool json = false;
     std::string plot;
 };
-
-std::string jsonString(std::string_view s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
 
 std::string xmlText(std::string_view s) {
     std::string out;
@@ -170,28 +158,6 @@ std::string routeSvg(const MapBundle& bundle, const Router& router, const RouteR
     return svg.str();
 }
 
-// Written beside the target and renamed over it, so a reader never sees half a file.
-bool writeAtomically(const std::string& path, const std::string& text, std::string& error) {
-    const std::string temporary = path + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) {
-            error = "cannot write " + temporary;
-            return false;
-        }
-    }
-    std::error_code code;
-    std::filesystem::rename(temporary, path, code);
-    if (code) {
-        std::filesystem::remove(temporary, code);
-        error = "cannot replace " + path;
-        return false;
-    }
-    return true;
-}
-
 int runRouteCommand(const RouteOptions& options) {
     BundleFile file;
     if (const Status status = file.open(options.bundle); status != Status::Ok) {
@@ -255,7 +221,7 @@ int runRouteCommand(const RouteOptions& options) {
     }
     if (!options.plot.empty()) {
         std::string error;
-        if (!writeAtomically(options.plot, routeSvg(bundle, router, route), error)) {
+        if (!saveAtomically(options.plot, routeSvg(bundle, router, route), error)) {
             std::fprintf(stderr, "floor-localize route: %s\n", error.c_str());
             return 1;
         }

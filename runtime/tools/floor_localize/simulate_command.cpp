@@ -8,6 +8,8 @@
 #include <libfloor_rt/simulation/walk_simulator.hpp>
 #include <libfloor_rt/simulation/waypoint_file.hpp>
 
+#include "tool_output.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -18,6 +20,9 @@
 #include <system_error>
 
 namespace {
+
+using libfloor::rt::tool::jsonString;
+using libfloor::rt::tool::saveAtomically;
 
 using namespace libfloor::rt;
 
@@ -31,34 +36,6 @@ struct SimulateOptions {
     bool noWifi = false;
     bool noBle = false;
 };
-
-// Written next to the target and renamed over it, so a reader never sees half a log.
-bool saveAtomically(const std::string& path, const std::string& text, std::string& error) {
-    const std::filesystem::path target(path);
-    const std::filesystem::path temporary = target.string() + ".partial";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            error = "cannot write " + temporary.string();
-            return false;
-        }
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        out.flush();
-        if (!out) {
-            error = "writing " + temporary.string() + " failed";
-            std::filesystem::remove(temporary);
-            return false;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, target, ec);
-    if (ec) {
-        error = "cannot replace " + path + ": " + ec.message();
-        std::filesystem::remove(temporary, ec);
-        return false;
-    }
-    return true;
-}
 
 const char* floorChangeName(FloorChange via) {
     return via == FloorChange::Stairs ? "stairs" : via == FloorChange::Elevator ? "elevator" : "any";
