@@ -33,7 +33,11 @@ std::vector<rt::NavElement> navElementsOf(const Building& building, const NavMes
             for (const Door& door : wall.doors)
                 add(door.id, rt::NavElementKind::Door, door.access.restricted, static_cast<float>(door.width));
     }
-    for (const Stair& stair : building.stairs) add(stair.id, stairKind(stair.kind), stair.access.restricted);
+    for (const Stair& stair : building.stairs) {
+        add(stair.id, stairKind(stair.kind), stair.access.restricted);
+        if (stair.kind == StairKind::Escalator && stair.direction != EscalatorDirection::Reversible)
+            known[stair.id].oneWay = stair.direction == EscalatorDirection::Up ? 1 : 2;
+    }
     for (const Elevator& elevator : building.elevators) add(elevator.id, rt::NavElementKind::Elevator, elevator.access.restricted);
 
     std::vector<rt::NavElement> elements;
@@ -91,7 +95,8 @@ std::vector<std::byte> navMeshChunk(const NavMesh& mesh, const std::vector<rt::N
     for (const rt::NavElement& e : elements) {
         payload.putString(records, e.id);
         records.put(static_cast<std::uint8_t>(e.kind));
-        records.put(static_cast<std::uint8_t>(e.restricted ? rt::kNavElementRestricted : 0));
+        const unsigned oneWay = e.oneWay == 1 ? rt::kNavElementUpOnly : e.oneWay == 2 ? rt::kNavElementDownOnly : 0u;
+        records.put(static_cast<std::uint8_t>((e.restricted ? rt::kNavElementRestricted : 0u) | oneWay));
         records.put(std::uint16_t{0});
         records.put(e.doorWidth);
     }

@@ -116,6 +116,8 @@ static_assert(sizeof(NavMeshHeaderRecord) == 8);
 
 enum NavElementFlags : std::uint8_t {
     kNavElementRestricted = 1,
+    kNavElementUpOnly = 2,    // escalator running from the lower to the upper floor
+    kNavElementDownOnly = 4,  // escalator running down
 };
 
 struct NavElementRecord {

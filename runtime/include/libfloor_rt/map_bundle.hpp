@@ -82,6 +82,9 @@ struct NavElement {
     NavElementKind kind = NavElementKind::Other;
     float doorWidth = 0.0f;  // doors: clear width in metres; 0 otherwise
     bool restricted = false; // staff only / not public
+    // Escalators that run one way: 1 = only from the lower to the upper floor, 2 = only down;
+    // 0 = both ways (stairs, ramps, reversible escalators, everything else).
+    std::uint8_t oneWay = 0;
 };
 
 // 2D display geometry of one floor, for drawing the plan under the estimate and for the

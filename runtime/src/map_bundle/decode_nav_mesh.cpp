@@ -79,6 +79,9 @@ DecodeResult decodeNavMesh(std::span<const std::byte> payload, std::size_t floor
         result[e].kind = static_cast<NavElementKind>(rec.kind);
         result[e].doorWidth = rec.doorWidth;
         result[e].restricted = (rec.flags & kNavElementRestricted) != 0;
+        const bool upOnly = (rec.flags & kNavElementUpOnly) != 0, downOnly = (rec.flags & kNavElementDownOnly) != 0;
+        if (upOnly && downOnly) return bad(name + ": an escalator cannot run only up and only down");
+        result[e].oneWay = upOnly ? 1 : downOnly ? 2 : 0;
     }
     mesh = view;
     elements = std::move(result);

@@ -102,6 +102,11 @@ RoutingMap routingMapOf(const MapBundle& bundle) {
     RoutingMap map;
     map.mesh = bundle.navMesh();
     map.elements = bundle.navElements();
+    map.directions.reserve(map.elements.size());
+    for (const NavElement& element : map.elements)
+        map.directions.push_back(element.oneWay == 1   ? TravelDirection::UpOnly
+                                 : element.oneWay == 2 ? TravelDirection::DownOnly
+                                                       : TravelDirection::Both);
     for (const BundleFloor& floor : bundle.metadata().floors) map.floorNames.push_back(floor.name.empty() ? floor.id : floor.name);
     return map;
 }

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -23,10 +24,10 @@ struct OpenedBundle {
     rt::MapBundle bundle;
 };
 
-std::unique_ptr<OpenedBundle> officeBundle() {
+std::unique_ptr<OpenedBundle> bundleOf(const Building& building) {
     MapBuildOptions options;
     options.includeGrid = false;
-    const MapBuildResult built = buildMapBundle(test::loadSampleBuilding("office"), options);
+    const MapBuildResult built = buildMapBundle(building, options);
     if (!built.ok) return nullptr;
     auto out = std::make_unique<OpenedBundle>();
     out->storage.resize((built.bundle.size() + 7) / 8);
@@ -35,6 +36,8 @@ std::unique_ptr<OpenedBundle> officeBundle() {
     if (out->bundle.open(bytes) != rt::Status::Ok) return nullptr;
     return out;
 }
+
+std::unique_ptr<OpenedBundle> officeBundle() { return bundleOf(test::loadSampleBuilding("office")); }
 
 std::string joined(const std::vector<rt::RouteInstruction>& instructions) {
     std::string text;
@@ -104,6 +107,34 @@ TEST(RouteBundle, EndpointTextsAreCheckedAndExplained) {
     const rt::ResolvedEndpoint partial = rt::resolveRouteEndpoint("storage", places, floors);
     EXPECT_FALSE(partial.ok);  // 0.12 and 1.12 Storage
     EXPECT_TRUE(rt::resolveRouteEndpoint("1.12 storage", places, floors).ok);
+}
+
+// The escalator's direction travels in the bundle's element table, so a router made from a
+// bundle (as on the phone) refuses to ride it the wrong way.
+TEST(RouteBundle, OneWayEscalatorKeepsItsDirectionInTheBundle) {
+    Building building = test::twoStoreys(false);
+    building.stairs[0].kind = StairKind::Escalator;
+    building.stairs[0].direction = EscalatorDirection::Up;
+    const auto opened = bundleOf(building);
+    ASSERT_NE(opened, nullptr);
+    const auto& elements = opened->bundle.navElements();
+    const auto escalator = std::find_if(elements.begin(), elements.end(), [](const rt::NavElement& e) { return e.id == "stair"; });
+    ASSERT_NE(escalator, elements.end());
+    EXPECT_EQ(escalator->kind, rt::NavElementKind::Escalator);
+    EXPECT_EQ(escalator->oneWay, 1);
+
+    const rt::Router router = rt::Router::fromBundle(opened->bundle);
+    rt::RouteQuery up;
+    up.from = {8.5, 4.5, 0, std::nullopt};
+    up.to = {8.5, 4.5, 1, std::nullopt};
+    const rt::RouteResult ridden = router.route(up);
+    EXPECT_TRUE(ridden.ok()) << ridden.message;
+    rt::RouteQuery down;
+    down.from = {8.5, 4.5, 1, std::nullopt};
+    down.to = {8.5, 4.5, 0, std::nullopt};
+    const rt::RouteResult refused = router.route(down);
+    EXPECT_EQ(refused.status, rt::RouteStatus::NoRoute);
+    EXPECT_NE(refused.message.find("runs the other way"), std::string::npos) << refused.message;
 }
 
 }  // namespace
