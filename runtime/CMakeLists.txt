@@ -63,6 +63,7 @@ add_library(floor_runtime STATIC
     src/sensors/wifi_observation.cpp
     src/simulation/barometer_synthesis.cpp
     src/simulation/bundle_walk.cpp
+    src/simulation/floor_slabs.cpp
     src/simulation/imu_synthesis.cpp
     src/simulation/magnetometer_synthesis.cpp
     src/simulation/phone_pose.cpp

@@ -48,7 +48,9 @@ LocalizerMap localizerMapOf(const MapBundle& bundle) {
 
 std::uint16_t floorOfHeight(const LocalizerMap& map, double z) noexcept {
     // The highest walking surface at most 1 m above z: half-way up a flight still counts for the
-    // lower floor, near the landing for the upper one (the walk simulator's rule too).
+    // lower floor, near the landing for the upper one. (The walk simulator labels its truth at
+    // mid-height instead; on the museum walks aligning the two moved the floor-hit rate by 0.3
+    // points only, so the rule that reports the new floor as one arrives is kept.)
     std::size_t best = 0;
     bool found = false;
     for (std::size_t f = 0; f < map.floorElevations.size(); ++f) {

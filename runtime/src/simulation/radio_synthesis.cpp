@@ -2,6 +2,7 @@
 #include <libfloor_rt/simulation/radio_synthesis.hpp>
 
 #include <libfloor_rt/sensors/angles.hpp>
+#include <libfloor_rt/simulation/floor_slabs.hpp>
 #include <libfloor_rt/simulation/radio_propagation.hpp>
 
 #include <algorithm>
@@ -14,14 +15,12 @@ namespace {
 
 struct Receiver {
     double x, y, z;
-    int floor;
     double headingRad;
 };
 
-Receiver receiverAt(const Trajectory& trajectory, const SimulationScene& scene, double tS, double phoneHeightM) {
+Receiver receiverAt(const Trajectory& trajectory, double tS, double phoneHeightM) {
     const TrajectoryState s = trajectory.at(tS);
-    return {s.position.x, s.position.y, s.position.z + phoneHeightM, scene.floors.empty() ? s.position.floor : scene.floorAt(s.position.z),
-            s.headingRad};
+    return {s.position.x, s.position.y, s.position.z + phoneHeightM, s.headingRad};
 }
 
 double bodyShadow(const Receiver& r, double tx, double ty, double shadowDb) {
@@ -42,6 +41,7 @@ std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& 
                            double endS, SimRandom& random, SensorEventLog& out) {
     if (scene.accessPoints.empty() || !(options.scanMinIntervalS > 0.0) || !(options.scanMaxIntervalS >= options.scanMinIntervalS)) return 0;
     const WallObstacles walls(scene, options.wallOffsetSigmaDb, random);
+    const FloorSlabs slabs(scene);
     std::vector<ShadowingField> shadowing;
     std::vector<int> frequencies;
     for (const SimAccessPoint& ap : scene.accessPoints) {
@@ -52,7 +52,7 @@ std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& 
     std::size_t scans = 0;
     double t = random.uniform(options.scanMinIntervalS, options.scanMaxIntervalS);
     while (t <= endS) {
-        const Receiver r = receiverAt(trajectory, scene, t, options.phoneHeightM);
+        const Receiver r = receiverAt(trajectory, t, options.phoneHeightM);
         const std::int64_t tMs = static_cast<std::int64_t>(std::floor(t * 1000.0));
         WifiScanEvent scan{{tMs, std::nullopt}, {}};
         std::size_t bssidIndex = 0;
@@ -62,8 +62,8 @@ std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& 
             const double perFloor = ap.floorsModelled ? ap.floorAttenuation : kDefaultFloorAttenuationDb;
             const double d = std::sqrt((ap.x - r.x) * (ap.x - r.x) + (ap.y - r.y) * (ap.y - r.y) + (ap.z - r.z) * (ap.z - r.z));
             const double mean = logDistanceDbm(ap.txPower, ap.exponent, d) +
-                                walls.attenuationDb(r.floor, r.x, r.y, ap.floor, ap.x, ap.y, attenuation) +
-                                perFloor * std::abs(ap.floor - r.floor) + shadowing[i].at(r.x, r.y, r.z) +
+                                walls.attenuationDb(r.x, r.y, r.z, ap.x, ap.y, ap.z, attenuation) +
+                                perFloor * slabs.crossed(r.x, r.y, r.z, ap.x, ap.y, ap.z) + shadowing[i].at(r.x, r.y, r.z) +
                                 bodyShadow(r, ap.x, ap.y, options.bodyShadowDb);
             const double fading = options.fastFadingSigmaDb * random.normal();
             for (const std::string& bssid : ap.bssids) {
@@ -85,6 +85,7 @@ std::size_t synthesizeBle(const Trajectory& trajectory, const SimulationScene& s
                           double endS, SimRandom& random, SensorEventLog& out) {
     if (scene.beacons.empty() || !(options.advertisingIntervalS > 0.0)) return 0;
     const WallObstacles walls(scene, options.wallOffsetSigmaDb, random);
+    const FloorSlabs slabs(scene);
     std::vector<ShadowingField> shadowing;
     std::vector<double> nextAdvertisement;
     for (std::size_t i = 0; i < scene.beacons.size(); ++i) {
@@ -102,11 +103,11 @@ std::size_t synthesizeBle(const Trajectory& trajectory, const SimulationScene& s
         const SimBeacon& b = scene.beacons[i];
         // Advertising jitter as BLE specifies it: 0-10 ms on top of the interval.
         *next += options.advertisingIntervalS + random.uniform(0.0, 0.01);
-        const Receiver r = receiverAt(trajectory, scene, t, options.phoneHeightM);
+        const Receiver r = receiverAt(trajectory, t, options.phoneHeightM);
         const double d = std::sqrt((b.x - r.x) * (b.x - r.x) + (b.y - r.y) * (b.y - r.y) + (b.z - r.z) * (b.z - r.z));
         const double rssi = logDistanceDbm(b.txPower, b.exponent, d) +
-                            walls.attenuationDb(r.floor, r.x, r.y, b.floor, b.x, b.y, attenuation) +
-                            kDefaultFloorAttenuationDb * std::abs(b.floor - r.floor) + shadowing[i].at(r.x, r.y, r.z) +
+                            walls.attenuationDb(r.x, r.y, r.z, b.x, b.y, b.z, attenuation) +
+                            kDefaultFloorAttenuationDb * slabs.crossed(r.x, r.y, r.z, b.x, b.y, b.z) + shadowing[i].at(r.x, r.y, r.z) +
                             bodyShadow(r, b.x, b.y, options.bodyShadowDb) + options.fastFadingSigmaDb * random.normal();
         const bool received = random.chance(options.receptionProbability);
         if (!received || rssi < options.sensitivityDbm) continue;

@@ -10,11 +10,15 @@
 namespace libfloor::rt {
 
 int SimulationScene::floorAt(double z) const noexcept {
+    // A landing half-way up (the typical stair) is a tie; heights interpolated along a flight
+    // miss the exact half by rounding, so ties are decided within a tolerance.
+    constexpr double kTieM = 1e-6;
     int best = 0;
     for (std::size_t i = 1; i < floors.size(); ++i) {
         const double d = std::abs(floors[i].elevation - z);
         const double bestD = std::abs(floors[static_cast<std::size_t>(best)].elevation - z);
-        if (d < bestD || (d == bestD && floors[i].elevation < floors[static_cast<std::size_t>(best)].elevation)) best = static_cast<int>(i);
+        const bool lower = floors[i].elevation < floors[static_cast<std::size_t>(best)].elevation;
+        if (d < bestD - kTieM || (std::abs(d - bestD) <= kTieM && lower)) best = static_cast<int>(i);
     }
     return best;
 }
@@ -27,7 +31,16 @@ std::array<double, kSimMaterialCount> defaultWallAttenuationDb() noexcept {
 SimulationScene sceneFromBundle(const MapBundle& bundle) {
     SimulationScene scene;
     const BundleMetadata& meta = bundle.metadata();
-    for (const BundleFloor& f : meta.floors) scene.floors.push_back({f.elevation, f.height > 0.0 ? f.height : 3.0});
+    for (const BundleFloor& f : meta.floors) scene.floors.push_back({f.elevation, f.height > 0.0 ? f.height : 3.0, {}});
+    for (const DisplayPolygon& p : bundle.display().polygons) {
+        // Floor and outdoor areas carry a slab, holes remove it; stair and elevator outlines
+        // lie inside the floor area and change nothing.
+        if (p.role > 2 || p.floor >= scene.floors.size()) continue;
+        SimOutline outline;
+        outline.removed = p.role == 1;
+        for (const auto& [x, y] : p.points) outline.points.emplace_back(x, y);
+        scene.floors[p.floor].outlines.push_back(std::move(outline));
+    }
     scene.northAngleRad = meta.northAngleDeg * kDegToRad;
     scene.groundAltitudeM = meta.groundAltitude;
     for (const DisplayWall& w : bundle.display().walls) {

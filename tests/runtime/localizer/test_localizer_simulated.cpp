@@ -17,15 +17,15 @@ namespace libfloor::rt {
 namespace {
 
 // The targets are a 2 m median and 95 % on the right floor; the office meets them. The
-// museum does not yet (measured: median 5.6 m, 58 % floor), so its bounds are what it reaches,
-// to catch regressions: its split level L1 sits beside L0, and the simulator attenuates by the
-// floor-index difference (radio_synthesis.cpp) where the bundle's predictions count slabs, so
-// the scans place the walker on L2 while it is on L0; the open halls also leave PDR
-// unconstrained, and the cloud falls behind on the narrow spiral stair. docs/localizer.md.
+// museum is close (measured: median 1.99 m, 94.0 % floor; seeds 1.8-2.1 m, 91.5-95.5 %), so its
+// bounds keep the margin for seed noise they had before the simulator counted the slabs really
+// crossed: the misses left are floor changes, where the truth switches floor at mid-height
+// (SimulationScene::floorAt) and the localizer 1 m below the upper floor (floorOfHeight), and
+// the cloud falls behind on the narrow spiral stair. docs/localizer.md.
 constexpr double kOfficeMedianBoundM = 2.0;
 constexpr double kOfficeFloorBound = 0.95;
-constexpr double kMuseumMedianBoundM = 7.0;
-constexpr double kMuseumFloorBound = 0.5;
+constexpr double kMuseumMedianBoundM = 3.5;
+constexpr double kMuseumFloorBound = 0.85;
 
 struct SimulatedRun {
     test::ReplayRun run;

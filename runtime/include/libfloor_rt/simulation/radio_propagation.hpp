@@ -20,24 +20,26 @@
 
 namespace libfloor::rt {
 
-// Walls by floor, each with its own attenuation offset.
+// The walls, each with its own attenuation offset and the height band of its storey.
 class WallObstacles {
 public:
     WallObstacles(const SimulationScene& scene, double offsetSigmaDb, SimRandom& random);
 
-    // Sum over the walls crossed by the segment (x0, y0) → (x1, y1) on the floors the signal
-    // passes (both ends' floors) of attenuation[material] + that wall's offset (never > 0).
-    double attenuationDb(int floorA, double x0, double y0, int floorB, double x1, double y1,
+    // Sum over the walls the straight segment (x0, y0, z0) → (x1, y1, z1) passes through (at a
+    // height within the wall's storey, as the bundle's models count them) of
+    // attenuation[material] + that wall's offset (never > 0).
+    double attenuationDb(double x0, double y0, double z0, double x1, double y1, double z1,
                          const std::array<double, kSimMaterialCount>& attenuation) const;
 
 private:
     struct Wall {
         double x0, y0, x1, y1;
         double minX, minY, maxX, maxY;
+        double bottom, top;
         std::uint8_t material;
         double offsetDb;
     };
-    std::vector<std::vector<Wall>> m_byFloor;
+    std::vector<Wall> m_walls;
 };
 
 // A smooth random field with standard deviation sigmaDb (random plane waves).

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace libfloor::rt {
@@ -17,9 +18,16 @@ class MapBundle;
 
 inline constexpr std::size_t kSimMaterialCount = 8;  // DisplayWall::material order
 
+// A polygon of a floor's outline: added slab area, or a hole cut out of it.
+struct SimOutline {
+    bool removed = false;
+    std::vector<std::pair<double, double>> points;
+};
+
 struct SimFloor {
     double elevation = 0.0;  // absolute height of the walking surface, metres
     double height = 3.0;
+    std::vector<SimOutline> outlines;  // where the floor's slab is; none: everywhere
 };
 
 struct SimWall {
