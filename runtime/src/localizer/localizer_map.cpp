@@ -47,22 +47,17 @@ LocalizerMap localizerMapOf(const MapBundle& bundle) {
 }
 
 std::uint16_t floorOfHeight(const LocalizerMap& map, double z) noexcept {
-    // The highest walking surface at most 1 m above z: half-way up a flight still counts for the
-    // lower floor, near the landing for the upper one. (The walk simulator labels its truth at
-    // mid-height instead; on the museum walks aligning the two moved the floor-hit rate by 0.3
-    // points only, so the rule that reports the new floor as one arrives is kept.)
+    // The floor whose elevation is nearest, the lower one on a tie (a landing half-way up): the
+    // rule the walk simulator labels its truth with. On split levels (the museum's L1 1.2 m above
+    // L0) a rule "the highest surface at most 1 m above" called a walker L1 from 0.2 m up the
+    // ramp and the lower floor up to 1 m below the upper one, so it disagreed with both ends.
     std::size_t best = 0;
-    bool found = false;
-    for (std::size_t f = 0; f < map.floorElevations.size(); ++f) {
-        const double e = map.floorElevations[f];
-        if (e <= z + 1.0 && (!found || e > map.floorElevations[best])) {
-            best = f;
-            found = true;
-        }
+    constexpr double kTieM = 1e-6;
+    for (std::size_t f = 1; f < map.floorElevations.size(); ++f) {
+        const double d = std::abs(map.floorElevations[f] - z);
+        const double bestD = std::abs(map.floorElevations[best] - z);
+        if (d < bestD - kTieM || (std::abs(d - bestD) <= kTieM && map.floorElevations[f] < map.floorElevations[best])) best = f;
     }
-    if (!found)
-        for (std::size_t f = 1; f < map.floorElevations.size(); ++f)
-            if (map.floorElevations[f] < map.floorElevations[best]) best = f;
     return static_cast<std::uint16_t>(best);
 }
 

@@ -162,6 +162,22 @@ TEST(MeshTransition, AMoveThroughAWallKeepsTheParticleInPlace) {
     EXPECT_NEAR(q.y, 1.2, 1e-9);
 }
 
+TEST(LocalizerMapFloors, AHeightBelongsToTheNearestFloorAndAHalfWayLandingToTheLowerOne) {
+    // Split levels as in the museum sample: L1 1.2 m beside L0, L2 at 4.5 m; listed out of order.
+    LocalizerMap map;
+    map.floorElevations = {1.2, 0.0, 4.5};
+    EXPECT_EQ(floorOfHeight(map, 0.0), 1);
+    EXPECT_EQ(floorOfHeight(map, 0.5), 1);   // on the ramp, still nearer L0
+    EXPECT_EQ(floorOfHeight(map, 0.6), 1);   // half-way: the lower floor
+    EXPECT_EQ(floorOfHeight(map, 0.7), 0);
+    EXPECT_EQ(floorOfHeight(map, 2.8), 0);
+    EXPECT_EQ(floorOfHeight(map, 2.9), 2);
+    EXPECT_EQ(floorOfHeight(map, -3.0), 1);  // below everything: the lowest floor
+    EXPECT_EQ(floorOfHeight(map, 9.0), 2);
+    map.floorElevations.clear();
+    EXPECT_EQ(floorOfHeight(map, 2.0), 0);
+}
+
 TEST(Estimators, TheClusterEstimateStaysInTheHeavierModeWhileTheMeanFallsBetween) {
     HandMesh m;
     NavMeshLocator locator(m.map.mesh);

@@ -16,16 +16,17 @@
 namespace libfloor::rt {
 namespace {
 
-// The targets are a 2 m median and 95 % on the right floor; the office meets them. The
-// museum is close (measured: median 1.99 m, 94.0 % floor; seeds 1.8-2.1 m, 91.5-95.5 %), so its
-// bounds keep the margin for seed noise they had before the simulator counted the slabs really
-// crossed: the misses left are floor changes, where the truth switches floor at mid-height
-// (SimulationScene::floorAt) and the localizer 1 m below the upper floor (floorOfHeight), and
-// the cloud falls behind on the narrow spiral stair. docs/localizer.md.
+// The targets are a 2 m median and 95 % on the right floor. Measured over seeds 1-3:
+// office 1.19 m, 96.0 % (seeds 95.1-96.5 %); museum 1.99 m, 95.5 % (seeds 1.8-2.1 m,
+// 94.9-95.9 %), since the localizer names the floor of a height by the nearest elevation as the
+// simulator's truth does (it switched 1 m below the upper floor, on the museum's split levels
+// 0.2 m up the ramp). The museum bounds keep a margin for seed noise: its median sits at the
+// target and the misses left are the cloud trailing the walker on the narrow spiral stair.
+// docs/localizer.md.
 constexpr double kOfficeMedianBoundM = 2.0;
 constexpr double kOfficeFloorBound = 0.95;
-constexpr double kMuseumMedianBoundM = 3.5;
-constexpr double kMuseumFloorBound = 0.85;
+constexpr double kMuseumMedianBoundM = 2.5;
+constexpr double kMuseumFloorBound = 0.93;
 
 struct SimulatedRun {
     test::ReplayRun run;

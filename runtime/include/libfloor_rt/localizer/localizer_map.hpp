@@ -44,7 +44,7 @@ struct LocalizerMap {
 // The localizer's view of an opened bundle (the bundle must outlive it).
 LocalizerMap localizerMapOf(const MapBundle& bundle);
 
-// The floor with the highest elevation at most 1 m above z (the lowest floor when none; 0 without floors).
+// The floor whose elevation is nearest to z, the lower one on a tie (0 without floors).
 std::uint16_t floorOfHeight(const LocalizerMap& map, double z) noexcept;
 
 // Every problem that would make the localizer misbehave: no triangles, predictions whose point
