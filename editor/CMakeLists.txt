@@ -12,6 +12,8 @@ add_library(floor_editor_core STATIC
     core/autosaver.cpp
     core/background_calibration.cpp
     core/change_elements_command.cpp
+    core/building_properties.cpp
+    core/change_building_command.cpp
     core/change_floor_command.cpp
     core/clipboard_json.cpp
     core/document.cpp
@@ -35,6 +37,7 @@ add_library(floor_editor_gui STATIC
     gui/build_controller.cpp
     gui/building_view_3d.cpp
     gui/built_map.cpp
+    gui/background_tool.cpp
     gui/calibrate_tool.cpp
     gui/element_style.cpp
     gui/floor_scene.cpp

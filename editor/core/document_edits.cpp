@@ -3,6 +3,7 @@
 
 #include "core/add_elements_command.hpp"
 #include "core/background_calibration.hpp"
+#include "core/change_building_command.hpp"
 #include "core/change_elements_command.hpp"
 #include "core/change_floor_command.hpp"
 #include "core/clipboard_json.hpp"
@@ -15,7 +16,9 @@
 #include <libfloor/model/ids.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace libfloor::editor {
 namespace {
@@ -226,6 +229,16 @@ QString setFloorProperty(Document& document, const std::string& floorId, const s
     return {};
 }
 
+QString setBuildingProperty(Document& document, const std::string& key, const std::string& text) {
+    BuildingProperties properties = propertiesOf(document.building());
+    if (std::string error = editor::setBuildingProperty(properties, key, text); !error.empty())
+        return QStringLiteral("building: %1").arg(q(error));
+    if (properties == propertiesOf(document.building())) return {};
+    document.undoStack()->push(
+        new ChangeBuildingCommand(document, std::move(properties), QStringLiteral("Change building %1").arg(q(key))));
+    return {};
+}
+
 QString setFloorBackground(Document& document, const std::string& floorId, std::optional<FloorBackground> background) {
     const Floor* floor = findFloor(document.building(), floorId);
     if (!floor) return QStringLiteral("There is no floor '%1'.").arg(q(floorId));
@@ -250,6 +263,52 @@ QString calibrateFloorBackground(Document& document, const std::string& floorId,
     properties.background = std::move(*calibrated);
     document.undoStack()->push(
         new ChangeFloorCommand(document, floorId, std::move(properties), QStringLiteral("Calibrate background")));
+    return {};
+}
+
+namespace {
+
+// The floor's unlocked background, or the reason it cannot be placed with the mouse.
+const FloorBackground* movableBackground(const Document& document, const std::string& floorId, QString& error) {
+    const Floor* floor = findFloor(document.building(), floorId);
+    if (!floor) error = QStringLiteral("There is no floor '%1'.").arg(q(floorId));
+    else if (!floor->background) error = QStringLiteral("Floor '%1' has no background to move.").arg(q(floorId));
+    else if (floor->background->locked)
+        error = QStringLiteral("The background of floor '%1' is locked; unlock it (background.locked) to move it.").arg(q(floorId));
+    else return &*floor->background;
+    return nullptr;
+}
+
+void pushBackground(Document& document, const std::string& floorId, FloorBackground background, const QString& text,
+                    bool mergeable) {
+    FloorProperties properties = propertiesOf(*findFloor(document.building(), floorId));
+    properties.background = std::move(background);
+    document.undoStack()->push(new ChangeFloorCommand(document, floorId, std::move(properties), text, mergeable));
+}
+
+}  // namespace
+
+QString moveFloorBackground(Document& document, const std::string& floorId, Vec2 delta, bool mergeable) {
+    QString error;
+    const FloorBackground* current = movableBackground(document, floorId, error);
+    if (!current) return error;
+    FloorBackground moved = *current;
+    moved.position = moved.position + delta;
+    pushBackground(document, floorId, std::move(moved), QStringLiteral("Move background"), mergeable);
+    return {};
+}
+
+QString rotateFloorBackground(Document& document, const std::string& floorId, double degrees, Vec2 centre,
+                              bool mergeable) {
+    QString error;
+    const FloorBackground* current = movableBackground(document, floorId, error);
+    if (!current) return error;
+    FloorBackground turned = *current;
+    const double a = degrees * std::numbers::pi / 180.0;
+    const Vec2 r = turned.position - centre;
+    turned.position = centre + Vec2{r.x * std::cos(a) - r.y * std::sin(a), r.x * std::sin(a) + r.y * std::cos(a)};
+    turned.rotationDeg += degrees;
+    pushBackground(document, floorId, std::move(turned), QStringLiteral("Rotate background"), mergeable);
     return {};
 }
 

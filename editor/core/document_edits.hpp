@@ -46,9 +46,16 @@ QString removeFloor(Document& document, const std::string& floorId);
 QString moveFloor(Document& document, const std::string& floorId, std::size_t newIndex);
 QString setFloorProperty(Document& document, const std::string& floorId, const std::string& key,
                          const std::string& text, bool mergeable = false);
+// Keys: name, northAngle, groundAltitude, georeference.origin.{latitude,longitude,rotation}.
+QString setBuildingProperty(Document& document, const std::string& key, const std::string& text);
 QString setFloorBackground(Document& document, const std::string& floorId, std::optional<FloorBackground> background);
 // A locked background is refused (the format's `locked`: not to be moved in the editor).
 QString calibrateFloorBackground(Document& document, const std::string& floorId, Vec2 first, Vec2 second,
                                  double distance);
+// Mouse placement of an unlocked background: a shift, and a counter-clockwise turn about
+// `centre`. A drag passes mergeable = false on its first step only, so it is one undo step.
+QString moveFloorBackground(Document& document, const std::string& floorId, Vec2 delta, bool mergeable = false);
+QString rotateFloorBackground(Document& document, const std::string& floorId, double degrees, Vec2 centre,
+                              bool mergeable = false);
 
 }  // namespace libfloor::editor

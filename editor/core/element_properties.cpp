@@ -425,6 +425,38 @@ const std::vector<Property<FloorProperties>>& tableOf() {
     return table;
 }
 
+// Origin fields read empty without an origin; setting one starts an origin at the plan's (0, 0, 0).
+Property<BuildingProperties> originField(Property<GeoOrigin> inner, double GeoOrigin::*member, double low, double high) {
+    std::string key = "georeference.origin." + inner.info.key;
+    return Property<BuildingProperties>{
+        {key, inner.info.type, inner.info.choices},
+        [get = inner.get](const BuildingProperties& building) {
+            return building.georeference.origin ? get(*building.georeference.origin) : std::string{};
+        },
+        [set = inner.set, member, low, high](BuildingProperties& building, std::string_view text) -> std::string {
+            GeoOrigin origin = building.georeference.origin.value_or(GeoOrigin{});
+            if (std::string error = set(origin, text); !error.empty()) return error;
+            if (origin.*member < low || origin.*member > high)
+                return "must be between " + formatNumber(low) + " and " + formatNumber(high);
+            building.georeference.origin = origin;
+            return {};
+        }};
+}
+
+template <>
+const std::vector<Property<BuildingProperties>>& tableOf() {
+    using T = BuildingProperties;
+    using O = GeoOrigin;
+    static const std::vector<Property<T>> table{
+        FLOOR_FIELD(T, "name", Text, name),
+        FLOOR_FIELD(T, "northAngle", Number, northAngleDeg),
+        FLOOR_FIELD(T, "groundAltitude", Number, groundAltitude),
+        originField(FLOOR_FIELD(O, "latitude", Number, latitude), &O::latitude, -90.0, 90.0),
+        originField(FLOOR_FIELD(O, "longitude", Number, longitude), &O::longitude, -180.0, 180.0),
+        originField(FLOOR_FIELD(O, "rotation", Number, rotationDeg), &O::rotationDeg, -360.0, 360.0)};
+    return table;
+}
+
 template <typename T>
 std::vector<PropertyInfo> infosOf() {
     std::vector<PropertyInfo> infos;
@@ -492,6 +524,23 @@ std::string setFloorProperty(FloorProperties& floor, std::string_view key, std::
     FloorProperties changed = floor;
     if (std::string error = property->set(changed, text); !error.empty()) return std::string(key) + ": " + error;
     floor = std::move(changed);
+    return {};
+}
+
+std::vector<PropertyInfo> buildingProperties() { return infosOf<BuildingProperties>(); }
+
+std::optional<std::string> buildingProperty(const BuildingProperties& building, std::string_view key) {
+    const auto* property = find<BuildingProperties>(key);
+    if (!property) return std::nullopt;
+    return property->get(building);
+}
+
+std::string setBuildingProperty(BuildingProperties& building, std::string_view key, std::string_view text) {
+    const auto* property = find<BuildingProperties>(key);
+    if (!property) return "a building has no property '" + std::string(key) + "'";
+    BuildingProperties changed = building;
+    if (std::string error = property->set(changed, text); !error.empty()) return std::string(key) + ": " + error;
+    building = std::move(changed);
     return {};
 }
 

@@ -10,6 +10,7 @@
 // "x, y; x, y; ..."; a text list "a, b"; stair quads "sx, sy, sz, ex, ey, ez, width; ...".
 // An empty text unsets an optional value.
 
+#include "core/building_properties.hpp"
 #include "core/element_value.hpp"
 #include "core/floor_properties.hpp"
 
@@ -44,15 +45,18 @@ struct PropertyInfo {
 
 std::vector<PropertyInfo> elementProperties(ElementKind kind);
 std::vector<PropertyInfo> floorProperties();
+std::vector<PropertyInfo> buildingProperties();
 
 // nullopt when the kind has no such property.
 std::optional<std::string> elementProperty(const ElementValue& value, std::string_view key);
 std::optional<std::string> floorProperty(const FloorProperties& floor, std::string_view key);
+std::optional<std::string> buildingProperty(const BuildingProperties& building, std::string_view key);
 
 // Sets a property from text. Returns "" on success, otherwise a message saying what is wrong
 // with the text (the value is then unchanged). Ids are only checked for being non-empty here.
 std::string setElementProperty(ElementValue& value, std::string_view key, std::string_view text);
 std::string setFloorProperty(FloorProperties& floor, std::string_view key, std::string_view text);
+std::string setBuildingProperty(BuildingProperties& building, std::string_view key, std::string_view text);
 
 // Shortest text that reads back to the same double.
 std::string formatNumber(double value);

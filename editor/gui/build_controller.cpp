@@ -8,6 +8,8 @@
 #include <QPromise>
 #include <QtConcurrent>
 
+#include <stop_token>
+
 namespace libfloor::editor {
 namespace {
 
@@ -15,12 +17,18 @@ void runBuild(QPromise<std::shared_ptr<BuiltMap>>& promise, const Building& buil
     promise.setProgressRange(0, 100);
     auto map = std::make_shared<BuiltMap>();
     MapBuildOptions options;
-    const MapBuildResult result = buildMapBundle(building, options, [&](const MapBuildProgress& stage) {
-        const int count = std::max(stage.count, 1);
-        const int percent = (100 * (stage.index + (stage.done ? 1 : 0))) / count;
-        promise.setProgressValueAndText(percent, QString::fromUtf8(stage.stage.data(), static_cast<qsizetype>(stage.stage.size())));
-    });
-    if (promise.isCanceled()) return;
+    // QFuture's cancel only sets a flag; turning it into a stop request ends the build at the next stage.
+    std::stop_source stop;
+    const MapBuildResult result = buildMapBundle(
+        building, options,
+        [&](const MapBuildProgress& stage) {
+            const int count = std::max(stage.count, 1);
+            const int percent = (100 * (stage.index + (stage.done ? 1 : 0))) / count;
+            promise.setProgressValueAndText(percent, QString::fromUtf8(stage.stage.data(), static_cast<qsizetype>(stage.stage.size())));
+            if (promise.isCanceled()) stop.request_stop();
+        },
+        stop.get_token());
+    if (result.cancelled || promise.isCanceled()) return;
     map->diagnostics = result.diagnostics;
     map->bytes = result.bundle;
     if (result.ok) {

@@ -3,8 +3,8 @@
 
 // Runs libfloor's map build (walkable surface, navigation mesh and grid, Wi-Fi predictions,
 // bundle) on a worker thread, on a copy of the building, so the editor stays responsive.
-// Progress is reported per stage. Cancel stops waiting at once and drops the result: the build
-// itself has no cancellation point, so the worker finishes its current build in the background.
+// Progress is reported per stage. Cancel asks the build to stop before its next stage, so the
+// worker ends soon after (a stage already running finishes first) and no result is delivered.
 
 #include <libfloor/model/building.hpp>
 

@@ -8,6 +8,7 @@
 #include "gui/build_controller.hpp"
 #include "gui/building_view_3d.hpp"
 #include "gui/built_map.hpp"
+#include "gui/background_tool.hpp"
 #include "gui/calibrate_tool.hpp"
 #include "gui/floor_scene.hpp"
 #include "gui/floor_view.hpp"
@@ -110,6 +111,7 @@ void MainWindow::createTools() {
     add(new PointTool(ElementKind::Reference, m_defaults));
     add(new PointTool(ElementKind::GroundTruth, m_defaults));
     add(new CalibrateTool);
+    add(new BackgroundTool);
     auto* route = new RouteTool([this] { return std::shared_ptr<const BuiltMap>(m_builtMap); });
     add(route);
     connect(route, &RouteTool::routeFound, this, [this](const rt::RouteResult& result, std::shared_ptr<const BuiltMap> map) {
@@ -205,7 +207,8 @@ void MainWindow::createActions() {
         {QStringLiteral("Elevator"), Qt::Key_E},     {QStringLiteral("poi"), Qt::Key_I},
         {QStringLiteral("access-point"), Qt::Key_A}, {QStringLiteral("beacon"), Qt::Key_B},
         {QStringLiteral("reference"), Qt::Key_M},    {QStringLiteral("ground-truth"), Qt::Key_G},
-        {QStringLiteral("Calibrate background"), QKeySequence()}, {QStringLiteral("Route"), Qt::Key_U}};
+        {QStringLiteral("Calibrate background"), QKeySequence()}, {QStringLiteral("Move background"), QKeySequence()},
+        {QStringLiteral("Route"), Qt::Key_U}};
     for (const auto& [name, key] : shortcuts) {
         QAction* action = tools->addAction(name);
         action->setCheckable(true);

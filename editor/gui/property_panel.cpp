@@ -3,6 +3,7 @@
 
 #include "core/document.hpp"
 #include "core/document_edits.hpp"
+#include "core/element_properties.hpp"
 #include "core/element_store.hpp"
 #include "gui/property_table.hpp"
 
@@ -19,7 +20,9 @@ PropertyPanel::PropertyPanel(QWidget* parent)
     layout->addWidget(m_table);
     connect(m_table, &PropertyTable::edited, this, [this](const std::string& key, const std::string& text) {
         if (!m_document) return;
-        const QString error = editor::setProperty(*m_document, m_ids, key, text);
+        // With nothing selected the panel shows the building itself.
+        const QString error = m_ids.empty() ? editor::setBuildingProperty(*m_document, key, text)
+                                            : editor::setProperty(*m_document, m_ids, key, text);
         if (!error.isEmpty()) {
             emit status(error);
             refresh();  // show the value that is still in the model
@@ -46,6 +49,14 @@ void PropertyPanel::refresh() {
     if (m_document)
         for (const std::string& id : m_ids)
             if (auto placed = findElement(m_document->building(), id)) elements.push_back(std::move(*placed));
+    if (m_document && m_ids.empty()) {
+        m_title->setText(QStringLiteral("Building %1").arg(QString::fromStdString(m_document->building().id)));
+        const BuildingProperties building = propertiesOf(m_document->building());
+        std::vector<PropertyRow> rows;
+        for (const PropertyInfo& info : buildingProperties()) rows.push_back({info, buildingProperty(building, info.key)});
+        m_table->setRows(rows, {});
+        return;
+    }
     if (elements.empty()) {
         m_title->setText(QStringLiteral("Nothing selected"));
         m_table->setRows({}, {});

@@ -6,6 +6,7 @@ floor_add_test(test_editor_core
         test_commands.cpp
         test_element_properties.cpp
         test_recovery.cpp
+        test_build_cancel.cpp
     LIBS floor_editor_core)
 
 # Widget tests: QTest, offscreen (no display needed). The 3D view needs OpenGL and is covered

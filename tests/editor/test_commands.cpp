@@ -179,6 +179,54 @@ TEST(Commands, CalibrationNeedsAnUnlockedBackground) {
     EXPECT_EQ(document.undoStack()->count(), 3);
 }
 
+TEST(Commands, BackgroundDragIsRefusedWhileLockedAndIsOneUndoStep) {
+    Document document(twoFloors());
+    FloorBackground background;
+    background.path = "plan.png";
+    background.width = 10;
+    background.height = 8;
+    ASSERT_TRUE(setFloorBackground(document, "F0", background).isEmpty());
+    EXPECT_EQ(moveFloorBackground(document, "F0", {1, 0}).toStdString(),
+              "The background of floor 'F0' is locked; unlock it (background.locked) to move it.");
+    EXPECT_EQ(rotateFloorBackground(document, "F0", 90, {5, 4}).toStdString(),
+              "The background of floor 'F0' is locked; unlock it (background.locked) to move it.");
+    ASSERT_TRUE(setFloorProperty(document, "F0", "background.locked", "false").isEmpty());
+    ASSERT_EQ(document.undoStack()->count(), 2);
+    ASSERT_TRUE(moveFloorBackground(document, "F0", {1, 0}, false).isEmpty());
+    ASSERT_TRUE(moveFloorBackground(document, "F0", {1, 2}, true).isEmpty());
+    EXPECT_EQ(document.undoStack()->count(), 3);
+    EXPECT_EQ(findFloor(document.building(), "F0")->background->position, (Vec2{2, 2}));
+    // A quarter turn about the image centre (7, 6) takes the corner (2, 2) to (11, 1).
+    ASSERT_TRUE(rotateFloorBackground(document, "F0", 45, {7, 6}, false).isEmpty());
+    ASSERT_TRUE(rotateFloorBackground(document, "F0", 45, {7, 6}, true).isEmpty());
+    EXPECT_EQ(document.undoStack()->count(), 4);
+    const FloorBackground& turned = *findFloor(document.building(), "F0")->background;
+    EXPECT_NEAR(turned.position.x, 11.0, 1e-9);
+    EXPECT_NEAR(turned.position.y, 1.0, 1e-9);
+    EXPECT_DOUBLE_EQ(turned.rotationDeg, 90.0);
+    document.undoStack()->undo();
+    document.undoStack()->undo();
+    EXPECT_EQ(findFloor(document.building(), "F0")->background->position, (Vec2{0, 0}));
+    EXPECT_EQ(moveFloorBackground(document, "F1", {1, 0}).toStdString(), "Floor 'F1' has no background to move.");
+}
+
+TEST(Commands, BuildingPropertiesChangeThroughUndoableCommands) {
+    Document document(twoFloors());
+    EXPECT_EQ(setBuildingProperty(document, "georeference.origin.longitude", "200").toStdString(),
+              "building: georeference.origin.longitude: must be between -180 and 180");
+    EXPECT_EQ(setBuildingProperty(document, "floors", "1").toStdString(), "building: a building has no property 'floors'");
+    EXPECT_EQ(document.undoStack()->count(), 0);
+    ASSERT_TRUE(setBuildingProperty(document, "georeference.origin.latitude", "47.5").isEmpty());
+    ASSERT_TRUE(setBuildingProperty(document, "northAngle", "15").isEmpty());
+    ASSERT_TRUE(document.building().georeference.origin);
+    EXPECT_EQ(document.building().georeference.origin->latitude, 47.5);
+    EXPECT_EQ(document.building().northAngleDeg, 15.0);
+    EXPECT_EQ(document.undoStack()->count(), 2);
+    document.undoStack()->undo();
+    document.undoStack()->undo();
+    EXPECT_FALSE(document.building().georeference.origin);
+}
+
 TEST(Commands, RemovingAFloorAndUndoingRestoresItsElements) {
     Document document(twoFloors());
     const std::string before = serializeFloorplan(document.building());

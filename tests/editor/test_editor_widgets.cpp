@@ -163,6 +163,38 @@ private slots:
         QCOMPARE(floor0().walls[1].material, WallMaterial::Concrete);
     }
 
+    void withNothingSelectedThePanelEditsTheBuilding() {
+        auto* panel = m_window->findChild<PropertyPanel*>();
+        QVERIFY(panel);
+        const Building before = document().building();
+        auto edit = [&](const char* key, const QString& text) {
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);  // the table's old editors
+            auto* field = panel->table()->findChild<QLineEdit*>(QString::fromLatin1(key));
+            QVERIFY2(field, key);
+            field->selectAll();
+            QTest::keyClicks(field, text);
+            QTest::keyClick(field, Qt::Key_Return);
+        };
+        edit("name", QStringLiteral("Annex"));
+        edit("northAngle", QStringLiteral("12.5"));
+        edit("groundAltitude", QStringLiteral("231"));
+        edit("georeference.origin.latitude", QStringLiteral("47.5"));
+        edit("georeference.origin.longitude", QStringLiteral("8.25"));
+        edit("georeference.origin.rotation", QStringLiteral("-30"));
+        edit("georeference.origin.latitude", QStringLiteral("120"));  // refused: out of range
+        const Building& building = document().building();
+        QCOMPARE(building.name, std::string("Annex"));
+        QCOMPARE(building.northAngleDeg, 12.5);
+        QCOMPARE(building.groundAltitude, 231.0);
+        QVERIFY(building.georeference.origin);
+        QCOMPARE(building.georeference.origin->latitude, 47.5);
+        QCOMPARE(building.georeference.origin->longitude, 8.25);
+        QCOMPARE(building.georeference.origin->rotationDeg, -30.0);
+        QCOMPARE(document().undoStack()->count(), 6);
+        for (int i = 0; i < 6; ++i) trigger("undo");
+        QVERIFY(document().building() == before);
+    }
+
     void boxSelectThenDragIsOneUndoStep() {
         m_window->selectTool(QStringLiteral("Select"));
         // A click inside the room selects it; a box dragged from inside it selects what it encloses:
@@ -185,6 +217,39 @@ private slots:
         QCOMPARE(document().undoStack()->count(), 1);
         trigger("undo");
         QCOMPARE(std::get<AccessPoint>(findElement(document().building(), "ap-1")->value).position->x, 5.0);
+    }
+
+    void backgroundDragsAndTurnsOnlyWhenUnlocked() {
+        FloorBackground background;
+        background.path = "plan.png";
+        background.width = 10;
+        background.height = 8;
+        QVERIFY(setFloorBackground(document(), "F0", background).isEmpty());  // locked by default
+        document().undoStack()->clear();
+        m_window->selectTool(QStringLiteral("Move background"));
+        auto drag = [&](Vec2 from, std::vector<Vec2> through, Qt::KeyboardModifiers modifiers = {}) {
+            QTest::mousePress(view()->viewport(), Qt::LeftButton, modifiers, at(from));
+            for (Vec2 p : through) QTest::mouseMove(view()->viewport(), at(p));
+            QTest::mouseRelease(view()->viewport(), Qt::LeftButton, modifiers, at(through.back()));
+        };
+        drag({5.0, 4.0}, {{6.0, 4.0}, {7.0, 4.0}});
+        QCOMPARE(floor0().background->position.x, 0.0);
+        QCOMPARE(document().undoStack()->count(), 0);
+
+        QVERIFY(setFloorProperty(document(), "F0", "background.locked", "false").isEmpty());
+        document().undoStack()->clear();
+        drag({5.0, 4.0}, {{5.5, 4.0}, {6.0, 4.0}, {6.5, 4.0}, {7.0, 4.0}});
+        QVERIFY(std::abs(floor0().background->position.x - 2.0) < 0.05);
+        QVERIFY(std::abs(floor0().background->position.y) < 0.05);
+        QCOMPARE(document().undoStack()->count(), 1);
+        // Alt + drag a quarter turn about the image centre (now at 7, 4).
+        drag({10.0, 4.0}, {{9.0, 6.0}, {7.0, 7.0}}, Qt::AltModifier);
+        QVERIFY(std::abs(floor0().background->rotationDeg - 90.0) < 1e-9);
+        QCOMPARE(document().undoStack()->count(), 2);
+        trigger("undo");
+        QCOMPARE(floor0().background->rotationDeg, 0.0);
+        trigger("undo");
+        QCOMPARE(floor0().background->position.x, 0.0);
     }
 
     void draggingACornerOfTheSelectedWallMovesOnlyThatCorner() {

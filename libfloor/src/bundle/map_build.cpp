@@ -86,15 +86,19 @@ std::vector<std::pair<std::string, std::string>> buildParameters(const MapBuildO
     return p;
 }
 
+// Unwinds the stages on a stop request; caught in buildMapBundle, never leaves it.
+struct BuildCancelled {};
+
 class StageClock {
 public:
-    StageClock(MapBuildResult& result, const MapBuildProgressCallback& progress, int count)
-        : m_result(result), m_progress(progress), m_count(count) {}
+    StageClock(MapBuildResult& result, const MapBuildProgressCallback& progress, int count, std::stop_token stop)
+        : m_result(result), m_progress(progress), m_count(count), m_stop(std::move(stop)) {}
 
     void start(std::string_view stage) {
         m_stage = stage;
         m_start = std::chrono::steady_clock::now();
         if (m_progress) m_progress(MapBuildProgress{.stage = m_stage, .index = m_index, .count = m_count});
+        if (m_stop.stop_requested()) throw BuildCancelled{};
     }
     void stop() {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
@@ -108,6 +112,7 @@ private:
     MapBuildResult& m_result;
     const MapBuildProgressCallback& m_progress;
     int m_count;
+    std::stop_token m_stop;
     int m_index = 0;
     std::string m_stage;
     std::chrono::steady_clock::time_point m_start;
@@ -145,12 +150,13 @@ std::vector<PredictionPoint> gridPoints(const NavGrid& grid, double height) {
     return points;
 }
 
-MapBuildResult build(const Building& building, const MapBuildOptions& options, const MapBuildProgressCallback& progress) {
+MapBuildResult build(const Building& building, const MapBuildOptions& options, const MapBuildProgressCallback& progress,
+                     std::stop_token stop) {
     MapBuildResult result;
     if (take(result.diagnostics, checkOptions(options))) return result;
     const WifiModelKind kind = *wifiModelKindFromString(options.wifiModel);
     const int stageCount = 6 + (options.includeGrid ? 1 : 0) + (options.embedGlb ? 1 : 0);
-    StageClock clock(result, progress, stageCount);
+    StageClock clock(result, progress, stageCount, std::move(stop));
 
     clock.start("validate");
     const bool invalid = take(result.diagnostics, validateBuilding(building));
@@ -255,9 +261,14 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
 
 std::string_view bundleProducer() { return "libfloor " FLOOR_VERSION; }
 
-MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& options, const MapBuildProgressCallback& progress) {
+MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& options, const MapBuildProgressCallback& progress,
+                              std::stop_token stop) {
     try {
-        return build(building, options, progress);
+        return build(building, options, progress, std::move(stop));
+    } catch (const BuildCancelled&) {
+        MapBuildResult cancelled;
+        cancelled.cancelled = true;
+        return cancelled;
     } catch (const std::exception& e) {
         // Stages report bad input as diagnostics; what reaches here is a resource limit or a bug.
         MapBuildResult failed;

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -73,6 +74,7 @@ struct MapBuildResult {
     std::vector<std::pair<std::string, std::string>> parameters;  // as stored in META, sorted by key
     std::vector<Diagnostic> diagnostics;
     bool ok = false;
+    bool cancelled = false;  // stopped on request between stages: no bundle, no error diagnostics
 };
 
 // Reported at the start (done == false) and the end (done == true) of every stage.
@@ -87,8 +89,10 @@ using MapBuildProgressCallback = std::function<void(const MapBuildProgress&)>;
 
 // Never throws for bad input or options: they give error diagnostics ("build-option-invalid",
 // the validation codes, the navigation and Wi-Fi stages' codes).
+// `stop` is checked before every stage, after its start is reported, so a progress callback may
+// request the stop and the stage it announced does not run; a stage in progress runs to its end.
 MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& options = {},
-                              const MapBuildProgressCallback& progress = {});
+                              const MapBuildProgressCallback& progress = {}, std::stop_token stop = {});
 
 // The producer field the bundles carry ("libfloor 0.1.0").
 std::string_view bundleProducer();
