@@ -9,6 +9,7 @@ function(floor_add_benchmark name)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS})
     target_compile_features(${name} PRIVATE cxx_std_20)
     target_compile_definitions(${name} PRIVATE FLOOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 endfunction()
 
 add_subdirectory(wifi)

@@ -5,6 +5,8 @@
 //
 //   bench_bundle            office, museum, generated 5 floors x 100 x 100 m (gs 25 cm and 20 cm)
 //   bench_bundle quick      the two samples only
+#include "common/process_memory.hpp"
+
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/generate/building_generator.hpp>
 #include <libfloor/io/atomic_file.hpp>
@@ -28,20 +30,7 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// Linux /proc/self/status fields in MiB ("VmRSS:", "VmHWM:"); 0 where unknown.
-double statusMiB(const char* field) {
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    while (status >> key) {
-        if (key == field) {
-            double kib = 0.0;
-            status >> kib;
-            return kib / 1024.0;
-        }
-        std::getline(status, key);
-    }
-    return 0.0;
-}
+using libfloor::bench::processStatusMiB;
 
 double kib(std::size_t bytes) { return static_cast<double>(bytes) / 1024.0; }
 
@@ -50,7 +39,7 @@ void measureOpen(const std::string& path) {
     std::vector<double> times;
     double rssAdded = 0.0;
     for (int run = 0; run < 7; ++run) {
-        const double rssBefore = statusMiB("VmRSS:");
+        const double rssBefore = processStatusMiB("VmRSS:");
         const auto t0 = Clock::now();
         libfloor::rt::BundleFile file;
         libfloor::rt::MapBundle bundle;
@@ -59,7 +48,7 @@ void measureOpen(const std::string& path) {
             return;
         }
         times.push_back(secondsSince(t0));
-        if (run == 0) rssAdded = statusMiB("VmRSS:") - rssBefore;
+        if (run == 0) rssAdded = processStatusMiB("VmRSS:") - rssBefore;
     }
     // The container alone (header, table and every chunk's CRC-32), to tell checksums from decoding.
     std::vector<double> containerTimes;
@@ -91,7 +80,7 @@ void measure(const std::string& name, const libfloor::Building& building, const 
     }
     const auto& c = result.counts;
     std::printf("%s: gs %.2f m, %zu floors, build %.2f s, bundle %.1f KiB, peak RSS so far %.1f MiB\n", name.c_str(),
-                options.gridSpacing, c.floors, total, kib(result.bundle.size()), statusMiB("VmHWM:"));
+                options.gridSpacing, c.floors, total, kib(result.bundle.size()), processStatusMiB("VmHWM:"));
     std::printf("  stages:");
     for (const auto& t : result.timings) std::printf(" %s %.3f s;", t.stage.c_str(), t.seconds);
     std::printf("\n  chunks:");

@@ -8,6 +8,8 @@
 // the walkable surface (11.7 s), peak RSS 219 MiB; office 27 258 vertices / 1.36 MiB, museum
 // 40 243 / 2.01 MiB at 20 cm.
 
+#include "common/process_memory.hpp"
+
 #include <libfloor/generate/building_generator.hpp>
 #include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/nav/nav_grid.hpp>
@@ -17,7 +19,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 namespace {
@@ -26,21 +27,9 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// The process's peak resident memory so far (Linux: VmHWM), MiB; 0 where unknown. Printed
-// after each build, it bounds what building the structure costs beyond the structure itself.
-double peakResidentMiB() {
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    while (status >> key) {
-        if (key == "VmHWM:") {
-            double kib = 0.0;
-            status >> kib;
-            return kib / 1024.0;
-        }
-        std::getline(status, key);
-    }
-    return 0.0;
-}
+// Peak resident memory, printed after each build: it bounds what building the structure costs
+// beyond the structure itself.
+using libfloor::bench::peakResidentMiB;
 
 void run(const char* name, const libfloor::Building& building, const std::string& svgDir) {
     using namespace libfloor;

@@ -5,6 +5,8 @@
 // walkable): walkable surface 11.6-13.5 s, mesh 0.5-0.8 s, 57 594 triangles, 45 217 vertices,
 // 2.5 MiB (45.7 B per triangle), peak RSS 36 MiB; locate ~3-4 µs, locateNear ~4-5 µs, move
 // ~0.2-0.5 µs per particle. Office 1 440 triangles / 63.7 KiB; museum 2 447 / 104.7 KiB.
+#include "common/process_memory.hpp"
+
 #include <libfloor/generate/building_generator.hpp>
 #include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
@@ -16,7 +18,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <random>
 #include <string>
@@ -27,21 +28,9 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// The process's peak resident memory so far (Linux: VmHWM), MiB; 0 where unknown. Printed
-// after each build, it bounds what building the structure costs beyond the structure itself.
-double peakResidentMiB() {
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    while (status >> key) {
-        if (key == "VmHWM:") {
-            double kib = 0.0;
-            status >> kib;
-            return kib / 1024.0;
-        }
-        std::getline(status, key);
-    }
-    return 0.0;
-}
+// Peak resident memory, printed after each build: it bounds what building the structure costs
+// beyond the structure itself.
+using libfloor::bench::peakResidentMiB;
 
 void measure(const std::string& name, const libfloor::Building& building) {
     auto t0 = Clock::now();

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace libfloor::rt::detail {
@@ -25,6 +26,12 @@ DecodeResult decodePredictions(std::span<const std::byte> payload, std::uint32_t
                                WifiPredictionView& out);
 DecodeResult decodeBeacons(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundleBeacon>& out);
 DecodeResult decodePlaces(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundlePlace>& out);
+
+// A record's floor index outside the metadata's floor table.
+inline DecodeResult badFloor(const std::string& what, std::uint32_t floor, std::size_t floorCount) {
+    return decodeFailure(Status::InconsistentIndices, what + ": floor index " + std::to_string(floor) + " >= floor count " +
+                                                          std::to_string(floorCount));
+}
 
 inline bool allFinite(std::initializer_list<double> values) {
     for (double v : values)

@@ -28,9 +28,7 @@ DecodeResult decodeAccessPoints(std::span<const std::byte> payload, std::size_t 
         for (std::uint32_t b = 0; b < rec.bssidCount; ++b)
             if (auto r = p.readString(bssids[cursor + b], name + " BSSID " + std::to_string(b), ap.bssids[b]); !r.ok()) return r;
         cursor += rec.bssidCount;
-        if (rec.floor >= floorCount)
-            return decodeFailure(Status::InconsistentIndices, name + ": floor index " + std::to_string(rec.floor) + " >= floor count " +
-                                                                  std::to_string(floorCount));
+        if (rec.floor >= floorCount) return badFloor(name, rec.floor, floorCount);
         if (!allFinite({rec.x, rec.y, rec.z, rec.txPower, rec.exponent, rec.floorAttenuation, rec.doorAttenuation}))
             return decodeFailure(Status::InconsistentIndices, name + ": position or parameters are not finite");
         ap.hasPosition = rec.hasPosition != 0;

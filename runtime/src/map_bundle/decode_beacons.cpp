@@ -16,9 +16,7 @@ DecodeResult decodeBeacons(std::span<const std::byte> payload, std::size_t floor
         if (auto r = p.readString(rec.id, name + " id", beacon.id); !r.ok()) return r;
         if (auto r = p.readString(rec.uuid, name + " uuid", beacon.uuid); !r.ok()) return r;
         if (auto r = p.readString(rec.mac, name + " mac", beacon.mac); !r.ok()) return r;
-        if (rec.floor >= floorCount)
-            return decodeFailure(Status::InconsistentIndices, name + ": floor index " + std::to_string(rec.floor) + " >= floor count " +
-                                                                  std::to_string(floorCount));
+        if (rec.floor >= floorCount) return badFloor(name, rec.floor, floorCount);
         if (rec.major < -1 || rec.major > 0xFFFF || rec.minor < -1 || rec.minor > 0xFFFF)
             return decodeFailure(Status::InconsistentIndices, name + ": major/minor outside -1..65535");
         if (!allFinite({rec.x, rec.y, rec.z, rec.txPower, rec.exponent}))

@@ -3,15 +3,6 @@
 
 namespace libfloor::rt::detail {
 
-namespace {
-
-DecodeResult badFloor(const std::string& what, std::uint32_t floor, std::size_t floorCount) {
-    return decodeFailure(Status::InconsistentIndices, what + ": floor index " + std::to_string(floor) + " >= floor count " +
-                                                          std::to_string(floorCount));
-}
-
-}  // namespace
-
 DecodeResult decodeDisplay(std::span<const std::byte> payload, std::size_t floorCount, BundleDisplay& out) {
     SectionedPayload p;
     if (auto r = p.open(payload, 5); !r.ok()) return r;

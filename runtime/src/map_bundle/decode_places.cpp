@@ -19,9 +19,7 @@ DecodeResult decodePlaces(std::span<const std::byte> payload, std::size_t floorC
         if (auto r = p.readString(rec.id, name + " id", place.id); !r.ok()) return r;
         if (auto r = p.readString(rec.name, name + " name", place.name); !r.ok()) return r;
         if (auto r = p.readString(rec.category, name + " category", place.category); !r.ok()) return r;
-        if (rec.floor >= floorCount)
-            return decodeFailure(Status::InconsistentIndices, name + ": floor index " + std::to_string(rec.floor) + " >= floor count " +
-                                                                  std::to_string(floorCount));
+        if (rec.floor >= floorCount) return badFloor(name, rec.floor, floorCount);
         if (!allFinite({rec.x, rec.y, rec.z})) return decodeFailure(Status::InconsistentIndices, name + ": position is not finite");
         if (auto r = pointRun(points, cursor, rec.firstPoint, rec.pointCount, name, place.outline); !r.ok()) return r;
         place.isRoom = rec.isRoom != 0;
