@@ -4,6 +4,7 @@
 // One function per chunk payload (layouts: libfloor_rt/bundle_records.hpp and
 // docs/bundle-format.md). Floor indices are the building's floor order everywhere.
 
+#include <libfloor/bundle/nav_elements.hpp>
 #include <libfloor/model/building.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
 #include <libfloor/wifi/precomputed_predictions.hpp>
@@ -22,8 +23,6 @@ using BuildParameters = std::vector<std::pair<std::string, std::string>>;
 std::vector<std::byte> metadataChunk(const Building& building, const BuildParameters& parameters);
 std::vector<std::byte> displayChunk(const Building& building);
 
-// What each of the mesh's element ids is in the building (kind, door width, access).
-std::vector<rt::NavElement> navElementsOf(const Building& building, const NavMesh& mesh);
 std::vector<std::byte> navMeshChunk(const NavMesh& mesh, const std::vector<rt::NavElement>& elements);
 
 std::vector<std::byte> accessPointsChunk(const std::vector<rt::BundleAccessPoint>& accessPoints);

@@ -98,15 +98,16 @@ std::string_view toString(RouteMove move) noexcept {
     return "walk";
 }
 
+TravelDirection travelDirectionOf(const NavElement& element) noexcept {
+    return element.oneWay == 1 ? TravelDirection::UpOnly : element.oneWay == 2 ? TravelDirection::DownOnly : TravelDirection::Both;
+}
+
 RoutingMap routingMapOf(const MapBundle& bundle) {
     RoutingMap map;
     map.mesh = bundle.navMesh();
     map.elements = bundle.navElements();
     map.directions.reserve(map.elements.size());
-    for (const NavElement& element : map.elements)
-        map.directions.push_back(element.oneWay == 1   ? TravelDirection::UpOnly
-                                 : element.oneWay == 2 ? TravelDirection::DownOnly
-                                                       : TravelDirection::Both);
+    for (const NavElement& element : map.elements) map.directions.push_back(travelDirectionOf(element));
     for (const BundleFloor& floor : bundle.metadata().floors) map.floorNames.push_back(floor.name.empty() ? floor.id : floor.name);
     return map;
 }

@@ -2,8 +2,9 @@
 #pragma once
 
 // Routing maps built with libfloor for the router tests: a building's navigation mesh plus the
-// element table the bundle would carry (kind, door width, access, escalator direction).
+// element table the bundle carries (kind, door width, access, escalator direction).
 
+#include <libfloor/bundle/nav_elements.hpp>
 #include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/model/building.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
@@ -12,7 +13,6 @@
 #include <libfloor_rt/routing/router.hpp>
 
 #include <algorithm>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,36 +22,12 @@ namespace libfloor::test {
 struct TestRoutingMap {
     Building building;
     NavMesh mesh;  // the router views its arrays: keep this alive and unmoved
+    // The element table exactly as the bundle writer makes it.
     rt::RoutingMap map() const {
-        std::map<std::string, std::pair<rt::NavElement, rt::TravelDirection>> known;
-        auto add = [&](const std::string& id, rt::NavElementKind kind, bool restricted, double doorWidth = 0.0,
-                       rt::TravelDirection direction = rt::TravelDirection::Both) {
-            known[id] = {rt::NavElement{id, kind, static_cast<float>(doorWidth), restricted}, direction};
-        };
-        for (const Floor& floor : building.floors) {
-            add(floor.id, rt::NavElementKind::Floor, false);
-            for (const FloorPolygon& p : floor.polygons) add(p.id, p.outdoor ? rt::NavElementKind::Outdoor : rt::NavElementKind::Floor, false);
-            for (const Room& room : floor.rooms) add(room.id, rt::NavElementKind::Room, room.access.restricted);
-            for (const Wall& wall : floor.walls)
-                for (const Door& door : wall.doors) add(door.id, rt::NavElementKind::Door, door.access.restricted, door.width);
-        }
-        for (const Stair& stair : building.stairs) {
-            const rt::NavElementKind kind = stair.kind == StairKind::Escalator ? rt::NavElementKind::Escalator
-                                            : stair.kind == StairKind::Ramp    ? rt::NavElementKind::Ramp
-                                                                               : rt::NavElementKind::Stair;
-            rt::TravelDirection direction = rt::TravelDirection::Both;
-            if (stair.kind == StairKind::Escalator && stair.direction == EscalatorDirection::Up) direction = rt::TravelDirection::UpOnly;
-            if (stair.kind == StairKind::Escalator && stair.direction == EscalatorDirection::Down) direction = rt::TravelDirection::DownOnly;
-            add(stair.id, kind, stair.access.restricted, 0.0, direction);
-        }
-        for (const Elevator& e : building.elevators) add(e.id, rt::NavElementKind::Elevator, e.access.restricted);
         rt::RoutingMap result;
         result.mesh = mesh.view();
-        for (const std::string& id : mesh.elementIds) {
-            const auto found = known.find(id);
-            result.elements.push_back(found != known.end() ? found->second.first : rt::NavElement{id, rt::NavElementKind::Other, 0.0f, false});
-            result.directions.push_back(found != known.end() ? found->second.second : rt::TravelDirection::Both);
-        }
+        result.elements = navElementsOf(building, mesh);
+        for (const rt::NavElement& element : result.elements) result.directions.push_back(rt::travelDirectionOf(element));
         for (const Floor& floor : building.floors) result.floorNames.push_back(floor.id);
         return result;
     }

@@ -41,6 +41,9 @@ struct RoutingMap {
     std::vector<TravelDirection> directions;  // per element; empty or short: Both
 };
 
+// Which way an element may be travelled (one-way escalators; everything else both ways).
+TravelDirection travelDirectionOf(const NavElement& element) noexcept;
+
 // The routing map of an opened bundle (mesh viewed in place, elements and floor names copied).
 RoutingMap routingMapOf(const MapBundle& bundle);
 
