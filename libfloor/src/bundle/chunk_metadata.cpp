@@ -2,6 +2,8 @@
 #include "bundle_chunks.hpp"
 #include "sectioned_payload_writer.hpp"
 
+#include <libfloor/model/georeference.hpp>
+
 #include <cmath>
 
 namespace libfloor {
@@ -14,33 +16,9 @@ std::uint16_t floorIndexOf(const Building& building, const std::string& floorId)
 
 namespace {
 
-struct GeoPoint {
-    double latitude = 0.0;
-    double longitude = 0.0;
-};
-
 // The source georeference names the WGS-84 position of some building-frame point `local`; the
-// bundle gives that of the frame's origin (what the runtime's conversions start from). The
-// offset is metres, so the local ellipsoid radii are exact enough (WGS-84, a few km at most).
-GeoPoint frameOriginOf(const GeoOrigin& o) {
-    constexpr double kPi = 3.14159265358979323846;
-    constexpr double a = 6378137.0;
-    constexpr double e2 = 6.69437999014e-3;
-    const double theta = o.rotationDeg * kPi / 180.0;  // from east to the plan's x axis
-    const double dx = -o.local.x;
-    const double dy = -o.local.y;
-    const double east = dx * std::cos(theta) - dy * std::sin(theta);
-    const double north = dx * std::sin(theta) + dy * std::cos(theta);
-    const double phi = o.latitude * kPi / 180.0;
-    const double w = 1.0 - e2 * std::sin(phi) * std::sin(phi);
-    const double meridian = a * (1.0 - e2) / (w * std::sqrt(w));
-    const double normal = a / std::sqrt(w);
-    GeoPoint p;
-    p.latitude = o.latitude + north / meridian * 180.0 / kPi;
-    const double cosPhi = std::cos(phi);
-    p.longitude = o.longitude + (std::abs(cosPhi) > 1e-12 ? east / (normal * cosPhi) * 180.0 / kPi : 0.0);
-    return p;
-}
+// bundle gives that of the frame's origin (what the runtime's conversions start from).
+GeoPosition frameOriginOf(const GeoOrigin& o) { return geoPositionOf(o, Vec2{0.0, 0.0}); }
 
 }  // namespace
 
@@ -51,11 +29,12 @@ std::vector<std::byte> metadataChunk(const Building& building, const BuildParame
     payload.putString(record, building.name);
     record.put(building.northAngleDeg);
     record.put(building.groundAltitude);
-    const std::optional<GeoOrigin>& origin = building.georeference.origin;
+    // A georeference given by correspondences only is stored as the origin fitted to them.
+    const std::optional<GeoOrigin> origin = effectiveGeoOrigin(building.georeference);
     record.put(std::uint32_t{origin ? 1u : 0u});
     record.put(std::uint32_t{0});
     const GeoOrigin o = origin.value_or(GeoOrigin{});
-    const GeoPoint frameOrigin = frameOriginOf(o);
+    const GeoPosition frameOrigin = frameOriginOf(o);
     record.put(frameOrigin.latitude);
     record.put(frameOrigin.longitude);
     record.put(o.altitude - o.local.z);

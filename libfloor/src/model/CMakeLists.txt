@@ -3,5 +3,6 @@ floor_component(model
         building.cpp
         diagnostics.cpp
         enum_names.cpp
+        georeference.cpp
         ids.cpp
         references.cpp)
