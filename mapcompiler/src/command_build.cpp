@@ -85,8 +85,18 @@ public:
     ExitCode run(Streams& streams) override {
         const Building building = loadBuildingOrFail(m_file, streams.err);
         const bool terminal = isTerminal(streams.err);
+        int shownPercent = -1;
         auto progress = [&](const MapBuildProgress& p) {
             const std::string step = "[" + std::to_string(p.index + 1) + "/" + std::to_string(p.count) + "] " + std::string(p.stage);
+            if (p.intermediate) {
+                // A terminal shows how far the stage is; logs get the stage starts only.
+                const int percent = static_cast<int>(p.fraction * 100.0);
+                if (terminal && percent != shownPercent)
+                    streams.err << "\r\033[K" << step << " " << percent << " %" << std::flush;
+                shownPercent = percent;
+                return;
+            }
+            shownPercent = -1;
             if (terminal) {
                 streams.err << "\r\033[K" << step << (p.done ? " " + seconds(p.seconds) + " s" : " ...") << std::flush;
                 if (p.done && p.index + 1 == p.count) streams.err << '\n';

@@ -13,6 +13,7 @@
 #include <libfloor/validate/validate.hpp>
 #include <libfloor/wifi/model_kind.hpp>
 #include <libfloor/wifi/wifi_environment.hpp>
+#include <libfloor/work_progress.hpp>
 
 #include <libfloor_rt/bundle_records.hpp>
 #include <libfloor_rt/map_bundle.hpp>
@@ -86,9 +87,7 @@ std::vector<std::pair<std::string, std::string>> buildParameters(const MapBuildO
     return p;
 }
 
-// Unwinds the stages on a stop request; caught in buildMapBundle, never leaves it.
-struct BuildCancelled {};
-
+// Stop requests unwind the stages with WorkCancelled, caught in buildMapBundle.
 class StageClock {
 public:
     StageClock(MapBuildResult& result, const MapBuildProgressCallback& progress, int count, std::stop_token stop)
@@ -98,13 +97,24 @@ public:
         m_stage = stage;
         m_start = std::chrono::steady_clock::now();
         if (m_progress) m_progress(MapBuildProgress{.stage = m_stage, .index = m_index, .count = m_count});
-        if (m_stop.stop_requested()) throw BuildCancelled{};
+        if (m_stop.stop_requested()) throw WorkCancelled{};
+    }
+    // For the running stage's steps: reports them as intermediate progress and checks the stop.
+    WorkProgress work() const {
+        WorkProgress::Report report;
+        if (m_progress)
+            report = [this](double fraction) {
+                m_progress(MapBuildProgress{
+                    .stage = m_stage, .index = m_index, .count = m_count, .intermediate = true, .fraction = fraction});
+            };
+        return WorkProgress(std::move(report), m_stop);
     }
     void stop() {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
         m_result.timings.push_back({m_stage, seconds});
         if (m_progress)
-            m_progress(MapBuildProgress{.stage = m_stage, .index = m_index, .count = m_count, .done = true, .seconds = seconds});
+            m_progress(MapBuildProgress{
+                .stage = m_stage, .index = m_index, .count = m_count, .done = true, .fraction = 1.0, .seconds = seconds});
         ++m_index;
     }
 
@@ -164,12 +174,13 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     if (invalid) return result;
 
     clock.start("walkable-surface");
-    const WalkableSurface surface = computeWalkableSurface(building, WalkableSurfaceOptions{.clearance = options.clearance});
+    const WalkableSurface surface =
+        computeWalkableSurface(building, WalkableSurfaceOptions{.clearance = options.clearance}, clock.work());
     clock.stop();
     if (take(result.diagnostics, surface.diagnostics)) return result;
 
     clock.start("nav-mesh");
-    const NavMesh mesh = buildNavMesh(building, surface, NavMeshOptions{.maxEdgeLength = options.maxEdgeLength});
+    const NavMesh mesh = buildNavMesh(building, surface, NavMeshOptions{.maxEdgeLength = options.maxEdgeLength}, clock.work());
     clock.stop();
     if (take(result.diagnostics, mesh.diagnostics)) return result;
     if (mesh.triangles.empty()) {
@@ -186,7 +197,8 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     if (options.includeGrid) {
         clock.start("nav-grid");
         grid = buildNavGrid(building, surface,
-                            NavGridOptions{.spacing = options.gridSpacing, .verticalSpacing = options.gridVerticalSpacing});
+                            NavGridOptions{.spacing = options.gridSpacing, .verticalSpacing = options.gridVerticalSpacing},
+                            clock.work());
         clock.stop();
         if (take(result.diagnostics, grid.diagnostics)) return result;
     }
@@ -194,16 +206,24 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     clock.start("wifi-fit");
     const WifiEnvironment environment(building);
     take(result.diagnostics, environment.diagnostics());
-    const WifiModels models = prepareWifiModels(building, environment, kind, options.fitWhenMissing);
+    const WifiModels models = prepareWifiModels(building, environment, kind, options.fitWhenMissing, clock.work());
     clock.stop();
     if (take(result.diagnostics, models.diagnostics)) return result;
 
     clock.start("wifi-predict");
-    const QuantizedPredictions meshPredictions =
-        predictAtVertices(environment, models, meshPoints(mesh, options.predictionHeight), options.predictionThreshold);
+    QuantizedPredictions meshPredictions;
     QuantizedPredictions gridPredictions;
-    if (options.includeGrid)
-        gridPredictions = predictAtVertices(environment, models, gridPoints(grid, options.predictionHeight), options.predictionThreshold);
+    {
+        // The two point sets share the stage by their sizes.
+        const WorkProgress predictProgress = clock.work();
+        const double meshCount = static_cast<double>(mesh.vertices.size());
+        const double meshShare = meshCount / (meshCount + static_cast<double>(options.includeGrid ? grid.vertices.size() : 0));
+        meshPredictions = predictAtVertices(environment, models, meshPoints(mesh, options.predictionHeight),
+                                            options.predictionThreshold, predictProgress.part(0.0, meshShare));
+        if (options.includeGrid)
+            gridPredictions = predictAtVertices(environment, models, gridPoints(grid, options.predictionHeight),
+                                                options.predictionThreshold, predictProgress.part(meshShare, 1.0));
+    }
     clock.stop();
 
     std::vector<std::byte> model3d;
@@ -216,11 +236,15 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     }
 
     clock.start("write");
+    const WorkProgress writeProgress = clock.work();
+    const int chunkCount = 7 + (options.includeGrid ? 2 : 0) + (options.embedGlb ? 1 : 0);
     result.parameters = buildParameters(options, models.fitted);
     BundleWriter writer;
     auto add = [&](std::uint32_t id, std::uint32_t version, std::vector<std::byte> payload) {
         result.chunks.push_back({std::string(rt::fourccText(id).view()), payload.size()});
         writer.addChunk(id, version, std::move(payload));
+        // The last share is the container's checksums and copy.
+        writeProgress.checkpoint(0.9 * static_cast<double>(result.chunks.size()) / chunkCount);
     };
     add(rt::kChunkMetadata, rt::kChunkLayoutVersion, metadataChunk(building, result.parameters));
     add(rt::kChunkDisplay, rt::kChunkLayoutVersion, displayChunk(building));
@@ -265,7 +289,7 @@ MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& o
                               std::stop_token stop) {
     try {
         return build(building, options, progress, std::move(stop));
-    } catch (const BuildCancelled&) {
+    } catch (const WorkCancelled&) {
         MapBuildResult cancelled;
         cancelled.cancelled = true;
         return cancelled;

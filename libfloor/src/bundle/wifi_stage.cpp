@@ -62,21 +62,26 @@ rt::BundleAccessPoint tableEntry(const Building& building, const WifiEnvironment
 }  // namespace
 
 WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, WifiModelKind kind,
-                             bool fitWhenMissing) {
+                             bool fitWhenMissing, const WorkProgress& progress) {
     WifiModels result;
     Building source = building;
     const bool hasReferences = !building.references.empty() || !building.walks.empty();
     const bool needsReferences = traitsOf(kind).fitted;
-    if (fitWhenMissing && !building.accessPoints.empty() && !hasParamsOf(building, kind) && (hasReferences || !needsReferences)) {
+    const bool fits = fitWhenMissing && !building.accessPoints.empty() && !hasParamsOf(building, kind) && (hasReferences || !needsReferences);
+    // Fitting takes nearly all of the time when it runs; compiling the models is quick.
+    const double fitShare = fits ? 0.95 : 0.0;
+    if (fits) {
         WifiFitRequest request;
         request.kinds = {kind};
         request.split = ReferenceSplitMode::None;
         request.writeBack = true;
-        WifiFitReport report = fitWifiModels(source, request);
+        WifiFitReport report = fitWifiModels(source, request, progress.part(0.0, fitShare));
         result.diagnostics.insert(result.diagnostics.end(), report.diagnostics.begin(), report.diagnostics.end());
         result.fitted = true;
     }
+    const WorkProgress compileProgress = progress.part(fitShare, 1.0);
     for (std::size_t i = 0; i < source.accessPoints.size(); ++i) {
+        compileProgress.checkpoint(static_cast<double>(i) / static_cast<double>(source.accessPoints.size()));
         std::vector<Diagnostic> diagnostics;
         std::optional<AccessPointModel> model = compileAccessPointModel(environment, source, i, kind, diagnostics);
         // An access point without a model only lacks predictions: the rest of the bundle is fine.
@@ -95,7 +100,7 @@ WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& en
 }
 
 QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const WifiModels& models,
-                                       const std::vector<PredictionPoint>& points, int threshold) {
+                                       const std::vector<PredictionPoint>& points, int threshold, const WorkProgress& progress) {
     constexpr std::size_t kBlock = 1 << 15;
     const std::size_t apCount = models.accessPoints.size();
     QuantizedPredictions result;
@@ -108,7 +113,7 @@ QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const
         const std::vector<PredictionPoint> block(points.begin() + static_cast<std::ptrdiff_t>(first),
                                                  points.begin() + static_cast<std::ptrdiff_t>(first + count));
         const std::vector<double> values =
-            models.models.empty() ? std::vector<double>{} : predictAtPoints(environment, models.models, block);
+            models.models.empty() ? std::vector<double>{} : predictAtPoints(environment, models.models, block, progress);
         const QuantizedPredictions q = quantizePredictions(values, models.models.empty() ? 0 : count, models.models.size(), threshold);
         const auto base = static_cast<std::uint32_t>(result.rssi.size());
         for (std::size_t p = 0; p < count; ++p) {
@@ -120,6 +125,7 @@ QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const
             }
             result.pointStart.push_back(models.models.empty() ? base : static_cast<std::uint32_t>(result.rssi.size()));
         }
+        progress.checkpoint(static_cast<double>(first + count) / static_cast<double>(points.size()));
     }
     return result;
 }

@@ -30,12 +30,15 @@ struct WifiModels {
 // Fits on a copy of the building when `fitWhenMissing`, the building has references (or the
 // kind needs none) and no access point has parameters of `kind`. APs left without a model are
 // warnings: they get no predictions, the build goes on.
+// `progress` gets the fit's checkpoints (per access point, see fitWifiModel) and one per model compiled.
 WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, WifiModelKind kind,
-                             bool fitWhenMissing);
+                             bool fitWhenMissing, const WorkProgress& progress = {});
 
 // Predictions of every model at `points` (absolute positions), indexed by access point, with
-// values below `threshold` left out. Works in blocks of points to bound the memory used.
+// values below `threshold` left out. Works in blocks of points to bound the memory used;
+// `progress` gets a checkpoint per block, and a stop also ends the block's parallel workers.
 QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const WifiModels& models,
-                                       const std::vector<PredictionPoint>& points, int threshold);
+                                       const std::vector<PredictionPoint>& points, int threshold,
+                                       const WorkProgress& progress = {});
 
 }  // namespace libfloor

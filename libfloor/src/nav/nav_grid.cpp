@@ -132,8 +132,8 @@ const Room* roomAt(const Floor& floor, Vec2 p) {
 
 class GridBuilder {
 public:
-    GridBuilder(const Building& building, const WalkableSurface& surface, const NavGridOptions& options)
-        : m_building(building), m_surface(surface), m_options(options), m_gs(options.spacing),
+    GridBuilder(const Building& building, const WalkableSurface& surface, const NavGridOptions& options, const WorkProgress& progress)
+        : m_building(building), m_surface(surface), m_options(options), m_progress(progress), m_gs(options.spacing),
           m_flatTolerance(std::min(0.01, options.verticalSpacing / 4.0)) {}
 
     NavGrid build();
@@ -153,6 +153,7 @@ private:
     const Building& m_building;
     const WalkableSurface& m_surface;
     const NavGridOptions& m_options;
+    const WorkProgress& m_progress;
     double m_gs;
     double m_flatTolerance;
     NavGrid m_grid;
@@ -225,6 +226,7 @@ bool GridBuilder::prepareRegions() {
 bool GridBuilder::placeVertices() {
     std::vector<std::vector<GridCell>> elevatorCells(m_surface.regions.size());
     for (std::size_t r = 0; r < m_surface.regions.size(); ++r) {
+        m_progress.checkpoint(0.2 * static_cast<double>(r) / static_cast<double>(m_surface.regions.size()));
         if (!m_regions[r].usable) continue;
         const SurfaceRegion& region = m_surface.regions[r];
         std::vector<GridCell> cells = detail::rasterize(region.area, m_gs);
@@ -563,10 +565,16 @@ NavGrid GridBuilder::build() {
     m_grid.diagnostics = checkOptions(m_options);
     if (hasErrors(m_grid.diagnostics)) return std::move(m_grid);
     if (!prepareRegions() || !placeVertices()) return std::move(m_grid);
+    // Shares as measured on a generated 5-floor building: the edges and the importance dominate.
+    m_progress.checkpoint(0.2);
     removeDuplicatesAndLowHeadroom();
+    m_progress.checkpoint(0.3);
     connect();
+    m_progress.checkpoint(0.55);
     keepLargestComponent();
+    m_progress.checkpoint(0.6);
     writeRecords();
+    m_progress.checkpoint(0.7);
     std::vector<bool> estimate(m_grid.floorIds.size(), m_options.doorEstimation == DoorEstimation::Always);
     if (m_options.doorEstimation == DoorEstimation::FloorsWithoutDoors) {
         std::vector<bool> hasDoor(m_grid.floorIds.size(), false);
@@ -575,7 +583,9 @@ NavGrid GridBuilder::build() {
         for (std::size_t f = 0; f < estimate.size(); ++f) estimate[f] = !hasDoor[f];
     }
     detail::estimateDoors(m_grid, estimate, m_options);
+    m_progress.checkpoint(0.75);
     detail::computeImportance(m_grid, m_options);
+    m_progress.checkpoint(1.0);
     return std::move(m_grid);
 }
 
@@ -590,8 +600,9 @@ rt::NavGridView NavGrid::view() const {
     return v;
 }
 
-NavGrid buildNavGrid(const Building& building, const WalkableSurface& surface, const NavGridOptions& options) {
-    return GridBuilder(building, surface, options).build();
+NavGrid buildNavGrid(const Building& building, const WalkableSurface& surface, const NavGridOptions& options,
+                     const WorkProgress& progress) {
+    return GridBuilder(building, surface, options, progress).build();
 }
 
 }  // namespace libfloor

@@ -253,7 +253,8 @@ double smallestAngleDegrees(const NavMesh& mesh, std::uint32_t triangle) {
     return std::min({angleAt(p[0], p[1], p[2]), angleAt(p[1], p[2], p[0]), angleAt(p[2], p[0], p[1])});
 }
 
-NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, const NavMeshOptions& rawOptions) {
+NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, const NavMeshOptions& rawOptions,
+                     const WorkProgress& progress) {
     NavMesh mesh;
     NavMeshOptions options = rawOptions;
     if (!std::isfinite(options.maxEdgeLength) || options.maxEdgeLength <= 0.0) options.maxEdgeLength = 2.0;
@@ -278,7 +279,14 @@ NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, c
         }
         floors[*f].regions.push_back(&region);
     }
-    for (FloorTriangulation& floor : floors) {
+    // Shares of the work: constraints, refinement (the bulk), triangles out.
+    const WorkProgress insertProgress = progress.part(0.0, 0.2);
+    const WorkProgress refineProgress = progress.part(0.2, 0.7);
+    const WorkProgress outputProgress = progress.part(0.7, 1.0);
+    const auto share = [&](std::size_t done) { return static_cast<double>(done) / static_cast<double>(floors.size()); };
+    for (std::size_t fi = 0; fi < floors.size(); ++fi) {
+        FloorTriangulation& floor = floors[fi];
+        insertProgress.checkpoint(share(fi));
         for (const SurfaceRegion* region : floor.regions) {
             auto insertRing = [&](const std::vector<Vec2>& ring) {
                 if (ring.size() < 3) return;
@@ -324,8 +332,12 @@ NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, c
     }
     bool joined = false;
     for (int round = 0; round < kMaxJoinRounds && !joined; ++round) {
-        for (FloorTriangulation& floor : floors)
-            if (floor.dirty) refine(floor, options);
+        for (std::size_t fi = 0; fi < floors.size(); ++fi) {
+            // Later rounds refine only around the joints: report the first round's floors.
+            if (round == 0) refineProgress.checkpoint(share(fi));
+            else progress.throwIfStopped();
+            if (floors[fi].dirty) refine(floors[fi], options);
+        }
         joined = true;
         for (const CrossJoint& cross : crossJoints) {
             const std::string& stairId = cross.joint->elementId;
@@ -395,6 +407,7 @@ NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, c
     };
 
     for (std::size_t fi = 0; fi < floors.size(); ++fi) {
+        outputProgress.checkpoint(share(fi));
         FloorTriangulation& floor = floors[fi];
         const Cdt& cdt = *floor.cdt;
         // Triangles grouped by region, in face order inside each.

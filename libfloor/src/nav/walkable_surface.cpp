@@ -235,7 +235,8 @@ std::vector<Vec2> conformRing(const Polygon& ring, const std::vector<const Verte
 
 }  // namespace
 
-WalkableSurface computeWalkableSurface(const Building& building, const WalkableSurfaceOptions& options) {
+WalkableSurface computeWalkableSurface(const Building& building, const WalkableSurfaceOptions& options,
+                                       const WorkProgress& progress) {
     WalkableSurface surface;
     auto& diagnostics = surface.diagnostics;
     const double r = std::isfinite(options.clearance) ? std::max(0.0, options.clearance) : 0.0;
@@ -287,6 +288,10 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
         const Floor& floor = building.floors[fi];
         const std::string floorPointer = "/floors/" + std::to_string(fi);
         FloorWork& work = floors[fi];
+        // The floors take all but the last 5 % (stair ends, shared boundaries).
+        const double floorCount = static_cast<double>(building.floors.size());
+        const WorkProgress floorProgress = progress.part(0.95 * static_cast<double>(fi) / floorCount,
+                                                         0.95 * static_cast<double>(fi + 1) / floorCount);
 
         // Slab: add polygons minus remove polygons.
         std::vector<Polygon> adds, removes, outdoorAdds;
@@ -389,6 +394,7 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
         if (!obstacleList.empty()) free.difference(obstacles);
         PolygonSet eroded = erode(free, r);
         if (!servedShafts.empty()) eroded.difference(servedShaftSet);
+        floorProgress.checkpoint(0.3);
 
         // Door openings.
         std::vector<Polygon> otherWallsBuffer;
@@ -399,6 +405,7 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
         PolygonSet erodedPlusElevators = eroded;
         if (!servedShafts.empty()) erodedPlusElevators.join(servedShaftSet);
         for (std::size_t wi = 0; wi < floor.walls.size(); ++wi) {
+            floorProgress.checkpoint(0.3 + 0.5 * static_cast<double>(wi) / static_cast<double>(floor.walls.size()));
             const Wall& wall = floor.walls[wi];
             const double wallLength = distance(wall.start, wall.end);
             if (wall.doors.empty() || !isFinite(wall.start) || !isFinite(wall.end) || wallLength < 1e-6) continue;
@@ -488,7 +495,9 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
         PolygonSet ground = eroded;
         if (!stairCuts.empty()) ground.difference(stairCut);
         PolygonSet claimed;
-        for (const auto& [polygon, exact] : addPolygons) {
+        for (std::size_t ai = 0; ai < addPolygons.size(); ++ai) {
+            floorProgress.checkpoint(0.8 + 0.15 * static_cast<double>(ai) / static_cast<double>(addPolygons.size()));
+            const auto& [polygon, exact] = addPolygons[ai];
             PolygonSet part = ground;
             part.intersection(exact);
             part.difference(claimed);
@@ -528,6 +537,7 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
                 work.regions.push_back({std::move(region), std::move(piece)});
             }
         }
+        floorProgress.checkpoint(1.0);
     }
 
     // Stair ends: do they touch their floors?
@@ -580,7 +590,8 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
     std::vector<VertexPool> pools;
     for (const auto& members : poolMembers) pools.push_back(makePool(members));
     std::size_t flat = 0;
-    for (std::size_t fi = 0; fi < floors.size(); ++fi)
+    for (std::size_t fi = 0; fi < floors.size(); ++fi) {
+        progress.checkpoint(0.95 + 0.05 * static_cast<double>(fi) / static_cast<double>(floors.size()));
         for (ExactRegion& exact : floors[fi].regions) {
             std::vector<const VertexPool*> use{&pools[fi]};
             if (arrivesAt[flat]) use.push_back(&pools[*arrivesAt[flat]]);
@@ -591,6 +602,7 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
                 region.area.holes.push_back(conformRing(*h, use));
             surface.regions.push_back(std::move(region));
         }
+    }
     return surface;
 }
 

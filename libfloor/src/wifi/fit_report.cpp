@@ -62,7 +62,7 @@ ObservationSet withoutSourceOffsets(const WifiEnvironment& environment, const Ob
 
 }  // namespace
 
-WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request) {
+WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request, const WorkProgress& progress) {
     const std::vector<ReferenceSample> samples = collectReferenceSamples(building);
     ReferenceSplit split;
     switch (request.split) {
@@ -70,12 +70,13 @@ WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request) {
         case ReferenceSplitMode::BySource: split = splitBySource(samples, request.testFraction, request.seed); break;
         case ReferenceSplitMode::ByWalk: split = splitByWalk(building, samples); break;
     }
-    WifiFitReport report = fitWifiModels(building, split, request);
+    WifiFitReport report = fitWifiModels(building, split, request, progress);
     report.split = splitName(request.split);
     return report;
 }
 
-WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, const WifiFitRequest& request) {
+WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, const WifiFitRequest& request,
+                            const WorkProgress& progress) {
     WifiFitReport report;
     report.split = "custom";
     report.trainSamples = static_cast<int>(split.training.size());
@@ -90,11 +91,16 @@ WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, con
     std::vector<WifiModelKind> kinds = request.kinds;
     if (kinds.empty()) kinds.assign(allWifiModelKinds().begin(), allWifiModelKinds().end());
     std::vector<std::pair<WifiModelFit, ObservationSet>> fitted;
-    for (WifiModelKind kind : kinds) {
-        WifiModelFit fit = fitWifiModel(environment, building, training, kind, request.fit);
+    for (std::size_t k = 0; k < kinds.size(); ++k) {
+        const WifiModelKind kind = kinds[k];
+        const WorkProgress kindProgress = progress.part(static_cast<double>(k) / static_cast<double>(kinds.size()),
+                                                        static_cast<double>(k + 1) / static_cast<double>(kinds.size()));
+        const double firstShare = request.removeSourceOffsets ? 0.5 : 1.0;
+        WifiModelFit fit = fitWifiModel(environment, building, training, kind, request.fit, kindProgress.part(0.0, firstShare));
         const ObservationSet corrected =
             request.removeSourceOffsets ? withoutSourceOffsets(environment, training, fit) : ObservationSet{};
-        if (request.removeSourceOffsets) fit = fitWifiModel(environment, building, corrected, kind, request.fit);
+        if (request.removeSourceOffsets)
+            fit = fitWifiModel(environment, building, corrected, kind, request.fit, kindProgress.part(firstShare, 1.0));
         const ObservationSet& fittedTo = request.removeSourceOffsets ? corrected : training;
         ModelReport model;
         model.kind = kind;

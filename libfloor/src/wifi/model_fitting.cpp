@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 
 namespace libfloor {
 namespace {
@@ -315,7 +316,8 @@ ResidualStats evaluateAccessPointModel(const WifiEnvironment& environment, const
 }
 
 WifiModelFit fitWifiModel(const WifiEnvironment& environment, const Building& building,
-                          const ObservationSet& training, WifiModelKind kind, const WifiFitOptions& options) {
+                          const ObservationSet& training, WifiModelKind kind, const WifiFitOptions& options,
+                          const WorkProgress& progress) {
     WifiModelFit fit;
     fit.kind = kind;
     fit.accessPoints.resize(building.accessPoints.size());
@@ -326,8 +328,14 @@ WifiModelFit fitWifiModel(const WifiEnvironment& environment, const Building& bu
         }
         return fit;
     }
+    std::mutex reportMutex;
+    std::size_t fittedCount = 0;
+    const double total = static_cast<double>(building.accessPoints.size());
     tbb::parallel_for(std::size_t{0}, building.accessPoints.size(), [&](std::size_t i) {
+        progress.throwIfStopped();
         fit.accessPoints[i] = fitAccessPoint(environment, building, training, i, kind, options);
+        const std::lock_guard lock(reportMutex);
+        progress.checkpoint(static_cast<double>(++fittedCount) / total);
     });
     return fit;
 }

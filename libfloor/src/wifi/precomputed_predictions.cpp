@@ -12,9 +12,10 @@
 namespace libfloor {
 
 std::vector<double> predictAtPoints(const WifiEnvironment& environment, const std::vector<AccessPointModel>& models,
-                                    const std::vector<PredictionPoint>& points) {
+                                    const std::vector<PredictionPoint>& points, const WorkProgress& progress) {
     std::vector<double> out(points.size() * models.size(), std::numeric_limits<double>::quiet_NaN());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 64), [&](const tbb::blocked_range<std::size_t>& range) {
+        progress.throwIfStopped();
         for (std::size_t p = range.begin(); p != range.end(); ++p) {
             for (std::size_t m = 0; m < models.size(); ++m) {
                 if (auto v = predictRssi(environment, models[m], points[p].floor, points[p].position)) {

@@ -2,8 +2,8 @@ floor_add_test(test_bundle
     SOURCES test_bundle_container.cpp
     LIBS libfloor::bundle libfloor::runtime)
 floor_add_test(test_map_build
-    SOURCES test_map_build.cpp
-    LIBS libfloor::bundle libfloor::io libfloor::nav libfloor::wifi libfloor::runtime)
+    SOURCES test_map_build.cpp test_map_build_cancel.cpp
+    LIBS libfloor::bundle libfloor::io libfloor::nav libfloor::wifi libfloor::generate libfloor::runtime)
 floor_add_test(test_map_bundle_damage
     SOURCES test_map_bundle_damage.cpp
     LIBS libfloor::bundle libfloor::io libfloor::runtime)

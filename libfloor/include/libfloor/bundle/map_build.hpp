@@ -74,23 +74,29 @@ struct MapBuildResult {
     std::vector<std::pair<std::string, std::string>> parameters;  // as stored in META, sorted by key
     std::vector<Diagnostic> diagnostics;
     bool ok = false;
-    bool cancelled = false;  // stopped on request between stages: no bundle, no error diagnostics
+    bool cancelled = false;  // stopped on request: no bundle, no error diagnostics
 };
 
-// Reported at the start (done == false) and the end (done == true) of every stage.
+// Reported at the start (done == false) and the end (done == true) of every stage, and while a
+// stage runs (intermediate == true) at its natural steps: per floor, wall, access point, block
+// of points or chunk. Intermediate reports of the Wi-Fi fit come from its worker threads, one at
+// a time; all others from the thread that called buildMapBundle.
 struct MapBuildProgress {
     std::string_view stage;
     int index = 0;  // 0-based
     int count = 0;  // stages in this build
     bool done = false;
-    double seconds = 0.0;  // when done
+    bool intermediate = false;
+    double fraction = 0.0;  // of this stage done: 0 at its start, 1 at its end
+    double seconds = 0.0;   // when done
 };
 using MapBuildProgressCallback = std::function<void(const MapBuildProgress&)>;
 
 // Never throws for bad input or options: they give error diagnostics ("build-option-invalid",
 // the validation codes, the navigation and Wi-Fi stages' codes).
 // `stop` is checked before every stage, after its start is reported, so a progress callback may
-// request the stop and the stage it announced does not run; a stage in progress runs to its end.
+// request the stop and the stage it announced does not run; and at every intermediate report,
+// after it is made, so a stop ends a running stage at its next step (result.cancelled).
 MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& options = {},
                               const MapBuildProgressCallback& progress = {}, std::stop_token stop = {});
 

@@ -93,7 +93,9 @@ struct NavGrid {
 };
 
 // Never throws for bad input: unusable options or regions give diagnostics naming the region's
-// element and are left out; an error diagnostic means the grid is empty.
-NavGrid buildNavGrid(const Building& building, const WalkableSurface& surface, const NavGridOptions& options = {});
+// element and are left out; an error diagnostic means the grid is empty. `progress` gets a
+// checkpoint per walkable region placed and after each step; a stop throws WorkCancelled.
+NavGrid buildNavGrid(const Building& building, const WalkableSurface& surface, const NavGridOptions& options = {},
+                     const WorkProgress& progress = {});
 
 }  // namespace libfloor

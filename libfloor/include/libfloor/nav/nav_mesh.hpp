@@ -45,7 +45,10 @@ struct NavMesh {
     rt::NavMeshView view() const;
 };
 
-NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, const NavMeshOptions& options = {});
+// `progress` gets a checkpoint per floor of each step (constraints, refinement, triangles); a stop
+// throws WorkCancelled (walkable_surface.hpp includes work_progress.hpp).
+NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, const NavMeshOptions& options = {},
+                     const WorkProgress& progress = {});
 
 // The smallest interior angle of a triangle in 2D, degrees.
 double smallestAngleDegrees(const NavMesh& mesh, std::uint32_t triangle);

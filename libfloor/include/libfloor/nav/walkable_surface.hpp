@@ -9,6 +9,7 @@
 
 #include <libfloor/diagnostics.hpp>
 #include <libfloor/model/building.hpp>
+#include <libfloor/work_progress.hpp>
 
 #include <array>
 #include <cstdint>
@@ -89,7 +90,10 @@ struct WalkableSurface {
 // - The floor under a stair (its lower floor) is given to the stair. Any other floor loses the
 //   part of a stair's footprint where the stair is less than `headroom` above or below it.
 
-WalkableSurface computeWalkableSurface(const Building& building, const WalkableSurfaceOptions& options = {});
+// `progress` gets a checkpoint per floor and, within a floor, after the erosion, per wall with
+// doors and per floor polygon (where the Booleans spend their time); a stop throws WorkCancelled.
+WalkableSurface computeWalkableSurface(const Building& building, const WalkableSurfaceOptions& options = {},
+                                       const WorkProgress& progress = {});
 
 // Absolute height of a region at a 2D point inside it (bilinear on sloped quads).
 double surfaceHeightAt(const SurfaceRegion& region, Vec2 point);

@@ -67,9 +67,12 @@ struct WifiFitReport {
     std::vector<Diagnostic> diagnostics;
 };
 
-WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request);
+// `progress` gets the fitting's checkpoints (fitWifiModel), kind after kind; a stop throws
+// WorkCancelled and leaves `building` unchanged.
+WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request, const WorkProgress& progress = {});
 // The same on a split made by the caller (request.split is then ignored).
-WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, const WifiFitRequest& request);
+WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, const WifiFitRequest& request,
+                            const WorkProgress& progress = {});
 
 // Deterministic JSON (fixed key order, RMSE rounded to 0.001 dB, null where there is no figure).
 std::string wifiFitReportToJson(const WifiFitReport& report);

@@ -28,6 +28,7 @@
 #include <libfloor/wifi/observations.hpp>
 #include <libfloor/wifi/propagation_model.hpp>
 #include <libfloor/wifi/wifi_environment.hpp>
+#include <libfloor/work_progress.hpp>
 
 #include <string>
 #include <string_view>
@@ -73,8 +74,12 @@ struct WifiModelFit {
     std::vector<AccessPointFit> accessPoints;  // building.accessPoints order
 };
 
+// Fits the access points in parallel. `progress` gets a checkpoint per access point fitted, from
+// the worker thread that fitted it, one at a time; a stop requested ends every worker before its
+// next access point and throws WorkCancelled here.
 WifiModelFit fitWifiModel(const WifiEnvironment& environment, const Building& building,
-                          const ObservationSet& training, WifiModelKind kind, const WifiFitOptions& options = {});
+                          const ObservationSet& training, WifiModelKind kind, const WifiFitOptions& options = {},
+                          const WorkProgress& progress = {});
 
 // Squared-error sums of a model on readings.
 struct ResidualStats {

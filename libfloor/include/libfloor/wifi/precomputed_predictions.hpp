@@ -12,6 +12,7 @@
 
 #include <libfloor/wifi/propagation_model.hpp>
 #include <libfloor/wifi/wifi_environment.hpp>
+#include <libfloor/work_progress.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -25,9 +26,11 @@ struct PredictionPoint {
 };
 
 // Row-major points × models, in dBm; NaN where a model has no parameter set for the point's
-// floor. Parallel over points; every value depends only on its point and model.
+// floor. Parallel over points; every value depends only on its point and model. A stop requested
+// through `progress` ends every worker at its next run of 64 points and throws WorkCancelled;
+// nothing is reported from the workers.
 std::vector<double> predictAtPoints(const WifiEnvironment& environment, const std::vector<AccessPointModel>& models,
-                                    const std::vector<PredictionPoint>& points);
+                                    const std::vector<PredictionPoint>& points, const WorkProgress& progress = {});
 
 struct QuantizedPredictions {
     std::int8_t threshold = -100;
