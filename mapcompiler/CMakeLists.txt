@@ -18,6 +18,7 @@ add_library(floor_mapcompiler STATIC
     src/command_fit_wifi.cpp
     src/command_format.cpp
     src/command_generate.cpp
+    src/command_import_geojson.cpp
     src/command_import_ilc.cpp
     src/command_import_ilc_walks.cpp
     src/command_info.cpp

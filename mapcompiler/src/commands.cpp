@@ -25,6 +25,7 @@ std::vector<DeclaredCommand> declareCommands(CLI::App& root) {
     import->require_subcommand(1);
     commands.push_back(declareOn(*import, makeImportIlcCommand()));
     commands.push_back(declareOn(*import, makeImportIlcWalksCommand()));
+    commands.push_back(declareOn(*import, makeImportGeoJsonCommand()));
 
     commands.push_back(declareOn(root, makeGenerateCommand()));
     commands.push_back(declareOn(root, makeSurveyCommand()));

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// From GeoJSON positions to building-frame metres: the WGS-84 tangent plane (east, north) at
+// the centre of the data's lon/lat box, shifted so that the data's south-west corner is (0, 0).
+// The orthographic tangent plane is off the ellipsoid's surface distances by about d³/(6R²)
+// at a distance d from its centre: 1.4 µm at 700 m, far below a centimetre for any building.
+
+#include "geojson_source.hpp"
+
+#include <libfloor/model/building.hpp>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace libfloor::geojson {
+
+// East/north metres on the plane tangent to the WGS-84 ellipsoid at a point (via ECEF).
+class TangentPlane {
+public:
+    TangentPlane(double longitudeDeg, double latitudeDeg);
+    Vec2 eastNorth(Position lonLat) const;
+
+private:
+    Vec3 m_origin;  // ECEF
+    Vec3 m_east;
+    Vec3 m_north;
+};
+
+struct Frame {
+    std::optional<TangentPlane> plane;  // nullopt: positions are already metres
+    Vec2 shift;                         // added after the projection
+    std::optional<GeoOrigin> origin;    // the georeference: the tangent point and its building-frame position
+
+    Vec2 toPlan(Position position) const;  // lon/lat results rounded to the micrometre
+};
+
+// Over every position of every feature with a valid geometry that `counts`; the identity for
+// local metres.
+Frame makeFrame(const std::vector<SourceFeature>& features, bool wgs84,
+                const std::function<bool(const SourceFeature&)>& counts);
+
+// The ring in building-frame metres; nullopt after an error naming the feature when it crosses
+// itself or has no area.
+std::optional<std::vector<Vec2>> planRing(const Ring& ring, const Frame& frame, const SourceFeature& feature, ImportLog& log);
+
+// A polygon's rings ([0] the exterior, then the holes) in building-frame metres; nullopt when any
+// ring is unusable (reported).
+std::optional<std::vector<std::vector<Vec2>>> planPolygon(const Polygon& polygon, const Frame& frame,
+                                                          const SourceFeature& feature, ImportLog& log);
+
+std::vector<Vec2> planLine(const std::vector<Position>& points, const Frame& frame);
+
+double signedArea(const std::vector<Vec2>& ring);
+Vec2 centroidOf(const std::vector<Vec2>& ring);
+
+}  // namespace libfloor::geojson
