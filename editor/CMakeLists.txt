@@ -25,9 +25,12 @@ add_library(floor_editor_core STATIC
     core/element_transform.cpp
     core/floor_commands.cpp
     core/floor_properties.cpp
+    core/floor_references.cpp
     core/id_allocator.cpp
+    core/ilc_site_import.cpp
     core/recovery_store.cpp
-    core/remove_elements_command.cpp)
+    core/remove_elements_command.cpp
+    core/wifi_model_text.cpp)
 target_include_directories(floor_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(floor_editor_core PUBLIC libfloor::core Qt6::Core Qt6::Gui)
 floor_target(floor_editor_core)
@@ -39,14 +42,18 @@ add_library(floor_editor_gui STATIC
     gui/built_map.cpp
     gui/background_tool.cpp
     gui/calibrate_tool.cpp
+    gui/camera_framing.cpp
     gui/element_style.cpp
     gui/floor_scene.cpp
     gui/floor_view.cpp
     gui/floors_panel.cpp
+    gui/georeference_background_dialog.cpp
     gui/issues_panel.cpp
+    gui/label_placement.cpp
     gui/main_window.cpp
     gui/main_window_files.cpp
     gui/opening_tool.cpp
+    gui/plan_label.cpp
     gui/point_tool.cpp
     gui/polygon_tool.cpp
     gui/property_panel.cpp
@@ -56,6 +63,8 @@ add_library(floor_editor_gui STATIC
     gui/snapping.cpp
     gui/stair_tool.cpp
     gui/tool.hpp
+    gui/walk_drawing.cpp
+    gui/walk_tool.cpp
     gui/wall_tool.cpp)
 target_link_libraries(floor_editor_gui
     PUBLIC floor_editor_core libfloor::runtime Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets

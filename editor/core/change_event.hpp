@@ -16,6 +16,7 @@ struct ChangeEvent {
     Type type = Type::Elements;
     std::vector<std::string> elementIds;  // added, changed or removed elements
     std::vector<std::string> floorIds;    // floors whose drawing is affected
+    std::string renamedFloor;             // Floors: a floor was renamed from floorIds.front() to this id
 };
 
 }  // namespace libfloor::editor

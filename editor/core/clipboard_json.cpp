@@ -9,6 +9,7 @@
 #include <libfloor/io/floorplan_json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <type_traits>
 
 namespace libfloor::editor {
@@ -56,6 +57,7 @@ std::string copyElements(const Building& building, const std::string& floorId, c
                 else if constexpr (std::is_same_v<T, Beacon>) copy.beacons.push_back(e);
                 else if constexpr (std::is_same_v<T, ReferenceMeasurement>) copy.references.push_back(e);
                 else if constexpr (std::is_same_v<T, GroundTruthPoint>) copy.groundTruth.push_back(e);
+                else if constexpr (std::is_same_v<T, ReferenceWalk>) copy.walks.push_back(e);
             },
             placed->value);
     }
@@ -94,7 +96,7 @@ PasteResult pasteElements(const Building& building, const std::string& text, con
 
     IdAllocator ids(building);
     auto freshId = [&](const std::string& id) { return ids.next(IdAllocator::prefixFor(id, source.id, floorId)); };
-    std::size_t nextIndex[12] = {};
+    std::array<std::size_t, std::variant_size_v<ElementValue>> nextIndex{};
     nextIndex[static_cast<int>(ElementKind::FloorPolygon)] = target->polygons.size();
     nextIndex[static_cast<int>(ElementKind::Wall)] = target->walls.size();
     nextIndex[static_cast<int>(ElementKind::Room)] = target->rooms.size();
@@ -105,6 +107,7 @@ PasteResult pasteElements(const Building& building, const std::string& text, con
     nextIndex[static_cast<int>(ElementKind::Beacon)] = building.beacons.size();
     nextIndex[static_cast<int>(ElementKind::Reference)] = building.references.size();
     nextIndex[static_cast<int>(ElementKind::GroundTruth)] = building.groundTruth.size();
+    nextIndex[static_cast<int>(ElementKind::Walk)] = building.walks.size();
 
     auto add = [&](ElementValue value) {
         value = translated(copied, value, offset);
@@ -118,6 +121,8 @@ PasteResult pasteElements(const Building& building, const std::string& text, con
                 } else if constexpr (std::is_same_v<T, AccessPoint> || std::is_same_v<T, Beacon> ||
                                      std::is_same_v<T, ReferenceMeasurement> || std::is_same_v<T, GroundTruthPoint>) {
                     if (!e.floor.empty()) e.floor = floorId;  // an AP without a floor stays unplaced
+                } else if constexpr (std::is_same_v<T, ReferenceWalk>) {
+                    e.floor = floorId;
                 } else if constexpr (std::is_same_v<T, Stair>) {
                     e.lowerFloor = shiftedFloor(building, e.lowerFloor, floorShift);
                     e.upperFloor = shiftedFloor(building, e.upperFloor, floorShift);
@@ -137,6 +142,7 @@ PasteResult pasteElements(const Building& building, const std::string& text, con
     for (const auto& e : copied.accessPoints) add(e);
     for (const auto& e : copied.beacons) add(e);
     for (const auto& e : copied.references) add(e);
+    for (const auto& e : copied.walks) add(e);
     for (const auto& e : copied.groundTruth) add(e);
     if (result.elements.empty()) result.error = "The clipboard holds no elements to paste.";
     return result;

@@ -15,6 +15,8 @@
 
 #include <libfloor/model/ids.hpp>
 
+#include <QStringDecoder>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -218,6 +220,7 @@ QString moveFloor(Document& document, const std::string& floorId, std::size_t ne
 
 QString setFloorProperty(Document& document, const std::string& floorId, const std::string& key,
                          const std::string& text, bool mergeable) {
+    if (key == "id") return renameFloor(document, floorId, text);
     const Floor* floor = findFloor(document.building(), floorId);
     if (!floor) return QStringLiteral("There is no floor '%1'.").arg(q(floorId));
     FloorProperties properties = propertiesOf(*floor);
@@ -226,6 +229,26 @@ QString setFloorProperty(Document& document, const std::string& floorId, const s
     if (properties == propertiesOf(*floor)) return {};
     document.undoStack()->push(new ChangeFloorCommand(document, floorId, std::move(properties),
                                                       QStringLiteral("Change floor %1").arg(q(key)), mergeable));
+    return {};
+}
+
+QString renameFloor(Document& document, const std::string& floorId, const std::string& newId) {
+    const Building& building = document.building();
+    if (!findFloor(building, floorId)) return QStringLiteral("There is no floor '%1'.").arg(q(floorId));
+    if (newId == floorId) return {};
+    const QString refused = QStringLiteral("Floor '%1' cannot be renamed to '%2': ").arg(q(floorId), q(newId));
+    if (newId.find_first_not_of(" \t") == std::string::npos) return refused + QStringLiteral("an id must not be empty.");
+    QStringDecoder utf8(QStringDecoder::Utf8);
+    const QString decoded = utf8(QByteArrayView(newId.data(), static_cast<qsizetype>(newId.size())));
+    if (utf8.hasError()) return refused + QStringLiteral("the id is not valid UTF-8.");
+    for (QChar c : decoded)
+        if (c.category() == QChar::Other_Control)
+            return refused + QStringLiteral("an id must not hold control characters (tabs, line breaks).");
+    if (idInUse(building, newId)) return refused + QStringLiteral("the id is already used; choose another one.");
+    std::string conflict;
+    auto references = renamedFloorReferences(building, floorId, newId, &conflict);
+    if (!references) return refused + q(conflict) + QStringLiteral("; remove one of the two offsets first.");
+    document.undoStack()->push(new RenameFloorCommand(document, floorId, newId, std::move(*references)));
     return {};
 }
 
@@ -263,6 +286,24 @@ QString calibrateFloorBackground(Document& document, const std::string& floorId,
     properties.background = std::move(*calibrated);
     document.undoStack()->push(
         new ChangeFloorCommand(document, floorId, std::move(properties), QStringLiteral("Calibrate background")));
+    return {};
+}
+
+QString placeFloorBackgroundByGeoreference(Document& document, const std::string& floorId, GeoPosition southWest,
+                                           GeoPosition northEast) {
+    const Floor* floor = findFloor(document.building(), floorId);
+    if (!floor) return QStringLiteral("There is no floor '%1'.").arg(q(floorId));
+    if (!floor->background) return QStringLiteral("Floor '%1' has no background to place.").arg(q(floorId));
+    if (floor->background->locked)
+        return QStringLiteral("The background of floor '%1' is locked; unlock it (background.locked) to place it.").arg(q(floorId));
+    std::string error;
+    auto placed = placeBackgroundByGeoreference(*floor->background, document.building().georeference, southWest,
+                                                northEast, &error);
+    if (!placed) return QStringLiteral("Placing the background of floor '%1': %2").arg(q(floorId), q(error));
+    FloorProperties properties = propertiesOf(*floor);
+    properties.background = std::move(*placed);
+    document.undoStack()->push(new ChangeFloorCommand(document, floorId, std::move(properties),
+                                                      QStringLiteral("Place background by georeference")));
     return {};
 }
 

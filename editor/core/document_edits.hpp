@@ -8,6 +8,8 @@
 #include "core/document.hpp"
 #include "core/element_value.hpp"
 
+#include <libfloor/model/georeference.hpp>
+
 #include <QString>
 
 #include <optional>
@@ -44,14 +46,23 @@ QString pasteElements(Document& document, const std::string& text, const std::st
 QString addFloor(Document& document, Floor floor, std::optional<std::size_t> index = std::nullopt);
 QString removeFloor(Document& document, const std::string& floorId);
 QString moveFloor(Document& document, const std::string& floorId, std::size_t newIndex);
+// Key "id" renames the floor (renameFloor); the others are floor_properties.hpp's.
 QString setFloorProperty(Document& document, const std::string& floorId, const std::string& key,
                          const std::string& text, bool mergeable = false);
+// A new id for a floor, with every reference to it rewritten in one undo step. Refused: an empty
+// id, one in use by a floor or element, one with control characters or invalid UTF-8, and a
+// rename that would merge two per-floor offsets of one Wi-Fi model.
+QString renameFloor(Document& document, const std::string& floorId, const std::string& newId);
 // Keys: name, northAngle, groundAltitude, georeference.origin.{latitude,longitude,rotation}.
 QString setBuildingProperty(Document& document, const std::string& key, const std::string& text);
 QString setFloorBackground(Document& document, const std::string& floorId, std::optional<FloorBackground> background);
 // A locked background is refused (the format's `locked`: not to be moved in the editor).
 QString calibrateFloorBackground(Document& document, const std::string& floorId, Vec2 first, Vec2 second,
                                  double distance);
+// Places the floor's background by the WGS-84 positions of its bottom-left and top-right
+// corners (a north-up image) through the building's georeference; one undo step.
+QString placeFloorBackgroundByGeoreference(Document& document, const std::string& floorId, GeoPosition southWest,
+                                           GeoPosition northEast);
 // Mouse placement of an unlocked background: a shift, and a counter-clockwise turn about
 // `centre`. A drag passes mergeable = false on its first step only, so it is one undo step.
 QString moveFloorBackground(Document& document, const std::string& floorId, Vec2 delta, bool mergeable = false);

@@ -145,8 +145,11 @@ QString EditScript::runLine(const QString& line) {
         if (words.size() < 3) return usage("floor <floor> key=value...");
         std::vector<std::pair<std::string, std::string>> pairs;
         if (QString error = keyValues(words, 2, pairs); !error.isEmpty()) return error;
-        for (const auto& [key, val] : pairs)
-            if (QString error = setFloorProperty(doc, words[1].toStdString(), key, val); !error.isEmpty()) return error;
+        std::string floorId = words[1].toStdString();
+        for (const auto& [key, val] : pairs) {
+            if (QString error = setFloorProperty(doc, floorId, key, val); !error.isEmpty()) return error;
+            if (key == "id") floorId = val;
+        }
         return {};
     }
     if (verb == "background") {
@@ -165,6 +168,12 @@ QString EditScript::runLine(const QString& line) {
             !toNumber(words[5], d) || !toNumber(words[6], e))
             return usage("calibrate <floor> <x1> <y1> <x2> <y2> <distance>");
         return calibrateFloorBackground(doc, words[1].toStdString(), {a, b}, {c, d}, e);
+    }
+    if (verb == "georeference-background") {
+        if (words.size() != 6 || !toNumber(words[2], a) || !toNumber(words[3], b) || !toNumber(words[4], c) ||
+            !toNumber(words[5], d))
+            return usage("georeference-background <floor> <south-west lat> <lon> <north-east lat> <lon>");
+        return placeFloorBackgroundByGeoreference(doc, words[1].toStdString(), {a, b}, {c, d});
     }
     if (verb == "undo" || verb == "redo") {
         double count = 1;

@@ -17,9 +17,10 @@
 //   add-floor key=value...                      id, name, elevation, height, slabThickness
 //   remove-floor <floor>
 //   move-floor <floor> <index>
-//   floor <floor> key=value...
+//   floor <floor> key=value...                  id=<new id> renames the floor and its references
 //   background <floor> <path> <x> <y> <width> <height>
 //   calibrate <floor> <x1> <y1> <x2> <y2> <distance>
+//   georeference-background <floor> <south-west lat> <lon> <north-east lat> <lon>
 //   undo [<n>] | redo [<n>]
 
 #include "core/document.hpp"

@@ -7,7 +7,7 @@
 namespace libfloor::editor {
 namespace {
 
-constexpr std::array<std::pair<ElementKind, std::string_view>, 12> kNames{{
+constexpr std::array<std::pair<ElementKind, std::string_view>, 13> kNames{{
     {ElementKind::FloorPolygon, "floor-polygon"},
     {ElementKind::Wall, "wall"},
     {ElementKind::Door, "door"},
@@ -20,12 +20,14 @@ constexpr std::array<std::pair<ElementKind, std::string_view>, 12> kNames{{
     {ElementKind::Beacon, "beacon"},
     {ElementKind::Reference, "reference"},
     {ElementKind::GroundTruth, "ground-truth"},
+    {ElementKind::Walk, "walk"},
 }};
 
-constexpr std::array<ElementKind, 12> kAll{
+constexpr std::array<ElementKind, 13> kAll{
     ElementKind::FloorPolygon, ElementKind::Wall,        ElementKind::Door,   ElementKind::Window,
     ElementKind::Room,         ElementKind::Poi,         ElementKind::Stair,  ElementKind::Elevator,
     ElementKind::AccessPoint,  ElementKind::Beacon,      ElementKind::Reference, ElementKind::GroundTruth,
+    ElementKind::Walk,
 };
 
 }  // namespace

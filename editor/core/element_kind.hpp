@@ -22,6 +22,7 @@ enum class ElementKind {
     Beacon,
     Reference,
     GroundTruth,
+    Walk,  // a reference walk: waypoints with times and the scans made along them
 };
 
 // The kebab-case name used in scripts and the user interface: "floor-polygon", "wall", ...

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/element_properties.hpp"
 
+#include "core/wifi_model_text.hpp"
+
 #include <libfloor/model/enum_names.hpp>
 
 #include <charconv>
@@ -78,6 +80,12 @@ std::string encode(const std::vector<StairQuad>& quads) {
         text += (text.empty() ? "" : "; ") + encode(q.start) + ", " + encode(q.end) + ", " + formatNumber(q.width);
     return text;
 }
+std::string encode(const std::vector<Waypoint>& waypoints) {
+    std::string text;
+    for (const Waypoint& w : waypoints) text += (text.empty() ? "" : "; ") + std::to_string(w.timeMs) + ": " + encode(w.position);
+    return text;
+}
+std::string encode(const std::vector<WifiModelParams>& models) { return formatWifiModels(models); }
 template <typename E>
     requires std::is_enum_v<E>
 std::string encode(E value) {
@@ -167,6 +175,31 @@ std::string decode(std::string_view text, std::vector<StairQuad>& out) {
     }
     out = std::move(quads);
     return {};
+}
+// "t_ms: x, y; ..." in strictly ascending time (as the format's validation wants them).
+std::string decode(std::string_view text, std::vector<Waypoint>& out) {
+    std::vector<Waypoint> waypoints;
+    for (std::string_view part : split(text, ';')) {
+        const std::string where = "waypoint " + std::to_string(waypoints.size() + 1) + ": ";
+        const std::size_t colon = part.find(':');
+        if (colon == std::string_view::npos) return where + "expected 't_ms: x, y', got '" + std::string(part) + "'";
+        const std::string_view time = trim(part.substr(0, colon));
+        Waypoint w;
+        const auto [ptr, ec] = std::from_chars(time.data(), time.data() + time.size(), w.timeMs);
+        if (time.empty() || ec != std::errc() || ptr != time.data() + time.size())
+            return where + "'" + std::string(time) + "' is not a time in whole milliseconds";
+        if (std::string error = decode(part.substr(colon + 1), w.position); !error.empty()) return where + error;
+        if (!waypoints.empty() && w.timeMs <= waypoints.back().timeMs)
+            return where + "time " + std::to_string(w.timeMs) + " ms is not after the previous waypoint's " +
+                   std::to_string(waypoints.back().timeMs) + " ms; times must ascend";
+        waypoints.push_back(w);
+    }
+    out = std::move(waypoints);
+    return {};
+}
+// `out` holds the current entries on entry: fields the text does not show are kept from them.
+std::string decode(std::string_view text, std::vector<WifiModelParams>& out) {
+    return parseWifiModels(text, out, out);
 }
 template <typename E>
     requires std::is_enum_v<E>
@@ -359,7 +392,7 @@ const std::vector<Property<AccessPoint>>& tableOf() {
     static const std::vector<Property<T>> table{
         FLOOR_FIELD(T, "id", Text, id), FLOOR_FIELD(T, "name", Text, name),
         FLOOR_FIELD(T, "bssids", TextList, bssids), FLOOR_FIELD(T, "floor", FloorRef, floor),
-        FLOOR_FIELD(T, "position", OptionalPoint3, position)};
+        FLOOR_FIELD(T, "position", OptionalPoint3, position), FLOOR_FIELD(T, "models", WifiModels, models)};
     return table;
 }
 
@@ -390,6 +423,29 @@ const std::vector<Property<GroundTruthPoint>>& tableOf() {
     static const std::vector<Property<T>> table{FLOOR_FIELD(T, "id", Text, id),
                                                 FLOOR_FIELD(T, "floor", FloorRef, floor),
                                                 FLOOR_FIELD(T, "position", Point3, position)};
+    return table;
+}
+
+// A value shown for information only: setting the text it shows is a no-op, anything else is refused.
+template <typename T>
+Property<T> readOnly(std::string key, std::function<std::string(const T&)> get, std::string why) {
+    return Property<T>{{std::move(key), PropertyType::Text, {}, true}, get,
+                       [get, why](T& element, std::string_view text) -> std::string {
+                           return trim(text) == get(element) ? std::string{} : "is read-only: " + why;
+                       }};
+}
+
+template <>
+const std::vector<Property<ReferenceWalk>>& tableOf() {
+    using T = ReferenceWalk;
+    static const std::vector<Property<T>> table{
+        FLOOR_FIELD(T, "id", Text, id),
+        FLOOR_FIELD(T, "name", Text, name),
+        FLOOR_FIELD(T, "floor", FloorRef, floor),
+        FLOOR_FIELD(T, "phoneHeight", Number, phoneHeight),
+        FLOOR_FIELD(T, "waypoints", Waypoints, waypoints),
+        readOnly<T>("scans", [](const T& walk) { return std::to_string(walk.scans.size()); },
+                    "the scans come from the survey and are kept as they are")};
     return table;
 }
 

@@ -7,8 +7,12 @@
 //
 // Text forms: numbers in the shortest form that reads back exactly; booleans "true"/"false";
 // enums by their file names ("drywall"); a point "x, y" (or "x, y, z"); a point list
-// "x, y; x, y; ..."; a text list "a, b"; stair quads "sx, sy, sz, ex, ey, ez, width; ...".
-// An empty text unsets an optional value.
+// "x, y; x, y; ..."; a text list "a, b"; stair quads "sx, sy, sz, ex, ey, ez, width; ...";
+// walk waypoints "t_ms: x, y; t_ms: x, y; ..." (whole milliseconds, strictly ascending);
+// an access point's Wi-Fi models "ldc: p0=-41.2, gamma=2.3, floor=-14.1, wall.concrete=-6; ld: ..."
+// (wifi_model_text.hpp: keys, defaults, and how fields the text does not show are kept).
+// An empty text unsets an optional value (and empties a list). A walk's "scans" shows their
+// count and is read-only: no edit touches the scans.
 
 #include "core/building_properties.hpp"
 #include "core/element_value.hpp"
@@ -35,12 +39,15 @@ enum class PropertyType {
     Points,
     TextList,
     StairQuads,
+    Waypoints,
+    WifiModels,
 };
 
 struct PropertyInfo {
     std::string key;    // "thickness", "access.wheelchair", "background.opacity"
     PropertyType type = PropertyType::Text;
     std::vector<std::string> choices;  // Choice only
+    bool readOnly = false;             // shown, not editable
 };
 
 std::vector<PropertyInfo> elementProperties(ElementKind kind);

@@ -26,11 +26,12 @@ bool forEachContainer(BuildingT& building, const Visit& visit) {
     }
     return visit(kNoParent, building.stairs) || visit(kNoParent, building.elevators) ||
            visit(kNoParent, building.accessPoints) || visit(kNoParent, building.beacons) ||
-           visit(kNoParent, building.references) || visit(kNoParent, building.groundTruth);
+           visit(kNoParent, building.references) || visit(kNoParent, building.walks) ||
+           visit(kNoParent, building.groundTruth);
 }
 
 template <typename T>
-constexpr bool isElement = std::is_constructible_v<ElementValue, T> && !std::is_same_v<T, ReferenceWalk>;
+constexpr bool isElement = std::is_constructible_v<ElementValue, T>;
 
 Wall* findWall(Building& building, const std::string& id) {
     for (Floor& floor : building.floors)
@@ -63,6 +64,7 @@ std::vector<T>* containerFor(Building& building, const std::string& parentId) {
     else if constexpr (std::is_same_v<T, AccessPoint>) return &building.accessPoints;
     else if constexpr (std::is_same_v<T, Beacon>) return &building.beacons;
     else if constexpr (std::is_same_v<T, ReferenceMeasurement>) return &building.references;
+    else if constexpr (std::is_same_v<T, ReferenceWalk>) return &building.walks;
     else return &building.groundTruth;
 }
 
@@ -82,6 +84,7 @@ ElementValue defaultElement(ElementKind kind) {
     case ElementKind::Beacon: return Beacon{};
     case ElementKind::Reference: return ReferenceMeasurement{};
     case ElementKind::GroundTruth: return GroundTruthPoint{};
+    case ElementKind::Walk: return ReferenceWalk{};
     }
     return Wall{};
 }
@@ -159,7 +162,8 @@ std::string floorOfElement(const Building& building, const ElementValue& value) 
             if constexpr (std::is_same_v<T, Stair>) return element.lowerFloor;
             else if constexpr (std::is_same_v<T, Elevator>) return {};
             else if constexpr (std::is_same_v<T, AccessPoint> || std::is_same_v<T, Beacon> ||
-                               std::is_same_v<T, ReferenceMeasurement> || std::is_same_v<T, GroundTruthPoint>)
+                               std::is_same_v<T, ReferenceMeasurement> || std::is_same_v<T, GroundTruthPoint> ||
+                               std::is_same_v<T, ReferenceWalk>)
                 return element.floor;
             else {
                 const auto placed = findElement(building, element.id);
@@ -197,6 +201,8 @@ std::vector<std::string> elementsOnFloor(const Building& building, const std::st
         if (b.floor == floorId) ids.push_back(b.id);
     for (const auto& r : building.references)
         if (r.floor == floorId) ids.push_back(r.id);
+    for (const auto& w : building.walks)
+        if (w.floor == floorId) ids.push_back(w.id);
     for (const auto& g : building.groundTruth)
         if (g.floor == floorId) ids.push_back(g.id);
     return ids;

@@ -28,7 +28,7 @@ bool replaceElement(Building& building, const std::string& currentId, const Elem
 std::optional<PlacedElement> takeElement(Building& building, const std::string& id);
 
 // The floor an element is drawn on: its floor (floor elements), its wall's floor (doors, windows),
-// its `floor` field (radio and measurements), its lower floor (stairs), "" for elevators.
+// its `floor` field (radio, measurements and walks), its lower floor (stairs), "" for elevators.
 std::string floorOfElement(const Building& building, const ElementValue& value);
 
 // Every element id of the building that sits on `floorId` in the sense above; elevators serving it.

@@ -42,6 +42,8 @@ void forEachPoint(ElementValue& value, const F& f) {
                                  std::is_same_v<T, GroundTruthPoint>) {
                 const Vec2 p = f(xy(e.position));
                 e.position = {p.x, p.y, e.position.z};
+            } else if constexpr (std::is_same_v<T, ReferenceWalk>) {
+                for (Waypoint& w : e.waypoints) w.position = f(w.position);
             }
         },
         value);

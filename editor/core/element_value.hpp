@@ -15,7 +15,7 @@ namespace libfloor::editor {
 
 // The alternatives are in ElementKind order, so index() is the kind.
 using ElementValue = std::variant<FloorPolygon, Wall, Door, Window, Room, PointOfInterest, Stair, Elevator,
-                                  AccessPoint, Beacon, ReferenceMeasurement, GroundTruthPoint>;
+                                  AccessPoint, Beacon, ReferenceMeasurement, GroundTruthPoint, ReferenceWalk>;
 
 inline ElementKind kindOf(const ElementValue& value) { return static_cast<ElementKind>(value.index()); }
 

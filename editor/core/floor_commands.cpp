@@ -74,4 +74,22 @@ void MoveFloorCommand::move(std::size_t from, std::size_t to) {
     notify(floorsEvent(m_floorId));
 }
 
+RenameFloorCommand::RenameFloorCommand(Document& document, std::string from, std::string to, FloorReferences after)
+    : DocumentCommand(document, QStringLiteral("Rename floor %1 to %2").arg(QString::fromStdString(from), QString::fromStdString(to))),
+      m_from(std::move(from)), m_to(std::move(to)), m_before(captureFloorReferences(document.building())),
+      m_after(std::move(after)) {
+    if (!floorIndex(document.building(), m_from)) setObsolete(true);
+}
+
+void RenameFloorCommand::redo() { apply(m_from, m_to, m_after); }
+void RenameFloorCommand::undo() { apply(m_to, m_from, m_before); }
+
+void RenameFloorCommand::apply(const std::string& from, const std::string& to, const FloorReferences& references) {
+    Floor* floor = findFloor(building(), from);
+    if (!floor) return;
+    floor->id = to;
+    restoreFloorReferences(building(), references);
+    notify({ChangeEvent::Type::Floors, {}, {from}, to});
+}
+
 }  // namespace libfloor::editor

@@ -4,6 +4,7 @@
 // Adding, removing and reordering whole floors (with everything on them).
 
 #include "core/document.hpp"
+#include "core/floor_references.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -48,6 +49,23 @@ private:
     std::string m_floorId;
     std::size_t m_oldIndex = 0;
     std::size_t m_newIndex;
+};
+
+// Gives a floor a new id and rewrites every reference to it (floor_references.hpp); element ids
+// stay as they are. `after` comes from renamedFloorReferences; undo restores the captured values.
+class RenameFloorCommand : public DocumentCommand {
+public:
+    RenameFloorCommand(Document& document, std::string from, std::string to, FloorReferences after);
+    void redo() override;
+    void undo() override;
+
+private:
+    void apply(const std::string& from, const std::string& to, const FloorReferences& references);
+
+    std::string m_from;
+    std::string m_to;
+    FloorReferences m_before;
+    FloorReferences m_after;
 };
 
 // Index of a floor in the building's order, nullopt when unknown.

@@ -9,7 +9,8 @@
 namespace libfloor::editor {
 
 // A floor without its elements: what the floors panel and background calibration change.
-// The id is not here: other elements refer to floors by id, so it stays fixed.
+// The id is not here: other elements refer to floors by id, so it changes only through
+// RenameFloorCommand, which rewrites those references too.
 struct FloorProperties {
     std::string name;
     double elevation = 0.0;

@@ -13,21 +13,19 @@
 namespace libfloor::editor {
 namespace {
 
-void runBuild(QPromise<std::shared_ptr<BuiltMap>>& promise, const Building& building) {
+void runBuild(QPromise<std::shared_ptr<BuiltMap>>& promise, const Building& building, std::stop_token stop) {
     promise.setProgressRange(0, 100);
     auto map = std::make_shared<BuiltMap>();
     MapBuildOptions options;
-    // QFuture's cancel only sets a flag; turning it into a stop request ends the build at the next stage.
-    std::stop_source stop;
+    // QPromise is thread-safe: the Wi-Fi fit reports from its worker threads.
     const MapBuildResult result = buildMapBundle(
         building, options,
         [&](const MapBuildProgress& stage) {
             const int count = std::max(stage.count, 1);
-            const int percent = (100 * (stage.index + (stage.done ? 1 : 0))) / count;
+            const int percent = static_cast<int>(100.0 * (stage.index + stage.fraction) / count);
             promise.setProgressValueAndText(percent, QString::fromUtf8(stage.stage.data(), static_cast<qsizetype>(stage.stage.size())));
-            if (promise.isCanceled()) stop.request_stop();
         },
-        stop.get_token());
+        stop);
     if (result.cancelled || promise.isCanceled()) return;
     map->diagnostics = result.diagnostics;
     map->bytes = result.bundle;
@@ -60,7 +58,7 @@ BuildController::BuildController(QObject* parent) : QObject(parent) {
 }
 
 BuildController::~BuildController() {
-    m_watcher.cancel();
+    cancel();
     m_watcher.waitForFinished();
 }
 
@@ -68,10 +66,15 @@ bool BuildController::isRunning() const { return m_watcher.isRunning(); }
 
 void BuildController::start(Building building) {
     if (isRunning()) return;
-    m_watcher.setFuture(QtConcurrent::run(runBuild, std::move(building)));
+    m_stop = std::stop_source();
+    m_watcher.setFuture(QtConcurrent::run(runBuild, std::move(building), m_stop.get_token()));
 }
 
-void BuildController::cancel() { m_watcher.cancel(); }
+// The stop request ends the build at its next step; the future's cancel drops any result.
+void BuildController::cancel() {
+    m_stop.request_stop();
+    m_watcher.cancel();
+}
 
 void BuildController::waitForFinished() { m_watcher.waitForFinished(); }
 

@@ -3,8 +3,9 @@
 
 // Runs libfloor's map build (walkable surface, navigation mesh and grid, Wi-Fi predictions,
 // bundle) on a worker thread, on a copy of the building, so the editor stays responsive.
-// Progress is reported per stage. Cancel asks the build to stop before its next stage, so the
-// worker ends soon after (a stage already running finishes first) and no result is delivered.
+// Progress is reported per stage and per step inside a stage (floor, wall, access point, ...).
+// Cancel asks the build to stop: the running stage ends at its next step, the worker soon
+// after, and no result is delivered (canceled() is emitted instead of finished()).
 
 #include <libfloor/model/building.hpp>
 
@@ -12,6 +13,7 @@
 #include <QObject>
 
 #include <memory>
+#include <stop_token>
 
 namespace libfloor::editor {
 
@@ -37,6 +39,7 @@ signals:
 
 private:
     QFutureWatcher<std::shared_ptr<BuiltMap>> m_watcher;
+    std::stop_source m_stop;  // of the running build
 };
 
 }  // namespace libfloor::editor

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "gui/building_view_3d.hpp"
 
+#include "gui/camera_framing.hpp"
+
 #include <libfloor/export/display_palette.hpp>
 #include <libfloor/geometry/building_mesh.hpp>
 
@@ -32,7 +34,14 @@ varying vec4 shade;
 void main() { gl_FragColor = shade; }
 )";
 
+constexpr float kFovY = 40.0f;
+
 }  // namespace
+
+void BuildingView3D::Bounds::add(const QVector3D& p) {
+    low = QVector3D(std::min(low.x(), p.x()), std::min(low.y(), p.y()), std::min(low.z(), p.z()));
+    high = QVector3D(std::max(high.x(), p.x()), std::max(high.y(), p.y()), std::max(high.z(), p.z()));
+}
 
 BuildingView3D::BuildingView3D(QWidget* parent) : QOpenGLWidget(parent) { setMinimumSize(200, 150); }
 
@@ -46,13 +55,15 @@ void BuildingView3D::setBuilding(const Building& building) {
     const BuildingMesh mesh = buildBuildingMesh(building);
     m_vertices.clear();
     m_ranges.clear();
-    QVector3D low(1e9f, 1e9f, 1e9f), high(-1e9f, -1e9f, -1e9f);
+    m_buildingBounds = {};
+    m_floorBounds.clear();
     for (const MeshPart& part : mesh.parts) {
         const DisplayMaterial look = displayMaterial(part.meshClass, part.material);
         const auto channel = [](int value) { return static_cast<float>(value) / 255.0f; };
         const float r = channel(look.colour.red), g = channel(look.colour.green), b = channel(look.colour.blue);
         const float a = static_cast<float>(std::max(look.opacity, 0.35));
-        Range range{part.floorId, static_cast<int>(m_vertices.size() / 10), 0, look.opacity < 1.0};
+        Range range{part.floorId, static_cast<int>(m_vertices.size() / 10), 0, look.opacity < 1.0, part.meshClass == MeshClass::Slab};
+        Bounds& floorBounds = m_floorBounds[part.floorId];
         for (const auto& triangle : part.triangles) {
             if (triangle[0] >= part.vertices.size() || triangle[1] >= part.vertices.size() || triangle[2] >= part.vertices.size()) continue;
             const Vec3 p0 = part.vertices[triangle[0]], p1 = part.vertices[triangle[1]], p2 = part.vertices[triangle[2]];
@@ -61,31 +72,64 @@ void BuildingView3D::setBuilding(const Building& building) {
                 m_vertices.insert(m_vertices.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
                                                      static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z), r, g, b, a});
                 const QVector3D q(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
-                low = QVector3D(std::min(low.x(), q.x()), std::min(low.y(), q.y()), std::min(low.z(), q.z()));
-                high = QVector3D(std::max(high.x(), q.x()), std::max(high.y(), q.y()), std::max(high.z(), q.z()));
+                m_buildingBounds.add(q);
+                floorBounds.add(q);
             }
             range.count += 3;
         }
         if (range.count > 0) m_ranges.push_back(range);
     }
     if (!m_vertices.empty()) {
-        m_centre = (low + high) / 2.0f;
-        m_radius = std::max(1.0f, (high - low).length() / 2.0f);
+        updateShownSphere();
         if (!m_framed) resetCamera();
     }
     m_dirty = true;
     update();
 }
 
+void BuildingView3D::updateShownSphere() {
+    const auto floor = m_floorBounds.find(m_isolated);
+    const Bounds& shown = !m_isolated.empty() && floor != m_floorBounds.end() ? floor->second : m_buildingBounds;
+    if (shown.empty()) return;
+    m_sphereCentre = (shown.low + shown.high) / 2.0f;
+    m_radius = std::max(1.0f, (shown.high - shown.low).length() / 2.0f);
+}
+
+float BuildingView3D::aspect() const { return static_cast<float>(width()) / static_cast<float>(std::max(1, height())); }
+
+QVector3D BuildingView3D::towardsEye() const {
+    const float yaw = qDegreesToRadians(m_yaw), pitch = qDegreesToRadians(m_pitch);
+    return {std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
+}
+
+void BuildingView3D::frameShownPart() {
+    std::vector<QVector3D> points;
+    for (const Range& range : m_ranges) {
+        if (!m_isolated.empty() && range.floorId != m_isolated) continue;
+        for (int v = range.first; v < range.first + range.count; ++v) {
+            const float* p = m_vertices.data() + static_cast<std::size_t>(v) * 10;
+            points.emplace_back(p[0], p[1], p[2]);
+        }
+    }
+    if (points.empty()) return;
+    const CameraFrame frame = frameView(points, towardsEye(), QVector3D(0, 0, 1), kFovY, aspect());
+    m_centre = frame.target;
+    m_distance = frame.distance;
+}
+
 void BuildingView3D::setIsolatedFloor(const std::string& floorId) {
-    m_isolated = floorId;
+    if (floorId != m_isolated) {
+        m_isolated = floorId;
+        updateShownSphere();
+        frameShownPart();
+    }
     update();
 }
 
 void BuildingView3D::resetCamera() {
     m_yaw = -35.0f;
     m_pitch = 35.0f;
-    m_distance = m_radius * 2.2f;
+    frameShownPart();
     m_framed = !m_vertices.empty();
     update();
 }
@@ -118,11 +162,15 @@ void BuildingView3D::paintGL() {
     if (m_vertices.empty() || !m_program.isLinked()) return;
     if (m_dirty) upload();
     glEnable(GL_DEPTH_TEST);
+    // Every part is closed with outward normals: hiding back faces keeps coincident faces of
+    // opposite orientation (a wall's foot on the slab, a door leaf's edge on its jamb) from fighting.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
     QMatrix4x4 projection;
-    projection.perspective(40.0f, static_cast<float>(width()) / static_cast<float>(std::max(1, height())), m_radius * 0.02f, m_radius * 20.0f);
+    const QVector3D eye = m_centre + m_distance * towardsEye();
+    const DepthRange depth = depthRange((eye - m_sphereCentre).length(), m_radius);
+    projection.perspective(kFovY, aspect(), depth.nearPlane, depth.farPlane);
     QMatrix4x4 view;
-    const float yaw = qDegreesToRadians(m_yaw), pitch = qDegreesToRadians(m_pitch);
-    const QVector3D eye = m_centre + m_distance * QVector3D(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
     view.lookAt(eye, m_centre, QVector3D(0, 0, 1));  // z up, as the building frame
     m_program.bind();
     m_program.setUniformValue("mvp", projection * view);
@@ -140,11 +188,20 @@ void BuildingView3D::paintGL() {
             glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
             glDepthMask(GL_FALSE);
         }
-        for (const Range& range : m_ranges)
-            if (range.transparent == transparent && (m_isolated.empty() || range.floorId == m_isolated))
-                glDrawArrays(GL_TRIANGLES, range.first, range.count);
+        for (const Range& range : m_ranges) {
+            if (range.transparent != transparent || (!m_isolated.empty() && range.floorId != m_isolated)) continue;
+            // The walls of a floor reach up to the top of the slab above: their tops lie in the
+            // slab's top face. The slab is pulled towards the eye by a depth step so that it wins.
+            if (range.slab) {
+                glEnable(GL_POLYGON_OFFSET_FILL);
+                glPolygonOffset(-1.0f, -2.0f);
+            }
+            glDrawArrays(GL_TRIANGLES, range.first, range.count);
+            if (range.slab) glDisable(GL_POLYGON_OFFSET_FILL);
+        }
     }
     glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     m_buffer.release();
     m_program.release();

@@ -13,6 +13,7 @@
 #include <QOpenGLWidget>
 #include <QVector3D>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ public:
     ~BuildingView3D() override;
 
     void setBuilding(const Building& building);
-    // "" shows every floor.
+    // "" shows every floor. A change of floor frames the floor shown, keeping the view's angles.
     void setIsolatedFloor(const std::string& floorId);
     void resetCamera();
     // The next setBuilding places the camera to show the whole building (a new document).
@@ -45,15 +46,31 @@ private:
         int first = 0;  // vertex range of one mesh part
         int count = 0;
         bool transparent = false;
+        bool slab = false;  // drawn pulled towards the eye, over coplanar wall tops below
+    };
+    struct Bounds {
+        QVector3D low{1e9f, 1e9f, 1e9f};
+        QVector3D high{-1e9f, -1e9f, -1e9f};
+        void add(const QVector3D& p);
+        bool empty() const { return low.x() > high.x(); }
     };
     void upload();
+    // Bounding sphere of what is shown: the isolated floor, or the whole building.
+    void updateShownSphere();
+    // Places the target and distance so that all that is drawn fills the view from the current angles.
+    void frameShownPart();
+    float aspect() const;
+    QVector3D towardsEye() const;  // unit vector from the target to the eye
 
     std::vector<float> m_vertices;  // position, normal, rgba: 10 floats per vertex
     std::vector<Range> m_ranges;
+    Bounds m_buildingBounds;
+    std::map<std::string, Bounds> m_floorBounds;
     bool m_dirty = false;
     bool m_framed = false;  // the camera distance suits the building's size
     std::string m_isolated;
-    QVector3D m_centre;
+    QVector3D m_centre;        // the orbit's target
+    QVector3D m_sphereCentre;  // of what is shown, with m_radius
     float m_radius = 10.0f;
     float m_yaw = -35.0f;
     float m_pitch = 35.0f;

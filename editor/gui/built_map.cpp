@@ -56,6 +56,40 @@ std::vector<std::pair<QPolygonF, QColor>> BuiltMap::heatmap(const std::string& f
     return cells;
 }
 
+std::vector<int> BuiltMap::audibleAccessPoints(double thresholdDbm) const {
+    const rt::WifiPredictionView& predictions = bundle.meshPredictions();
+    std::vector<int> counts(ok ? predictions.pointCount : 0, 0);
+    // Values below the bundle's threshold are not stored, so counting the stored ones is enough.
+    for (std::uint32_t p = 0; p < counts.size(); ++p)
+        for (std::uint32_t k = predictions.pointStart[p]; k < predictions.pointStart[p + 1]; ++k)
+            if (predictions.rssi[k] >= thresholdDbm) ++counts[p];
+    return counts;
+}
+
+std::vector<std::pair<QPolygonF, QColor>> BuiltMap::coverage(const std::string& floorId, double thresholdDbm) const {
+    std::vector<std::pair<QPolygonF, QColor>> cells;
+    const int floor = ok ? bundle.floorIndex(floorId) : -1;
+    if (floor < 0 || bundle.meshPredictions().pointCount == 0) return cells;
+    const std::vector<int> counts = audibleAccessPoints(thresholdDbm);
+    const rt::NavMeshView& mesh = bundle.navMesh();
+    for (const rt::NavTriangle& t : mesh.triangles) {
+        if (t.floor != floor) continue;
+        QPolygonF polygon;
+        double sum = 0.0;
+        for (std::uint32_t v : t.v) {
+            polygon << QPointF(mesh.vertices[v].x, -mesh.vertices[v].y);
+            sum += v < counts.size() ? counts[v] : 0;
+        }
+        cells.emplace_back(polygon, coverageColour(sum / 3.0));
+    }
+    return cells;
+}
+
+QColor coverageColour(double accessPoints) {
+    const double t = std::clamp(accessPoints / kGoodCoverage, 0.0, 1.0);
+    return QColor::fromHsvF(static_cast<float>(0.33 * t), 0.85f, 0.95f);
+}
+
 QColor rssiColour(double dbm) {
     const double t = std::clamp((dbm + 100.0) / 70.0, 0.0, 1.0);
     return QColor::fromHsvF(static_cast<float>(0.66 * (1.0 - t)), 0.85f, 0.95f);

@@ -23,6 +23,7 @@ QColor kindColour(ElementKind kind) {
     case ElementKind::Beacon: return QColor(30, 140, 60);
     case ElementKind::Reference: return QColor(40, 90, 200);
     case ElementKind::GroundTruth: return QColor(230, 160, 0);
+    case ElementKind::Walk: return QColor(0, 140, 150);
     case ElementKind::Wall: break;
     }
     return QColor(60, 60, 60);

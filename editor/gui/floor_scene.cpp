@@ -4,7 +4,10 @@
 #include "core/document.hpp"
 #include "gui/background_image.hpp"
 #include "gui/element_style.hpp"
+#include "gui/label_placement.hpp"
+#include "gui/plan_label.hpp"
 #include "gui/scene_coordinates.hpp"
+#include "gui/walk_drawing.hpp"
 
 #include <libfloor/geometry/wall_footprints.hpp>
 
@@ -24,9 +27,20 @@ namespace libfloor::editor {
 namespace {
 
 // Stacking order of the layers.
-constexpr double kBackgroundZ = -100, kFaintZ = -50, kPolygonZ = -40, kRoomZ = -30, kHeatmapZ = -20,
-                 kWallZ = 0, kStairZ = 5, kOpeningZ = 10, kPointZ = 20, kOverlayZ = 30, kLabelZ = 40,
-                 kSelectionZ = 50;
+// The floors next door lie over this floor's (opaque) polygons so that their walls show, and the
+// navigation mesh lies under the heatmap, walls, doors and markers so that it hides or tints none of them.
+constexpr double kBackgroundZ = -100, kPolygonZ = -40, kRoomZ = -30, kFaintZ = -25, kNavMeshZ = -22,
+                 kHeatmapZ = -20, kWallZ = 0, kStairZ = 5, kOpeningZ = 10, kPointZ = 20, kOverlayZ = 30,
+                 kLabelZ = 40, kSelectionZ = 50;
+
+// Label priorities: the first placed wins a contested spot.
+constexpr int kRoomLabel = 0, kPoiLabel = 1, kAccessPointLabel = 2, kBeaconLabel = 3;
+// Transmitter ids show once their markers are this big on screen: a cloud of ids next to dots
+// too small to see names nothing.
+constexpr double kSmallestLabelledMarkerPixels = 8.0;
+// Marker sizes (metres), shared by the marker drawing and the labels beside the markers.
+constexpr double kMarkerRadius = 0.25;
+constexpr double kAccessPointRadius = kMarkerRadius * 1.3, kBeaconRadius = kMarkerRadius * 1.2;
 
 constexpr int kSelectionRole = 1;  // marks the highlight items
 
@@ -59,23 +73,40 @@ QPainterPath wallQuad(const Wall& wall) {
     return polygonPath({wall.start + n, wall.end + n, wall.end - n, wall.start - n});
 }
 
-Vec2 centroid(const std::vector<Vec2>& points) {
-    Vec2 sum;
-    for (Vec2 p : points) sum = sum + p;
-    return points.empty() ? sum : sum * (1.0 / static_cast<double>(points.size()));
-}
-
-void addLabel(QGraphicsScene& scene, const QString& text, Vec2 at, const QColor& colour) {
-    if (text.isEmpty()) return;
-    auto* label = scene.addSimpleText(text);
-    label->setBrush(colour);
-    label->setFlag(QGraphicsItem::ItemIgnoresTransformations);
-    const QRectF box = label->boundingRect();
-    label->setPos(toScene(at));
-    label->setTransformOriginPoint(box.center());
-    // Centred on the point: ignoring transformations, the offset is in pixels.
-    label->setTransform(QTransform::fromTranslate(-box.width() / 2, -box.height() / 2));
-    label->setZValue(kLabelZ);
+// Where a room's name goes: the area centroid (the average of the corners drifts towards densely
+// drawn curves), or for a room shaped so that it falls outside, the middle of the widest
+// stretch of the room on the centroid's horizontal.
+QPointF labelPoint(const std::vector<Vec2>& points) {
+    const QPolygonF polygon = toScene(points);
+    if (polygon.isEmpty()) return {};
+    double area = 0.0;
+    QPointF sum, average;
+    for (qsizetype i = 0; i < polygon.size(); ++i) {
+        const QPointF a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+        const double cross = a.x() * b.y() - b.x() * a.y();
+        area += cross;
+        sum += (a + b) * cross;
+        average += a / static_cast<double>(polygon.size());
+    }
+    if (std::abs(area) < 1e-9) return average;
+    const QPointF centroid = sum / (3.0 * area);
+    if (polygon.containsPoint(centroid, Qt::OddEvenFill)) return centroid;
+    std::vector<double> crossings;
+    for (qsizetype i = 0; i < polygon.size(); ++i) {
+        const QPointF a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+        if ((a.y() <= centroid.y()) != (b.y() <= centroid.y()))
+            crossings.push_back(a.x() + (centroid.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
+    }
+    std::sort(crossings.begin(), crossings.end());
+    QPointF best = average;
+    double widest = -1.0;
+    for (std::size_t i = 0; i + 1 < crossings.size(); i += 2) {
+        if (crossings[i + 1] - crossings[i] > widest) {
+            widest = crossings[i + 1] - crossings[i];
+            best = QPointF((crossings[i] + crossings[i + 1]) / 2.0, centroid.y());
+        }
+    }
+    return best;
 }
 
 // A door: the opening cut into the wall, the leaf and its swing.
@@ -134,7 +165,7 @@ QPainterPath windowPath(const Wall& wall, const Window& window) {
 QPainterPath markerPath(Vec2 at, ElementKind kind) {
     QPainterPath path;
     const QPointF c = toScene(at);
-    const double r = 0.25;
+    const double r = kMarkerRadius;
     switch (kind) {
     case ElementKind::AccessPoint:  // a diamond
         path.moveTo(c + QPointF(0, -r * 1.3));
@@ -171,6 +202,8 @@ FloorScene::FloorScene(Document& document, std::string floorId, QObject* parent)
 
 void FloorScene::rebuild() {
     clear();
+    m_labels.clear();
+    m_markerRects.clear();
     m_contentRect = QRectF();
     m_backgroundRect = QRectF();
     addBackground();
@@ -191,6 +224,7 @@ void FloorScene::rebuild() {
     addElements();
     addOverlays();
     applySelection();
+    layOutLabels();
     // An empty floor fits its background (a plan about to be traced), or 10 m around the origin.
     if (m_contentRect.isNull()) m_contentRect = m_backgroundRect.isNull() ? QRectF(-5, -5, 10, 10) : m_backgroundRect;
     // Room around the content so that the view can pan past the edges.
@@ -249,7 +283,8 @@ void FloorScene::addElements() {
         QColor fill = kindColour(ElementKind::Room);
         fill.setAlpha(room.walkable ? 35 : 90);
         grow(addShape(*this, polygonPath(room.points), cosmetic(kindColour(ElementKind::Room)), fill, kRoomZ, room.id));
-        addLabel(*this, QString::fromStdString(room.name), centroid(room.points), QColor(40, 60, 100));
+        addLabel(QString::fromStdString(room.name), labelPoint(room.points), QColor(40, 60, 100), kRoomLabel, 0.0,
+                 toScene(room.points).boundingRect().size());
     }
 
     // Walls as libfloor joins them; a wall without a footprint (zero length, covered) as its plain quad.
@@ -276,8 +311,10 @@ void FloorScene::addElements() {
                     QColor(200, 235, 250), kOpeningZ, window.id);
     }
     for (const PointOfInterest& poi : floor->pois) {
-        grow(addShape(*this, markerPath(poi.position, ElementKind::Poi), cosmetic(Qt::white), kindColour(ElementKind::Poi), kPointZ, poi.id));
-        addLabel(*this, QString::fromStdString(poi.name), poi.position + Vec2{0, -0.6}, kindColour(ElementKind::Poi).darker(130));
+        auto* marker = addShape(*this, markerPath(poi.position, ElementKind::Poi), cosmetic(Qt::white), kindColour(ElementKind::Poi), kPointZ, poi.id);
+        grow(marker);
+        m_markerRects.push_back(marker->path().boundingRect());  // without the pen, which counts as a metre
+        addLabel(QString::fromStdString(poi.name), toScene(poi.position), kindColour(ElementKind::Poi).darker(130), kPoiLabel, kMarkerRadius);
     }
 
     for (const Stair& stair : building.stairs) {
@@ -320,12 +357,22 @@ void FloorScene::addElements() {
     }
     auto addPoint = [&](const std::string& id, const std::string& floorId, Vec2 at, ElementKind kind) {
         if (floorId != m_floorId) return;
-        grow(addShape(*this, markerPath(at, kind), cosmetic(Qt::white), kindColour(kind), kPointZ, id));
+        auto* marker = addShape(*this, markerPath(at, kind), cosmetic(Qt::white), kindColour(kind), kPointZ, id);
+        grow(marker);
+        m_markerRects.push_back(marker->path().boundingRect());  // without the pen, which counts as a metre
+        // Radio transmitters carry their ids: the heatmap and the Wi-Fi diagnostics name them.
+        if (kind == ElementKind::AccessPoint)
+            addLabel(QString::fromStdString(id), toScene(at), kindColour(kind).darker(150), kAccessPointLabel, kAccessPointRadius);
+        else if (kind == ElementKind::Beacon)
+            addLabel(QString::fromStdString(id), toScene(at), kindColour(kind).darker(150), kBeaconLabel, kBeaconRadius);
     };
     for (const AccessPoint& ap : building.accessPoints)
         if (ap.position) addPoint(ap.id, ap.floor, xy(*ap.position), ElementKind::AccessPoint);
     for (const Beacon& beacon : building.beacons) addPoint(beacon.id, beacon.floor, xy(beacon.position), ElementKind::Beacon);
     for (const ReferenceMeasurement& ref : building.references) addPoint(ref.id, ref.floor, xy(ref.position), ElementKind::Reference);
+    for (const ReferenceWalk& walk : building.walks)  // over walls and doors, under the point markers
+        if (walk.floor == m_floorId)
+            if (QGraphicsItem* item = addWalkDrawing(*this, walk, kOpeningZ + 1, kLabelZ)) grow(item);
     for (const GroundTruthPoint& gt : building.groundTruth) addPoint(gt.id, gt.floor, xy(gt.position), ElementKind::GroundTruth);
     m_contentRect = content;
 }
@@ -342,12 +389,12 @@ void FloorScene::addOverlays() {
             path.addPolygon(triangle);
             path.closeSubpath();
         }
-        addShape(*this, path, cosmetic(QColor(0, 150, 90, 160)), QColor(0, 200, 120, 40), kOverlayZ, {});
+        addShape(*this, path, cosmetic(QColor(0, 150, 90, 110)), QColor(0, 200, 120, 40), kNavMeshZ, {});
     }
     if (!m_gridPoints.empty()) {
         QPainterPath path;
         for (const QPointF& p : m_gridPoints) path.addRect(QRectF(p - QPointF(0.03, 0.03), QSizeF(0.06, 0.06)));
-        addShape(*this, path, Qt::NoPen, QColor(0, 90, 200, 150), kOverlayZ, {});
+        addShape(*this, path, Qt::NoPen, QColor(0, 90, 200, 150), kNavMeshZ + 1, {});
     }
     if (!m_route.isEmpty()) {
         QPainterPath path;
@@ -426,5 +473,56 @@ void FloorScene::setShowFaintFloors(bool show) {
 }
 
 QRectF FloorScene::contentRect() const { return m_contentRect; }
+
+void FloorScene::addLabel(const QString& text, QPointF anchor, const QColor& colour, int priority, double markerRadius,
+                          QSizeF area) {
+    if (text.isEmpty()) return;
+    auto* item = new PlanLabel(text, colour);
+    item->setPos(anchor);
+    item->setZValue(kLabelZ);
+    addItem(item);
+    m_labels.push_back({item, anchor, priority, markerRadius, area});
+}
+
+void FloorScene::setLabelTransform(const QTransform& sceneToView) {
+    if (sceneToView == m_labelTransform) return;
+    m_labelTransform = sceneToView;
+    layOutLabels();
+}
+
+void FloorScene::layOutLabels() {
+    const double pixelsPerMetre = std::hypot(m_labelTransform.m11(), m_labelTransform.m12());
+    std::vector<LabelRequest> requests;
+    requests.reserve(m_labels.size());
+    for (const SceneLabel& label : m_labels) {
+        const QSizeF size = label.item->pixelSize();
+        LabelRequest request{label.anchor, size, {}, label.priority, label.area};
+        const double markerPixels = 2 * label.markerRadius * pixelsPerMetre;
+        if (label.markerRadius <= 0.0) {
+            // A room's name: centred, else just clear of a marker on the centre, above or below.
+            const double dodge = size.height() / 2 + kAccessPointRadius * pixelsPerMetre + 2;
+            request.offsets = {{0, 0}, {0, -dodge}, {0, dodge}};
+        } else if (label.priority >= kAccessPointLabel && markerPixels < kSmallestLabelledMarkerPixels) {
+            request.offsets.clear();  // no position to take: hidden at this zoom
+        } else if (label.priority == kPoiLabel) {
+            request.offsets = {{0, label.markerRadius * pixelsPerMetre + size.height() / 2 + 1}};  // below the marker
+        } else {
+            request.offsets = {{label.markerRadius * pixelsPerMetre + size.width() / 2 + 2, 0}};  // right of the marker
+        }
+        requests.push_back(std::move(request));
+    }
+    const std::vector<LabelPlacement> placements = placeLabels(requests, m_markerRects, m_labelTransform);
+    for (std::size_t i = 0; i < m_labels.size(); ++i) {
+        m_labels[i].item->setVisible(placements[i].visible);
+        if (placements[i].visible) m_labels[i].item->setPixelOffset(placements[i].offset);
+    }
+}
+
+QStringList FloorScene::visibleLabels() const {
+    QStringList texts;
+    for (const SceneLabel& label : m_labels)
+        if (label.item->isVisible()) texts << label.item->text();
+    return texts;
+}
 
 }  // namespace libfloor::editor

@@ -10,6 +10,7 @@
 #include <QGraphicsScene>
 #include <QHash>
 #include <QImage>
+#include <QTransform>
 
 #include <string>
 #include <utility>
@@ -18,6 +19,7 @@
 namespace libfloor::editor {
 
 class Document;
+class PlanLabel;
 
 class FloorScene : public QGraphicsScene {
     Q_OBJECT
@@ -52,6 +54,12 @@ public:
     // The bounding rectangle of the floor's own content (for zoom to fit).
     QRectF contentRect() const;
 
+    // Shows only the labels that do not cover each other at this view transform (scene to
+    // pixels); the view calls it whenever its zoom changes.
+    void setLabelTransform(const QTransform& sceneToView);
+    // The texts of the labels shown at the current transform, in drawing order.
+    QStringList visibleLabels() const;
+
 signals:
     void selectionIdsChanged();
 
@@ -61,6 +69,20 @@ private:
     void addElements();
     void addOverlays();
     void applySelection();
+    // A label for an element at `anchor` (scene); `markerRadius` (metres) is the size of the
+    // element's marker, which the label sits beside; rooms (radius 0) sit centred and dodge
+    // markers, and show while they fit `area` (the room's scene size).
+    void addLabel(const QString& text, QPointF anchor, const QColor& colour, int priority, double markerRadius,
+                  QSizeF area = {});
+    void layOutLabels();
+
+    struct SceneLabel {
+        PlanLabel* item = nullptr;
+        QPointF anchor;
+        int priority = 0;
+        double markerRadius = 0.0;
+        QSizeF area;
+    };
 
     Document& m_document;
     std::string m_floorId;
@@ -73,6 +95,9 @@ private:
     QRectF m_contentRect;
     QRectF m_backgroundRect;
     QHash<QString, QImage> m_backgroundCache;
+    std::vector<SceneLabel> m_labels;    // items owned by the scene, rebuilt with it
+    std::vector<QRectF> m_markerRects;   // point markers, which room names avoid covering
+    QTransform m_labelTransform = QTransform::fromScale(20.0, 20.0);
 };
 
 }  // namespace libfloor::editor

@@ -43,6 +43,7 @@ FloorView::FloorView(FloorScene* scene, SnapSettings* snapSettings, QWidget* par
     setMouseTracking(true);
     setBackgroundBrush(QColor(250, 250, 250));
     scale(20.0, 20.0);  // 20 pixels per metre until zoomToFit
+    m_scene->setLabelTransform(transform());
 }
 
 Document& FloorView::document() const { return m_scene->document(); }
@@ -67,12 +68,14 @@ void FloorView::zoomBy(double factor) {
     const double next = zoomFactor() * factor;
     if (next < 0.2 || next > 2000.0) return;
     scale(factor, factor);
+    m_scene->setLabelTransform(transform());
 }
 
 void FloorView::zoomToFit() {
     const QRectF content = m_scene->contentRect();
     if (content.isEmpty()) return;
     fitInView(content.adjusted(-1, -1, 1, 1), Qt::KeepAspectRatio);
+    m_scene->setLabelTransform(transform());
 }
 
 Vec2 FloorView::snappedAt(QPoint viewPosition, Qt::KeyboardModifiers modifiers) const {
@@ -194,6 +197,11 @@ void FloorView::drawForeground(QPainter* painter, const QRectF& rect) {
     const double metres = niceLength(120.0 / zoomFactor());
     const double pixels = metres * zoomFactor();
     const QPointF origin(16, viewport()->height() - 20);
+    // On a light plate, so that the bar stays readable over a plan that reaches the corner.
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(QColor(255, 255, 255, 200));
+    painter->drawRoundedRect(QRectF(origin + QPointF(-6, -24), QSizeF(pixels + 12, 30)), 3, 3);
+    painter->setBrush(Qt::NoBrush);
     painter->setPen(QPen(Qt::black, 2));
     painter->drawLine(origin, origin + QPointF(pixels, 0));
     painter->drawLine(origin, origin + QPointF(0, -6));

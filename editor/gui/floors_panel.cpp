@@ -48,9 +48,13 @@ FloorsPanel::FloorsPanel(QWidget* parent) : QWidget(parent), m_list(new QListWid
     auto* setBackground = new QPushButton(QStringLiteral("Background…"), this);
     auto* calibrate = new QPushButton(QStringLiteral("Calibrate…"), this);
     connect(setBackground, &QPushButton::clicked, this, &FloorsPanel::backgroundRequested);
+    auto* georeference = new QPushButton(QStringLiteral("By georeference…"), this);
+    georeference->setToolTip(QStringLiteral("Place a north-up background by the latitude and longitude of its corners"));
     connect(calibrate, &QPushButton::clicked, this, &FloorsPanel::calibrationRequested);
+    connect(georeference, &QPushButton::clicked, this, &FloorsPanel::georeferencePlacementRequested);
     backgroundButtons->addWidget(setBackground);
     backgroundButtons->addWidget(calibrate);
+    backgroundButtons->addWidget(georeference);
     layout->addLayout(backgroundButtons);
 
     connect(m_list, &QListWidget::currentRowChanged, this, [this](int row) {
@@ -60,7 +64,11 @@ FloorsPanel::FloorsPanel(QWidget* parent) : QWidget(parent), m_list(new QListWid
         emit currentFloorChanged(m_current);
     });
     connect(m_table, &PropertyTable::edited, this, [this](const std::string& key, const std::string& text) {
-        if (m_document) emit status(setFloorProperty(*m_document, m_current, key, text));
+        if (!m_document) return;
+        // "id" renames the floor; the window follows the rename (ChangeEvent::renamedFloor).
+        const QString error = setFloorProperty(*m_document, m_current, key, text);
+        if (!error.isEmpty()) refresh();  // show the value that is still in the model
+        emit status(error);
     });
 }
 
@@ -96,6 +104,7 @@ void FloorsPanel::refresh() {
     std::vector<PropertyRow> rows;
     if (const Floor* floor = findFloor(building, m_current)) {
         const FloorProperties properties = propertiesOf(*floor);
+        rows.push_back({PropertyInfo{"id", PropertyType::Text, {}}, floor->id});
         for (const PropertyInfo& info : floorProperties()) {
             if (!properties.background && info.key.rfind("background.", 0) == 0) continue;
             rows.push_back({info, floorProperty(properties, info.key)});

@@ -28,6 +28,7 @@ signals:
     void currentFloorChanged(const std::string& floorId);
     void backgroundRequested();
     void calibrationRequested();
+    void georeferencePlacementRequested();
     void status(const QString& message);
 
 private:

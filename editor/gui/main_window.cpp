@@ -21,6 +21,7 @@
 #include "gui/route_tool.hpp"
 #include "gui/select_tool.hpp"
 #include "gui/stair_tool.hpp"
+#include "gui/walk_tool.hpp"
 #include "gui/wall_tool.hpp"
 
 #include <libfloor/model/enum_names.hpp>
@@ -110,6 +111,7 @@ void MainWindow::createTools() {
     add(new PointTool(ElementKind::Beacon, m_defaults));
     add(new PointTool(ElementKind::Reference, m_defaults));
     add(new PointTool(ElementKind::GroundTruth, m_defaults));
+    add(new WalkTool(m_defaults));
     add(new CalibrateTool);
     add(new BackgroundTool);
     auto* route = new RouteTool([this] { return std::shared_ptr<const BuiltMap>(m_builtMap); });
@@ -149,6 +151,8 @@ void MainWindow::createActions() {
     file->addAction(QStringLiteral("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
     file->addSeparator();
     file->addAction(QStringLiteral("&Import ILC layout…"), this, &MainWindow::importIlc);
+    file->addAction(QStringLiteral("Import GeoJSON / IM&DF…"), this, &MainWindow::importGeoJsonFile);
+    file->addAction(QStringLiteral("Import IMDF &folder…"), this, &MainWindow::importImdfFolder);
     file->addAction(QStringLiteral("Export &glTF…"), this, &MainWindow::exportGltf);
     file->addAction(QStringLiteral("Export &SVG of this floor…"), this, &MainWindow::exportSvg);
     file->addSeparator();
@@ -192,9 +196,12 @@ void MainWindow::createActions() {
     toggle(QStringLiteral("Navigation &grid"), &m_showNavGrid);
     toggle(QStringLiteral("Wi-Fi &heatmap of the selected access point"), &m_showHeatmap);
     view->actions().back()->setObjectName(QStringLiteral("heatmap"));
+    toggle(QStringLiteral("Wi-Fi &coverage (access points above -80 dBm)"), &m_showCoverage);
+    view->actions().back()->setObjectName(QStringLiteral("coverage"));
 
     QMenu* build = menuBar()->addMenu(QStringLiteral("&Build"));
-    build->addAction(QStringLiteral("&Build map"), QKeySequence(Qt::CTRL | Qt::Key_B), this, &MainWindow::startBuild);
+    build->addAction(QStringLiteral("&Build map"), QKeySequence(Qt::CTRL | Qt::Key_B), this, &MainWindow::startBuild)
+        ->setObjectName(QStringLiteral("buildMap"));
     build->addAction(QStringLiteral("&Save map bundle…"), this, &MainWindow::saveBundle);
 
     QToolBar* tools = addToolBar(QStringLiteral("Tools"));
@@ -207,6 +214,7 @@ void MainWindow::createActions() {
         {QStringLiteral("Elevator"), Qt::Key_E},     {QStringLiteral("poi"), Qt::Key_I},
         {QStringLiteral("access-point"), Qt::Key_A}, {QStringLiteral("beacon"), Qt::Key_B},
         {QStringLiteral("reference"), Qt::Key_M},    {QStringLiteral("ground-truth"), Qt::Key_G},
+        {QStringLiteral("walk"), Qt::Key_K},
         {QStringLiteral("Calibrate background"), QKeySequence()}, {QStringLiteral("Move background"), QKeySequence()},
         {QStringLiteral("Route"), Qt::Key_U}};
     for (const auto& [name, key] : shortcuts) {
@@ -274,6 +282,7 @@ void MainWindow::createDocks() {
     connect(m_floors, &FloorsPanel::status, this, &MainWindow::showStatus);
     connect(m_floors, &FloorsPanel::backgroundRequested, this, &MainWindow::setBackground);
     connect(m_floors, &FloorsPanel::calibrationRequested, this, [this] { selectTool(QStringLiteral("Calibrate background")); });
+    connect(m_floors, &FloorsPanel::georeferencePlacementRequested, this, &MainWindow::placeBackgroundByGeoreference);
     connect(m_properties, &PropertyPanel::status, this, &MainWindow::showStatus);
     connect(m_issues, &IssuesPanel::elementActivated, this, &MainWindow::activateElement);
 }
@@ -362,6 +371,9 @@ void MainWindow::setCurrentFloor(const std::string& floorId) {
 }
 
 void MainWindow::onDocumentChanged(const ChangeEvent& event) {
+    // A renamed floor stays the one shown (the views are rebuilt under the new id just below).
+    if (!event.renamedFloor.empty() && !event.floorIds.empty() && event.floorIds.front() == m_floors->currentFloor())
+        m_floors->setCurrentFloor(event.renamedFloor);
     if (event.type != ChangeEvent::Type::Elements) {
         // Floors were added, removed or reordered, or their properties changed.
         bool sameFloors = m_views.size() == m_document->building().floors.size();
@@ -417,8 +429,11 @@ void MainWindow::refreshOverlays() {
         const bool built = m_builtMap && m_builtMap->ok;
         scene->setNavMeshOverlay(built && m_showNavMesh ? m_builtMap->navTriangles(id) : std::vector<QPolygonF>{});
         scene->setNavGridOverlay(built && m_showNavGrid ? m_builtMap->gridPoints(id) : std::vector<QPointF>{});
-        scene->setHeatmapOverlay(built && m_showHeatmap && !heatmapAp.empty() ? m_builtMap->heatmap(id, heatmapAp)
-                                                                              : std::vector<std::pair<QPolygonF, QColor>>{});
+        // One colour layer: the selected access point's heatmap when asked for, else the coverage.
+        std::vector<std::pair<QPolygonF, QColor>> cells;
+        if (built && m_showHeatmap && !heatmapAp.empty()) cells = m_builtMap->heatmap(id, heatmapAp);
+        else if (built && m_showCoverage) cells = m_builtMap->coverage(id);
+        scene->setHeatmapOverlay(std::move(cells));
         const auto route = m_routeByFloor.find(id);
         scene->setRouteOverlay(route == m_routeByFloor.end() ? QPolygonF() : route->second);
     }
@@ -427,6 +442,7 @@ void MainWindow::refreshOverlays() {
 void MainWindow::startBuild() {
     if (m_build->isRunning()) return;
     auto* dialog = new QProgressDialog(QStringLiteral("Building the map…"), QStringLiteral("Cancel"), 0, 100, this);
+    dialog->setObjectName(QStringLiteral("buildProgress"));
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setMinimumDuration(300);
     dialog->setValue(0);

@@ -93,9 +93,13 @@ private:
     void newDocument();
     void open();
     void importIlc();
+    void importGeoJsonFile();
+    void importImdfFolder();
+    void importGeoJsonPath(const QString& path);
     void exportGltf();
     void exportSvg();
     void setBackground();
+    void placeBackgroundByGeoreference();
     void saveBundle();
 
     void copySelection();
@@ -129,6 +133,7 @@ private:
     bool m_showNavMesh = true;
     bool m_showNavGrid = false;
     bool m_showHeatmap = false;
+    bool m_showCoverage = false;
     std::map<std::string, QPolygonF> m_routeByFloor;
 };
 

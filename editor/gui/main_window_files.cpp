@@ -2,10 +2,12 @@
 // MainWindow: files (open, save, recovery, import, export), the clipboard and screenshots.
 #include "gui/main_window.hpp"
 
+#include "core/background_calibration.hpp"
 #include "core/clipboard_json.hpp"
 #include "core/document.hpp"
 #include "core/document_edits.hpp"
 #include "core/element_store.hpp"
+#include "core/ilc_site_import.hpp"
 #include "core/recovery_store.hpp"
 #include "gui/background_image.hpp"
 #include "gui/build_controller.hpp"
@@ -13,14 +15,17 @@
 #include "gui/built_map.hpp"
 #include "gui/floor_scene.hpp"
 #include "gui/floor_view.hpp"
+#include "gui/georeference_background_dialog.hpp"
 #include "gui/scene_coordinates.hpp"
 
 #include <libfloor/export/floor_svg.hpp>
 #include <libfloor/export/mesh_export.hpp>
 #include <libfloor/geometry/building_mesh.hpp>
+#include <libfloor/import/geojson_import.hpp>
 #include <libfloor/import/ilc_import.hpp>
 #include <libfloor/io/atomic_file.hpp>
 #include <libfloor/io/floorplan_json.hpp>
+#include <libfloor/model/georeference.hpp>
 
 #include <QApplication>
 #include <QClipboard>
@@ -150,26 +155,43 @@ void MainWindow::importIlc() {
     if (!maybeSave()) return;
     const QString root = QFileDialog::getExistingDirectory(this, QStringLiteral("ILC site folder (holding one folder per floor)"));
     if (root.isEmpty()) return;
-    std::vector<std::string> floors;
-    for (const QFileInfo& info : QDir(root).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
-        if (QFileInfo::exists(info.filePath() + QStringLiteral("/geojson_map.json"))) floors.push_back(info.filePath().toStdString());
-    if (floors.empty()) {
+    IlcSiteImport result = importIlcSite(root);
+    if (!result.document) {
         QMessageBox::critical(this, QStringLiteral("Import failed"),
-                              QStringLiteral("%1 holds no floor folders with a geojson_map.json.").arg(root));
+                              result.error.isEmpty() ? describe(result.diagnostics, root) : result.error);
         return;
     }
-    IlcLayoutOptions options;
-    options.outputDirectory = root.toStdString();
-    ImportResult result = importIlcLayout(floors, options);
+    setDocument(std::move(result.document));
+    showStatus(QStringLiteral("Imported %1 floors from %2 (%3 warnings); save it as a floorplan")
+                   .arg(result.floorFolders.size()).arg(root).arg(result.diagnostics.size()));
+}
+
+void MainWindow::importGeoJsonFile() {
+    if (!maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Import GeoJSON or IMDF file"), QString(),
+                                                      QStringLiteral("GeoJSON (*.geojson *.json)"));
+    if (!path.isEmpty()) importGeoJsonPath(path);
+}
+
+void MainWindow::importImdfFolder() {
+    if (!maybeSave()) return;
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, QStringLiteral("IMDF folder (holding level.geojson, unit.geojson, …)"));
+    if (!folder.isEmpty()) importGeoJsonPath(folder);
+}
+
+void MainWindow::importGeoJsonPath(const QString& path) {
+    ImportResult result = importGeoJson(path.toStdString());
     if (!result.building) {
-        QMessageBox::critical(this, QStringLiteral("Import failed"), describe(result.diagnostics, root));
+        QMessageBox::critical(this, QStringLiteral("Import failed"), describe(result.diagnostics, path));
         return;
     }
+    const std::size_t floors = result.building->floors.size();
     auto document = std::make_unique<Document>(std::move(*result.building));
     document->markUnsaved();
     setDocument(std::move(document));
-    showStatus(QStringLiteral("Imported %1 floors from %2 (%3 warnings); save it as a floorplan")
-                   .arg(floors.size()).arg(root).arg(result.diagnostics.size()));
+    showStatus(QStringLiteral("Imported %1 floors from %2 (%3 notes); save it as a floorplan")
+                   .arg(floors).arg(path).arg(result.diagnostics.size()));
 }
 
 void MainWindow::exportGltf() {
@@ -227,6 +249,29 @@ void MainWindow::setBackground() {
     background.locked = false;
     showStatus(setFloorBackground(*m_document, floorId, background));
     showStatus(QStringLiteral("Background set; calibrate it with two points of known distance"));
+}
+
+void MainWindow::placeBackgroundByGeoreference() {
+    const std::string floorId = currentFloor();
+    const Floor* floor = findFloor(m_document->building(), floorId);
+    if (!floor || !floor->background) {
+        QMessageBox::information(this, QStringLiteral("Background"), QStringLiteral("Set a background for this floor first."));
+        return;
+    }
+    const std::optional<GeoOrigin> origin = effectiveGeoOrigin(m_document->building().georeference);
+    if (!origin) {
+        QMessageBox::information(this, QStringLiteral("Background"),
+                                 QStringLiteral("The building is not georeferenced. Select nothing and set its "
+                                                "georeference origin in the property panel first."));
+        return;
+    }
+    // Start from where the background lies now, so small corrections are small edits.
+    GeoreferenceBackgroundDialog dialog(geoPositionOf(*origin, backgroundPoint(*floor->background, 0.0, 0.0)),
+                                        geoPositionOf(*origin, backgroundPoint(*floor->background, 1.0, 1.0)), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const QString error = placeFloorBackgroundByGeoreference(*m_document, floorId, dialog.southWest(), dialog.northEast());
+    if (!error.isEmpty()) QMessageBox::critical(this, QStringLiteral("Background"), error);
+    else showStatus(QStringLiteral("Background placed by its corner coordinates"));
 }
 
 void MainWindow::saveBundle() {

@@ -45,7 +45,15 @@ void PropertyTable::setRows(const std::vector<PropertyRow>& rows, const std::vec
             auto* edit = new QLineEdit(value);
             edit->setObjectName(key);
             edit->setFrame(false);
+            // A value wider than the column shows its beginning, not its end.
+            edit->setCursorPosition(0);
             if (!row.value) edit->setPlaceholderText(QStringLiteral("(mixed)"));
+            if (row.info.readOnly) {  // information only: never reported as an edit
+                edit->setReadOnly(true);
+                edit->setToolTip(QStringLiteral("read-only"));
+                setCellWidget(r, 1, edit);
+                continue;
+            }
             connect(edit, &QLineEdit::editingFinished, this, [this, edit, key = row.info.key, original = value] {
                 if (!m_filling && edit->isModified() && edit->text() != original) {
                     edit->setModified(false);

@@ -37,6 +37,11 @@ std::vector<Vec2> cornersOf(const ElementValue& value) {
     if (const auto* polygon = std::get_if<FloorPolygon>(&value)) return polygon->points;
     if (const auto* room = std::get_if<Room>(&value)) return room->points;
     if (const auto* elevator = std::get_if<Elevator>(&value)) return elevator->shaft;
+    if (const auto* walk = std::get_if<ReferenceWalk>(&value)) {  // its waypoints; times stay
+        std::vector<Vec2> points;
+        for (const Waypoint& w : walk->waypoints) points.push_back(w.position);
+        return points;
+    }
     return {};
 }
 
@@ -45,6 +50,7 @@ ElementValue withCorner(ElementValue value, std::size_t corner, Vec2 point) {
     else if (auto* polygon = std::get_if<FloorPolygon>(&value)) polygon->points[corner] = point;
     else if (auto* room = std::get_if<Room>(&value)) room->points[corner] = point;
     else if (auto* elevator = std::get_if<Elevator>(&value)) elevator->shaft[corner] = point;
+    else if (auto* walk = std::get_if<ReferenceWalk>(&value)) walk->waypoints[corner].position = point;
     return value;
 }
 

@@ -7,6 +7,7 @@ floor_add_test(test_editor_core
         test_element_properties.cpp
         test_recovery.cpp
         test_build_cancel.cpp
+        test_ilc_site_import.cpp
     LIBS floor_editor_core)
 
 # Widget tests: QTest, offscreen (no display needed). The 3D view needs OpenGL and is covered
@@ -22,5 +23,5 @@ if(TARGET floor_editor_gui)
     add_test(NAME test_editor_widgets COMMAND test_editor_widgets)
     set_tests_properties(test_editor_widgets PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/editor/runtime"
-        TIMEOUT 120)
+        TIMEOUT 300)  # the real ILC site (when present) is opened and built: ~35 s on 2 busy cores
 endif()

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The editor's Cancel relies on buildMapBundle stopping between stages when asked.
+// The editor's Cancel relies on buildMapBundle stopping when asked: here at a stage's start;
+// inside a running stage in tests/libfloor/bundle/test_map_build_cancel.cpp.
 
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/io/floorplan_json.hpp>
@@ -31,6 +32,7 @@ TEST(EditorBuildCancel, StopRequestedAtAStageStartSkipsThatStageAndTheRest) {
     const MapBuildResult result = buildMapBundle(
         caseBuilding(), {},
         [&](const MapBuildProgress& p) {
+            if (p.intermediate) return;  // only the starts and ends of the stages matter here
             reported.push_back(std::string(p.stage) + (p.done ? " done" : ""));
             // As the editor does when the user presses Cancel while this stage is announced.
             if (p.stage == "nav-mesh" && !p.done) stop.request_stop();

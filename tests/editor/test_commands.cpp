@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -179,6 +180,44 @@ TEST(Commands, CalibrationNeedsAnUnlockedBackground) {
     EXPECT_EQ(document.undoStack()->count(), 3);
 }
 
+TEST(Commands, PlacingABackgroundByGeoreferenceNeedsAPlacedBuildingAndSouthWestNorthEastCorners) {
+    Building building = twoFloors();
+    building.georeference = {};
+    Document document(building);
+    FloorBackground background;
+    background.path = "site.png";
+    background.width = 10;
+    background.height = 8;
+    background.locked = false;
+    ASSERT_TRUE(setFloorBackground(document, "F0", background).isEmpty());
+    const GeoPosition southWest{48.2626, 11.6680};
+    const GeoPosition northEast{48.2629, 11.6686};
+    EXPECT_EQ(placeFloorBackgroundByGeoreference(document, "F0", southWest, northEast).toStdString(),
+              "Placing the background of floor 'F0': the building is not georeferenced; set its georeference origin "
+              "first (building properties, with nothing selected) or calibrate the background by two points");
+    ASSERT_TRUE(setBuildingProperty(document, "georeference.origin.latitude", "48.2627").isEmpty());
+    ASSERT_TRUE(setBuildingProperty(document, "georeference.origin.longitude", "11.6683").isEmpty());
+    EXPECT_EQ(placeFloorBackgroundByGeoreference(document, "F0", northEast, southWest).toStdString(),
+              "Placing the background of floor 'F0': the north-east corner (48.2626, 11.668) must lie north and east "
+              "of the south-west corner (48.2629, 11.6686)");
+    EXPECT_EQ(placeFloorBackgroundByGeoreference(document, "F0", {95, 11.6}, northEast).toStdString(),
+              "Placing the background of floor 'F0': corners must be latitude, longitude in degrees (|latitude| <= 90, "
+              "|longitude| <= 180), not 95, 11.6 and 48.2629, 11.6686");
+    const int steps = document.undoStack()->count();
+    ASSERT_TRUE(placeFloorBackgroundByGeoreference(document, "F0", southWest, northEast).isEmpty());
+    EXPECT_EQ(document.undoStack()->count(), steps + 1);
+    const FloorBackground& placed = *findFloor(document.building(), "F0")->background;
+    // 0.0003° of longitude at 48.26° N is 22.27 m, 0.0003° of latitude 33.36 m (WGS-84).
+    EXPECT_NEAR(placed.width, 44.55, 0.01);
+    EXPECT_NEAR(placed.height, 33.36, 0.01);
+    EXPECT_NEAR(placed.rotationDeg, 0.0, 1e-12);
+    // The south-west corner is 0.0001° south and 0.0003° west of the origin.
+    EXPECT_NEAR(placed.position.x, -22.27, 0.01);
+    EXPECT_NEAR(placed.position.y, -11.12, 0.01);
+    document.undoStack()->undo();
+    EXPECT_EQ(*findFloor(document.building(), "F0")->background, background);
+}
+
 TEST(Commands, BackgroundDragIsRefusedWhileLockedAndIsOneUndoStep) {
     Document document(twoFloors());
     FloorBackground background;
@@ -235,6 +274,97 @@ TEST(Commands, RemovingAFloorAndUndoingRestoresItsElements) {
     document.undoStack()->undo();
     EXPECT_EQ(serializeFloorplan(document.building()), before);
     EXPECT_EQ(removeFloor(document, "F5").toStdString(), "There is no floor 'F5'.");
+}
+
+Building surveyedBuilding() {
+    const fs::path input = fs::path(FLOOR_SOURCE_DIR) / "tests/editor/cases/rename-floor/input.floorplan.json";
+    LoadResult loaded = loadFloorplan(input.string());
+    EXPECT_TRUE(loaded.building);
+    return loaded.building.value_or(Building{});
+}
+
+TEST(Commands, FloorRenamesAreRefusedForBadIdsAndChangeNothing) {
+    Document document(surveyedBuilding());
+    const std::string before = serializeFloorplan(document.building());
+    EXPECT_EQ(renameFloor(document, "F1", "").toStdString(), "Floor 'F1' cannot be renamed to '': an id must not be empty.");
+    EXPECT_EQ(renameFloor(document, "F1", "  ").toStdString(), "Floor 'F1' cannot be renamed to '  ': an id must not be empty.");
+    EXPECT_EQ(renameFloor(document, "F1", "F0").toStdString(),
+              "Floor 'F1' cannot be renamed to 'F0': the id is already used; choose another one.");
+    EXPECT_EQ(renameFloor(document, "F1", "walk-1").toStdString(),
+              "Floor 'F1' cannot be renamed to 'walk-1': the id is already used; choose another one.");
+    EXPECT_EQ(renameFloor(document, "F1", "L\t1").toStdString(),
+              "Floor 'F1' cannot be renamed to 'L\t1': an id must not hold control characters (tabs, line breaks).");
+    EXPECT_EQ(renameFloor(document, "F1", "L\xff").toStdString().substr(0, 29), "Floor 'F1' cannot be renamed ");
+    EXPECT_TRUE(renameFloor(document, "F1", "L\xff").endsWith(QStringLiteral("the id is not valid UTF-8.")));
+    EXPECT_EQ(renameFloor(document, "F9", "L9").toStdString(), "There is no floor 'F9'.");
+    EXPECT_TRUE(renameFloor(document, "F1", "F1").isEmpty()) << "the same id is no change";
+    // Through the floor properties (the floors panel's "id" row) the same rules apply.
+    EXPECT_EQ(setFloorProperty(document, "F1", "id", "F0").toStdString(),
+              "Floor 'F1' cannot be renamed to 'F0': the id is already used; choose another one.");
+    EXPECT_EQ(document.undoStack()->count(), 0);
+    EXPECT_EQ(serializeFloorplan(document.building()), before);
+}
+
+TEST(Commands, FloorRenameRefusesToMergeTwoPerFloorOffsets) {
+    Building building = surveyedBuilding();
+    // A stale offset for a floor that does not exist yet: renaming F1 to it would merge two values.
+    building.accessPoints[0].models[2].perFloorOffset["L1"] = -3.0;
+    Document document(std::move(building));
+    EXPECT_EQ(renameFloor(document, "F1", "L1").toStdString(),
+              "Floor 'F1' cannot be renamed to 'L1': model 3 ('ldc-per-floor') of access point 'ap-1' already has a "
+              "per-floor offset for 'L1'; remove one of the two offsets first.");
+    EXPECT_EQ(document.undoStack()->count(), 0);
+}
+
+TEST(Commands, FloorRenameUndoRestoresDanglingReferencesExactly) {
+    Building building = surveyedBuilding();
+    // A reference that already names the new id (no such floor yet) must not be renamed back on undo.
+    building.beacons[0].floor = "L1";
+    Document document(std::move(building));
+    const std::string before = serializeFloorplan(document.building());
+    ASSERT_TRUE(renameFloor(document, "F1", "L1").isEmpty());
+    EXPECT_EQ(document.undoStack()->count(), 1);
+    EXPECT_TRUE(findFloor(document.building(), "L1"));
+    EXPECT_EQ(document.building().stairs[0].upperFloor, "L1");
+    EXPECT_EQ(document.building().walks[1].floor, "L1");
+    EXPECT_TRUE(findElement(document.building(), "F1-wall-1")) << "element ids keep their names";
+    document.undoStack()->undo();
+    EXPECT_EQ(serializeFloorplan(document.building()), before);
+    EXPECT_EQ(document.building().beacons[0].floor, "L1");
+}
+
+TEST(Commands, WalksAreElementsThatMoveCopyAndDeleteWithTheirScans) {
+    Document document(surveyedBuilding());
+    const ReferenceWalk original = document.building().walks[0];
+    const auto placed = findElement(document.building(), "walk-1");
+    ASSERT_TRUE(placed);
+    EXPECT_EQ(kindOf(placed->value), ElementKind::Walk);
+    EXPECT_EQ(floorOfElement(document.building(), placed->value), "F0");
+    const auto onF0 = elementsOnFloor(document.building(), "F0");
+    EXPECT_NE(std::find(onF0.begin(), onF0.end(), "walk-1"), onF0.end());
+
+    ASSERT_TRUE(moveElements(document, {"walk-1"}, {1, -0.5}).isEmpty());
+    const ReferenceWalk& moved = document.building().walks[0];
+    ASSERT_EQ(moved.waypoints.size(), original.waypoints.size());
+    for (std::size_t i = 0; i < moved.waypoints.size(); ++i) {
+        EXPECT_EQ(moved.waypoints[i].timeMs, original.waypoints[i].timeMs);
+        EXPECT_EQ(moved.waypoints[i].position, (original.waypoints[i].position + Vec2{1, -0.5}));
+    }
+    EXPECT_EQ(moved.scans, original.scans);
+
+    std::vector<std::string> pasted;
+    const std::string copied = copyElements(document.building(), "F0", {"walk-1"});
+    ASSERT_TRUE(pasteElements(document, copied, "F1", {0, 0}, &pasted).isEmpty());
+    ASSERT_EQ(pasted, (std::vector<std::string>{"walk-3"}));
+    const ReferenceWalk& copy = document.building().walks.back();
+    EXPECT_EQ(copy.floor, "F1");
+    EXPECT_EQ(copy.scans, original.scans);
+
+    ASSERT_TRUE(removeElements(document, {"walk-1"}).isEmpty());
+    EXPECT_FALSE(findElement(document.building(), "walk-1"));
+    document.undoStack()->undo();
+    EXPECT_EQ(document.building().walks[0].id, "walk-1");
+    EXPECT_EQ(document.building().walks[0].scans, original.scans);
 }
 
 }  // namespace

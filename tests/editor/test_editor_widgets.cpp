@@ -5,27 +5,48 @@
 #include "core/document.hpp"
 #include "core/document_edits.hpp"
 #include "core/element_store.hpp"
+#include "core/ilc_site_import.hpp"
 #include "core/recovery_store.hpp"
 #include "gui/build_controller.hpp"
 #include "gui/built_map.hpp"
+#include "gui/camera_framing.hpp"
 #include "gui/floor_scene.hpp"
 #include "gui/floor_view.hpp"
+#include "gui/floors_panel.hpp"
+#include "gui/label_placement.hpp"
 #include "gui/main_window.hpp"
 #include "gui/property_panel.hpp"
 #include "gui/property_table.hpp"
 #include "gui/scene_coordinates.hpp"
 
+#include <libfloor/generate/building_generator.hpp>
+#include <libfloor/import/ilc_import.hpp>
 #include <libfloor/io/floorplan_json.hpp>
+#include <libfloor/validate/validate.hpp>
 
 #include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QMessageBox>
+#include <QPointer>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QTimer>
 #include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QGraphicsItem>
+#include <QSet>
+#include <QTemporaryDir>
 #include <QFileInfo>
 #include <QLineEdit>
+#include <QMatrix4x4>
+#include <QSignalSpy>
+#include <QStatusBar>
 #include <QTest>
+
+#include <algorithm>
+#include <cmath>
 
 using namespace libfloor;
 using namespace libfloor::editor;
@@ -161,6 +182,107 @@ private slots:
         QCOMPARE(floor0().walls[1].material, WallMaterial::Glass);
         trigger("undo");
         QCOMPARE(floor0().walls[1].material, WallMaterial::Concrete);
+    }
+
+    void selectAWalkInThePlanAndEditAWaypointInThePanel() {
+        const std::string input = std::string(FLOOR_SOURCE_DIR) + "/tests/editor/cases/edit-walk/input.floorplan.json";
+        QVERIFY(m_window->openFile(QString::fromStdString(input)));
+        QCoreApplication::processEvents();
+        QCOMPARE(view()->floorScene()->floorId(), std::string("F0"));
+        m_window->selectTool(QStringLiteral("Select"));
+        click({3.0, 4.05});  // on the band of walk-1, between its first two waypoints
+        QCOMPARE(view()->floorScene()->selectedIds(), std::vector<std::string>{"walk-1"});
+        auto* panel = m_window->findChild<PropertyPanel*>();
+        QVERIFY(panel);
+        auto* scans = panel->table()->findChild<QLineEdit*>(QStringLiteral("scans"));
+        QVERIFY(scans);
+        QCOMPARE(scans->text(), QStringLiteral("3"));
+        QVERIFY(scans->isReadOnly());
+        auto* waypoints = panel->table()->findChild<QLineEdit*>(QStringLiteral("waypoints"));
+        QVERIFY(waypoints);
+        QCOMPARE(waypoints->text(), QStringLiteral("0: 1, 4; 6000: 8, 4; 9000: 8, 7"));
+        const std::vector<WifiScan> scansBefore = document().building().walks[0].scans;
+
+        waypoints->selectAll();
+        QTest::keyClicks(waypoints, QStringLiteral("0: 1, 4; 6000: 8, 4.5; 9000: 8, 7"));
+        QTest::keyClick(waypoints, Qt::Key_Return);
+        const ReferenceWalk& walk = document().building().walks[0];
+        QCOMPARE(walk.waypoints[1].position, (Vec2{8.0, 4.5}));
+        QCOMPARE(walk.scans, scansBefore);
+        QCOMPARE(document().undoStack()->count(), 1);
+
+        // Times that do not ascend are refused with the reason in the status bar.
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        waypoints = panel->table()->findChild<QLineEdit*>(QStringLiteral("waypoints"));
+        waypoints->selectAll();
+        QTest::keyClicks(waypoints, QStringLiteral("0: 1, 4; 6000: 8, 4.5; 5000: 8, 7"));
+        QTest::keyClick(waypoints, Qt::Key_Return);
+        QCOMPARE(document().undoStack()->count(), 1);
+        QVERIFY(m_window->statusBar()->currentMessage().contains(QStringLiteral("times must ascend")));
+        QCOMPARE(document().building().walks[0].waypoints[2].timeMs, 9000);
+
+        // Moving the walk with the mouse shifts every waypoint; undo puts it back.
+        QTest::mousePress(view()->viewport(), Qt::LeftButton, {}, at({3.0, 4.05}));
+        QTest::mouseMove(view()->viewport(), at({4.0, 5.05}));
+        QTest::mouseRelease(view()->viewport(), Qt::LeftButton, {}, at({4.0, 5.05}));
+        QCOMPARE(document().building().walks[0].waypoints[0].position, (Vec2{2.0, 5.0}));
+        QCOMPARE(document().building().walks[0].waypoints[2].position, (Vec2{9.0, 8.0}));
+        trigger("undo");
+        QCOMPARE(document().building().walks[0].waypoints[0].position, (Vec2{1.0, 4.0}));
+
+        // Dragging one waypoint of the selected walk moves only that one; its time stays.
+        QTest::mousePress(view()->viewport(), Qt::LeftButton, {}, at({8.0, 4.5}));
+        QTest::mouseMove(view()->viewport(), at({8.5, 4.0}));
+        QTest::mouseRelease(view()->viewport(), Qt::LeftButton, {}, at({8.5, 4.0}));
+        QCOMPARE(document().building().walks[0].waypoints[1], (Waypoint{6000, {8.5, 4.0}}));
+        QCOMPARE(document().building().walks[0].waypoints[0].position, (Vec2{1.0, 4.0}));
+    }
+
+    void walkToolSpacesWaypointTimesByWalkingSpeed() {
+        m_window->selectTool(QStringLiteral("walk"));
+        click({2.0, 2.0});
+        click({5.0, 2.0});
+        click({5.0, 6.0});
+        QTest::keyClick(view()->viewport(), Qt::Key_Return);
+        QCOMPARE(document().building().walks.size(), std::size_t{1});
+        const ReferenceWalk& walk = document().building().walks.front();
+        QCOMPARE(walk.floor, std::string("F0"));
+        QCOMPARE(walk.phoneHeight, 1.2);
+        // 3 m and 4 m at 1.2 m/s.
+        QCOMPARE(walk.waypoints, (std::vector<Waypoint>{{0, {2, 2}}, {2500, {5, 2}}, {5833, {5, 6}}}));
+        QCOMPARE(view()->floorScene()->selectedIds(), std::vector<std::string>{walk.id});
+        trigger("undo");
+        QVERIFY(document().building().walks.empty());
+    }
+
+    void renamingAFloorInTheFloorsPanelKeepsItShown() {
+        m_window->setCurrentFloor("F1");
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);  // the table's old editors
+        auto* floors = m_window->findChild<FloorsPanel*>();
+        QVERIFY(floors);
+        auto* id = floors->findChild<QLineEdit*>(QStringLiteral("id"));
+        QVERIFY(id);
+        QCOMPARE(id->text(), QStringLiteral("F1"));
+        id->selectAll();
+        QTest::keyClicks(id, QStringLiteral("L1"));
+        QTest::keyClick(id, Qt::Key_Return);
+        QVERIFY(findFloor(document().building(), "L1"));
+        QCOMPARE(m_window->currentFloor(), std::string("L1"));
+        QCOMPARE(floors->currentFloor(), std::string("L1"));
+        QCOMPARE(document().undoStack()->count(), 1);
+
+        // An id in use is refused and the panel shows the floor's id again.
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        id = floors->findChild<QLineEdit*>(QStringLiteral("id"));
+        id->selectAll();
+        QTest::keyClicks(id, QStringLiteral("F0"));
+        QTest::keyClick(id, Qt::Key_Return);
+        QCOMPARE(document().undoStack()->count(), 1);
+        QVERIFY(m_window->statusBar()->currentMessage().contains(QStringLiteral("already used")));
+
+        trigger("undo");
+        QVERIFY(findFloor(document().building(), "F1"));
+        QCOMPARE(m_window->currentFloor(), std::string("F1"));
     }
 
     void withNothingSelectedThePanelEditsTheBuilding() {
@@ -304,6 +426,147 @@ private slots:
         QCOMPARE(document().undoStack()->count(), 0);  // building, routing and overlays change nothing
     }
 
+    void coverageOverlayCountsTheAccessPointsHeard() {
+        // The office's 8 access points are fitted to its reference measurements in the build.
+        QVERIFY(m_window->openFile(QStringLiteral(FLOOR_SOURCE_DIR "/samples/office/office.floorplan.json")));
+        m_window->startBuild();
+        m_window->buildController()->waitForFinished();
+        QTRY_VERIFY(m_window->builtMap() != nullptr);
+        QVERIFY2(m_window->builtMap()->ok, m_window->builtMap()->summary.c_str());
+        QCOMPARE(view()->floorScene()->heatmapCells(), std::size_t{0});
+        trigger("coverage");
+        QVERIFY(!view()->floorScene()->navMeshOverlay().empty());
+        QCOMPARE(view()->floorScene()->heatmapCells(), view()->floorScene()->navMeshOverlay().size());
+        const std::vector<int> heard = m_window->builtMap()->audibleAccessPoints(-80.0);
+        const std::vector<int> heardWeakly = m_window->builtMap()->audibleAccessPoints(-100.0);
+        QCOMPARE(heard.size(), m_window->builtMap()->bundle.navMesh().vertices.size());
+        // Somewhere four or more are heard (green), and a stricter threshold never hears more.
+        QVERIFY(*std::max_element(heard.begin(), heard.end()) >= kGoodCoverage);
+        for (std::size_t v = 0; v < heard.size(); ++v) QVERIFY(heard[v] <= heardWeakly[v]);
+        QCOMPARE(coverageColour(kGoodCoverage + 3), coverageColour(kGoodCoverage));
+        QVERIFY(coverageColour(0) != coverageColour(kGoodCoverage));
+        trigger("coverage");
+        QCOMPARE(view()->floorScene()->heatmapCells(), std::size_t{0});
+    }
+
+    void cancelEndsABuildOfALargeBuildingInsideItsStage() {
+        // 3 floors of 100 m x 100 m: several seconds of walkable surface alone.
+        m_window->setDocument(std::make_unique<Document>(generateBuilding(GeneratorOptions{.floors = 3})));
+        const std::string before = serializeFloorplan(document().building());
+        BuildController* controller = m_window->buildController();
+        QSignalSpy canceled(controller, &BuildController::canceled);
+        QSignalSpy finished(controller, &BuildController::finished);
+        trigger("buildMap");
+        QPointer<QProgressDialog> dialog = m_window->findChild<QProgressDialog*>(QStringLiteral("buildProgress"));
+        QVERIFY(dialog);
+        // Running: past the validation (1 of 7 stages), inside the walkable surface.
+        QTRY_VERIFY_WITH_TIMEOUT(dialog && dialog->isVisible() && dialog->value() > 100 / 7 &&
+                                     dialog->labelText().contains(QStringLiteral("walkable-surface")),
+                                 60000);
+        QPushButton* cancel = dialog->findChild<QPushButton*>();
+        QVERIFY(cancel);
+        QElapsedTimer sinceCancel;
+        sinceCancel.start();
+        QTest::mouseClick(cancel, Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(canceled.count(), 1, 60000);  // a hang guard, not a speed requirement
+        qInfo("build canceled %lld ms after Cancel was pressed", static_cast<long long>(sinceCancel.elapsed()));
+        QVERIFY(!controller->isRunning());
+        QCOMPARE(finished.count(), 0);
+        QTRY_VERIFY(!dialog || !dialog->isVisible());
+        QVERIFY(m_window->statusBar()->currentMessage().contains(QStringLiteral("canceled")));
+        // Nothing of the half build is shown, and the document is as it was.
+        QVERIFY(m_window->builtMap() == nullptr);
+        for (const Floor& floor : document().building().floors) {
+            m_window->setCurrentFloor(floor.id);
+            QVERIFY(view()->floorScene()->navMeshOverlay().empty());
+        }
+        QCOMPARE(serializeFloorplan(document().building()), before);
+        QCOMPARE(document().undoStack()->count(), 0);
+        QVERIFY(!document().isDirty());
+
+        // The next build, of a small building, runs to its end.
+        const std::string small = std::string(FLOOR_SOURCE_DIR) + "/tests/editor/cases/set-properties/input.floorplan.json";
+        QVERIFY(m_window->openFile(QString::fromStdString(small)));
+        trigger("buildMap");
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        QCOMPARE(canceled.count(), 1);
+        QVERIFY(m_window->builtMap() != nullptr);
+        QVERIFY2(m_window->builtMap()->ok, m_window->builtMap()->summary.c_str());
+        QVERIFY(!view()->floorScene()->navMeshOverlay().empty());
+    }
+
+    void ilcSiteImportsOpensBuildsAndSavesByteIdentical() {
+        // Real data (a five-floor mall of the Indoor Location Competition), kept beside the repository.
+        const QString root = QDir::cleanPath(QString::fromLatin1(FLOOR_SOURCE_DIR) + "/../shared/data/msilc-site1");
+        if (!QFileInfo::exists(root)) QSKIP(qPrintable(root + " is absent: the real ILC site is not on this machine"));
+        QElapsedTimer clock;
+        clock.start();
+        IlcSiteImport imported = importIlcSite(root);
+        const qint64 importMs = clock.elapsed();
+        QVERIFY2(imported.document, qPrintable(imported.error));
+        const Building& building = imported.document->building();
+        QVERIFY(imported.document->isDirty());  // nothing on disk holds it yet
+
+        // The same as the library's importer gives, element for element.
+        IlcLayoutOptions options;
+        options.outputDirectory = root.toStdString();
+        const ImportResult direct = importIlcLayout(imported.floorFolders, options);
+        QVERIFY(direct.building);
+        QCOMPARE(serializeFloorplan(building), serializeFloorplan(*direct.building));
+        std::size_t rooms = 0, walls = 0;
+        for (const Floor& floor : building.floors) {
+            QVERIFY2(floor.rooms.size() >= 50, floor.id.c_str());  // shops of a mall
+            QVERIFY2(floor.walls.size() >= floor.rooms.size(), floor.id.c_str());
+            rooms += floor.rooms.size();
+            walls += floor.walls.size();
+        }
+        QCOMPARE(building.floors.size(), std::size_t{5});
+        QVERIFY(!hasErrors(validateBuilding(building)));
+        qInfo("ILC site: %zu floors, %zu rooms, %zu walls, imported in %lld ms", building.floors.size(), rooms, walls,
+              static_cast<long long>(importMs));
+
+        // Every floor's plan shows its rooms and walls.
+        clock.restart();
+        m_window->setDocument(std::move(imported.document));
+        const qint64 openMs = clock.elapsed();
+        for (const Floor& floor : document().building().floors) {
+            m_window->setCurrentFloor(floor.id);
+            QCOMPARE(view()->floorScene()->floorId(), floor.id);
+            QSet<QString> shown;
+            for (QGraphicsItem* item : view()->floorScene()->items()) shown.insert(item->data(FloorScene::kIdRole).toString());
+            for (const Room& room : floor.rooms) QVERIFY2(shown.contains(QString::fromStdString(room.id)), room.id.c_str());
+            for (const Wall& wall : floor.walls) QVERIFY2(shown.contains(QString::fromStdString(wall.id)), wall.id.c_str());
+        }
+        qInfo("ILC site opened in %lld ms, every floor's plan shown after %lld ms", static_cast<long long>(openMs),
+              static_cast<long long>(clock.elapsed()));
+
+        // The whole site builds (a few seconds; the bound is a hang guard).
+        QSignalSpy finished(m_window->buildController(), &BuildController::finished);
+        clock.restart();
+        trigger("buildMap");
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 90000);
+        qInfo("ILC site built in %lld ms: %s", static_cast<long long>(clock.elapsed()), m_window->builtMap()->summary.c_str());
+        QVERIFY2(m_window->builtMap()->ok, m_window->builtMap()->summary.c_str());
+        QVERIFY(!view()->floorScene()->navMeshOverlay().empty());
+
+        // Saved, loaded and saved again: the same bytes.
+        QTemporaryDir scratch;
+        QVERIFY(scratch.isValid());
+        const QString first = scratch.filePath(QStringLiteral("site1.floorplan.json"));
+        const QString second = scratch.filePath(QStringLiteral("again.floorplan.json"));
+        QString error;
+        QVERIFY2(document().save(first, &error), qPrintable(error));
+        QVERIFY(!document().isDirty());
+        LoadResult loaded = loadFloorplan(first.toStdString());
+        QVERIFY(loaded.building);
+        QVERIFY(saveFloorplan(*loaded.building, second.toStdString()));
+        QFile a(first), b(second);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        const QByteArray bytes = a.readAll();
+        QVERIFY(!bytes.isEmpty());
+        QVERIFY(bytes == b.readAll());
+    }
+
     void closingWithUnsavedChangesAsksFirst() {
         QVERIFY(setFloorProperty(document(), "F0", "name", "Changed").isEmpty());
         QString text;
@@ -328,6 +591,105 @@ private slots:
         QCOMPARE(document().filePath(), QFileInfo(path).absoluteFilePath());
         QVERIFY(document().isDirty());  // recovered work is not saved yet
         store.discard(path);
+    }
+
+    void labelPlacementKeepsThePriorityOrderAndDodgesMarkers() {
+        const QTransform tenPixelsPerMetre = QTransform::fromScale(10.0, 10.0);
+        const QSizeF size(40.0, 14.0);
+        // A point's label listed before a room's name on the same spot: the room still wins.
+        const LabelRequest poi{{0.0, 0.0}, size, {{0.0, 0.0}}, 1, {}};
+        const LabelRequest room{{0.5, 0.0}, size, {{0.0, 0.0}}, 0, {}};
+        std::vector<LabelPlacement> placed = placeLabels({poi, room}, {}, tenPixelsPerMetre);
+        QVERIFY(!placed[0].visible);
+        QVERIFY(placed[1].visible);
+        // Far enough apart at this zoom: both show.
+        placed = placeLabels({poi, room}, {}, QTransform::fromScale(200.0, 200.0));
+        QVERIFY(placed[0].visible && placed[1].visible);
+        // A room's name leaves the centre for its second position when a marker sits there...
+        const LabelRequest dodging{{0.0, 0.0}, size, {{0.0, 0.0}, {0.0, -14.0}}, 0, {}};
+        const QRectF marker(-0.25, -0.25, 0.5, 0.5);
+        placed = placeLabels({dodging}, {marker}, tenPixelsPerMetre);
+        QVERIFY(placed[0].visible);
+        QCOMPARE(placed[0].offset, QPointF(0.0, -14.0));
+        // ...but covers the marker rather than disappearing when every position has one.
+        placed = placeLabels({dodging}, {marker, QRectF(-0.25, -1.75, 0.5, 0.5)}, tenPixelsPerMetre);
+        QVERIFY(placed[0].visible);
+        QCOMPARE(placed[0].offset, QPointF(0.0, 0.0));
+        // A room's name waits until the room (3 x 1 m) can hold it: at 10 px/m it is 10 px high.
+        const LabelRequest cupboard{{0.0, 0.0}, size, {{0.0, 0.0}}, 0, QSizeF(3.0, 1.0)};
+        QVERIFY(!placeLabels({cupboard}, {}, tenPixelsPerMetre)[0].visible);
+        QVERIFY(placeLabels({cupboard}, {}, QTransform::fromScale(20.0, 20.0))[0].visible);
+        // Thousands of labels on one spot: exactly one shows.
+        std::vector<LabelRequest> crowd(5000, poi);
+        placed = placeLabels(crowd, {}, tenPixelsPerMetre);
+        QCOMPARE(std::count_if(placed.begin(), placed.end(), [](const LabelPlacement& p) { return p.visible; }), std::ptrdiff_t{1});
+    }
+
+    void labelsOfNearbyPointsHideUntilZoomedIn() {
+        PointOfInterest first;
+        first.name = "Desk A";
+        first.position = {2.0, 2.0};
+        PointOfInterest second = first;
+        second.name = "Desk B";
+        second.position = {2.1, 2.0};  // 10 cm away
+        QVERIFY(addElement(document(), first, "F0").isEmpty());
+        QVERIFY(addElement(document(), second, "F0").isEmpty());
+        QCoreApplication::processEvents();
+        FloorScene* scene = view()->floorScene();
+        view()->zoomBy(20.0 / view()->zoomFactor());  // 20 pixels per metre: the labels would overlap
+        QStringList shown = scene->visibleLabels();
+        QVERIFY2(shown.contains("Hall"), qPrintable(shown.join(", ")));
+        QVERIFY2(shown.contains("Desk A") && !shown.contains("Desk B"), qPrintable(shown.join(", ")));
+        view()->zoomBy(1000.0 / view()->zoomFactor());  // 10 cm are 100 pixels
+        shown = scene->visibleLabels();
+        QVERIFY2(shown.contains("Desk A") && shown.contains("Desk B") && shown.contains("ap-1"), qPrintable(shown.join(", ")));
+        // Zooming back out hides the second label again.
+        view()->zoomBy(20.0 / view()->zoomFactor());
+        QVERIFY(!scene->visibleLabels().contains("Desk B"));
+    }
+
+    void cameraFramingShowsTheWholeBuildingWithATightDepthRange() {
+        // A long flat building, seen from the view's default angles.
+        const QVector3D low(0, 0, 0), high(40, 14, 8.5);
+        const QVector3D centre = (low + high) / 2.0f;
+        const float radius = (high - low).length() / 2.0f;
+        const float yaw = -35.0f * 3.14159265f / 180.0f, pitch = 35.0f * 3.14159265f / 180.0f;
+        const QVector3D towardsEye(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+        std::vector<QVector3D> corners;
+        for (int corner = 0; corner < 8; ++corner)
+            corners.emplace_back((corner & 1) ? high.x() : low.x(), (corner & 2) ? high.y() : low.y(), (corner & 4) ? high.z() : low.z());
+        for (const float aspect : {0.5f, 1.0f, 1.41f, 2.5f}) {
+            const CameraFrame frame = frameView(corners, towardsEye, QVector3D(0, 0, 1), 40.0f, aspect);
+            QMatrix4x4 projection, view;
+            projection.perspective(40.0f, aspect, 0.1f, 1000.0f);
+            const QVector3D eye = frame.target + frame.distance * towardsEye;
+            view.lookAt(eye, frame.target, QVector3D(0, 0, 1));
+            // Every corner projects inside the picture, one comes close to its edge (no waste),
+            // and the picture is balanced: as much room left as right, above as below.
+            float left = 1, right = -1, bottom = 1, top = -1;
+            for (const QVector3D& p : corners) {
+                const QVector3D ndc = (projection * view).map(p);
+                left = std::min(left, ndc.x());
+                right = std::max(right, ndc.x());
+                bottom = std::min(bottom, ndc.y());
+                top = std::max(top, ndc.y());
+            }
+            const QString extent = QStringLiteral("%1 %2 %3 %4").arg(left).arg(right).arg(bottom).arg(top);
+            QVERIFY2(left >= -1.0f && right <= 1.0f && bottom >= -1.0f && top <= 1.0f, qPrintable(extent));
+            QVERIFY2(std::max(right - left, top - bottom) > 1.8f, qPrintable(extent));
+            QVERIFY2(std::abs(left + right) < 0.05f && std::abs(bottom + top) < 0.05f, qPrintable(extent));
+            const DepthRange depth = depthRange((eye - centre).length(), radius);
+            QVERIFY(depth.nearPlane > 0.0f && depth.nearPlane <= (eye - centre).length() - radius);
+            QVERIFY(depth.farPlane >= (eye - centre).length() + radius);
+        }
+        // Far outside the bounding sphere, the planes hug it: far / near stays small.
+        const DepthRange outside = depthRange(3.0f * radius, radius);
+        QVERIFY(outside.farPlane / outside.nearPlane < 3.0f);
+        // From inside the sphere, the near plane stays positive, a thousandth of the far one.
+        const DepthRange inside = depthRange(2.0f, 25.0f);
+        QVERIFY(inside.nearPlane > 0.0f);
+        QVERIFY(inside.farPlane >= 27.0f);
+        QVERIFY(inside.farPlane / inside.nearPlane <= 1000.5f);
     }
 };
 
