@@ -24,6 +24,10 @@ struct Diagnostic {
 
 const char* toString(Severity severity);
 
+// A diagnostic without a line and column (readers that know them fill them in).
+Diagnostic makeDiagnostic(Severity severity, std::string code, std::string elementId, std::string pointer,
+                          std::string message, std::string hint = {});
+
 bool hasErrors(const std::vector<Diagnostic>& diagnostics);
 
 // One line for a terminal: "file:line:col: error [code] element 'w3' at /floors/0/walls/3: message (hint)".

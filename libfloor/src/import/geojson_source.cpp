@@ -15,18 +15,6 @@ using nlohmann::json;
 constexpr double kMaxLocal = 1e7;  // m: local coordinates past this are not a building
 constexpr const char* kLocalCrsHint = "if the coordinates are metres, import with the local CRS (--crs local)";
 
-Diagnostic makeDiagnostic(Severity severity, std::string code, std::string elementId, std::string pointer,
-                          std::string message, std::string hint) {
-    Diagnostic d;
-    d.severity = severity;
-    d.code = std::move(code);
-    d.elementId = std::move(elementId);
-    d.pointer = std::move(pointer);
-    d.message = std::move(message);
-    d.hint = std::move(hint);
-    return d;
-}
-
 std::string indexed(const std::string& pointer, std::size_t i) { return pointer + "/" + std::to_string(i); }
 
 // Parses the geometry of one feature; reports problems against it. Reads into `out`.

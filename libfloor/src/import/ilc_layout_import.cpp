@@ -23,18 +23,6 @@ using nlohmann::json;
 
 constexpr double kMinEdgeLength = 1e-9;  // metres; shorter edges are repeated points
 
-Diagnostic makeDiagnostic(Severity severity, std::string code, std::string elementId, std::string pointer,
-                          std::string message, std::string hint = {}) {
-    Diagnostic d;
-    d.severity = severity;
-    d.code = std::move(code);
-    d.elementId = std::move(elementId);
-    d.pointer = std::move(pointer);
-    d.message = std::move(message);
-    d.hint = std::move(hint);
-    return d;
-}
-
 std::optional<std::string> readText(const fs::path& path) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return std::nullopt;

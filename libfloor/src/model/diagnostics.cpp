@@ -2,6 +2,7 @@
 #include <libfloor/diagnostics.hpp>
 
 #include <algorithm>
+#include <utility>
 
 namespace libfloor {
 
@@ -12,6 +13,18 @@ const char* toString(Severity severity) {
     case Severity::Info: return "info";
     }
     return "error";
+}
+
+Diagnostic makeDiagnostic(Severity severity, std::string code, std::string elementId, std::string pointer,
+                          std::string message, std::string hint) {
+    Diagnostic d;
+    d.severity = severity;
+    d.code = std::move(code);
+    d.elementId = std::move(elementId);
+    d.pointer = std::move(pointer);
+    d.message = std::move(message);
+    d.hint = std::move(hint);
+    return d;
 }
 
 bool hasErrors(const std::vector<Diagnostic>& diagnostics) {
