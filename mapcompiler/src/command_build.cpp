@@ -59,6 +59,9 @@ public:
                         "Weaker predictions (dBm) are not stored")
             ->capture_default_str();
         app->add_flag("--no-grid", m_noGrid, "Leave out the navigation grid and its predictions");
+        app->add_flag("--no-empiric-fallback", m_noEmpiricFallback,
+                      "Leave access points without the model unpredicted, even at known positions (default: the empiric "
+                      "model eld-empiric)");
         app->add_flag("--with-glb", m_options.embedGlb, "Embed the 3D building as binary glTF");
         app->add_flag("--no-timings", m_noTimings, "Leave the per-stage times out of the summary");
         app->add_flag("--json", m_json, "Print the summary as one JSON object");
@@ -67,6 +70,7 @@ public:
 
     void setup() override {
         m_options.includeGrid = !m_noGrid;
+        m_options.empiricFallback = !m_noEmpiricFallback;
         if (!wifiModelKindFromString(m_options.wifiModel)) {
             std::string names;
             for (WifiModelKind kind : allWifiModelKinds()) names += (names.empty() ? "" : ", ") + std::string(toString(kind));
@@ -130,7 +134,9 @@ private:
             << " elevator stops\n";
         if (m_options.includeGrid) out << "navigation grid: " << c.gridVertices << " vertices, " << c.gridEdges << " edges\n";
         out << "wifi: model " << m_options.wifiModel << (c.fitted ? " (fitted)" : " (given)") << ", " << c.modelledAccessPoints << " of "
-            << c.accessPoints << " access points modelled, " << c.meshPredictions << " mesh values";
+            << c.accessPoints << " access points modelled";
+        if (c.empiricAccessPoints > 0) out << " (" << c.empiricAccessPoints << " empiric)";
+        out << ", " << c.meshPredictions << " mesh values";
         if (m_options.includeGrid) out << ", " << c.gridPredictions << " grid values";
         out << '\n';
         out << "beacons: " << c.beacons << ", places: " << c.places << ", walls: " << c.walls << '\n';
@@ -163,6 +169,7 @@ private:
                             {"gridEdges", c.gridEdges},
                             {"accessPoints", c.accessPoints},
                             {"modelledAccessPoints", c.modelledAccessPoints},
+                            {"empiricAccessPoints", c.empiricAccessPoints},
                             {"wifiFitted", c.fitted},
                             {"meshPredictions", c.meshPredictions},
                             {"gridPredictions", c.gridPredictions},
@@ -185,6 +192,7 @@ private:
     std::string m_output;
     MapBuildOptions m_options;
     bool m_noGrid = false;
+    bool m_noEmpiricFallback = false;
     bool m_noTimings = false;
     bool m_json = false;
 };

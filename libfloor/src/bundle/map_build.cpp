@@ -206,7 +206,10 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     clock.start("wifi-fit");
     const WifiEnvironment environment(building);
     take(result.diagnostics, environment.diagnostics());
-    const WifiModels models = prepareWifiModels(building, environment, kind, options.fitWhenMissing, clock.work());
+    const WifiModels models = prepareWifiModels(
+        building, environment,
+        WifiStageOptions{.kind = kind, .fitWhenMissing = options.fitWhenMissing, .empiricFallback = options.empiricFallback},
+        clock.work());
     clock.stop();
     if (take(result.diagnostics, models.diagnostics)) return result;
 
@@ -269,6 +272,7 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     c.gridEdges = grid.neighbours.size() / 2;
     c.accessPoints = models.accessPoints.size();
     c.modelledAccessPoints = models.models.size();
+    c.empiricAccessPoints = models.empiricFallbacks;
     c.fitted = models.fitted;
     c.meshPredictions = meshPredictions.rssi.size();
     c.gridPredictions = gridPredictions.rssi.size();

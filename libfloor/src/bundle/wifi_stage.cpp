@@ -1,21 +1,82 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "wifi_stage.hpp"
 
+#include <libfloor/model/ids.hpp>
 #include <libfloor/wifi/fit_report.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace libfloor {
 
 namespace {
 
-bool hasParamsOf(const Building& building, WifiModelKind kind) {
-    for (const AccessPoint& ap : building.accessPoints)
-        for (const WifiModelParams& params : ap.models)
-            if (params.model == toString(kind)) return true;
+bool hasEntryOf(const AccessPoint& ap, WifiModelKind kind) {
+    for (const WifiModelParams& params : ap.models)
+        if (params.model == toString(kind)) return true;
     return false;
+}
+
+bool hasParamsOf(const Building& building, WifiModelKind kind) {
+    return std::any_of(building.accessPoints.begin(), building.accessPoints.end(),
+                       [&](const AccessPoint& ap) { return hasEntryOf(ap, kind); });
+}
+
+std::string decibels(double value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, std::round(value * 100.0) / 100.0);
+    return std::string(buffer, result.ptr);
+}
+
+// The empiric model of an access point: its own eld-empiric entries when it has them, else the
+// thesis's values at its known position. nullopt without a position (nothing to predict from)
+// or when its own entries are unusable (their errors are added to `diagnostics`).
+std::optional<AccessPointModel> empiricModelOf(const WifiEnvironment& environment, const Building& building,
+                                               std::size_t accessPointIndex, std::vector<Diagnostic>& diagnostics) {
+    const AccessPoint& ap = building.accessPoints[accessPointIndex];
+    if (hasEntryOf(ap, WifiModelKind::EmpiricLd))
+        return compileAccessPointModel(environment, building, accessPointIndex, WifiModelKind::EmpiricLd, diagnostics);
+    if (!ap.position || !isFinite(*ap.position)) return std::nullopt;
+    const std::optional<std::size_t> floor = environment.floorIndex(ap.floor);
+    if (!floor) return std::nullopt;
+    AccessPointModel model;
+    model.accessPointId = ap.id;
+    model.kind = WifiModelKind::EmpiricLd;
+    model.traits = traitsOf(WifiModelKind::EmpiricLd);
+    model.perFloor.resize(environment.floorCount());
+    model.everywhere = empiricParams(environment.toAbsolute(*floor, *ap.position));
+    return model;
+}
+
+// Why the AP has no model of the requested kind, for the fallback's note.
+std::string missingReason(const Building& building, const WifiStageOptions& options, bool fitted) {
+    if (fitted) return "the references and walks hold too few readings of it to fit one";
+    if (hasParamsOf(building, options.kind)) return "none given, and with other access points' parameters given nothing is fitted";
+    if (!options.fitWhenMissing) return "none given, and fitting is off";
+    return "none given, and the building has no references or walks to fit one";
+}
+
+Diagnostic fallbackNote(const Building& building, const AccessPoint& ap, const AccessPointModel& model,
+                        const WifiStageOptions& options, bool fitted) {
+    // Regional eld-empiric entries have no building-wide set: name the first floor's.
+    const PropagationParams* params = model.everywhere ? &*model.everywhere : nullptr;
+    for (std::size_t f = 0; params == nullptr && f < model.perFloor.size(); ++f)
+        if (model.perFloor[f]) params = &*model.perFloor[f];
+    Diagnostic d;
+    d.severity = Severity::Info;
+    d.code = "wifi-model-empiric";
+    d.elementId = ap.id;
+    d.pointer = jsonPointerOf(building, ap.id);
+    d.message = "access point '" + ap.id + "' has no '" + std::string(toString(options.kind)) + "' model (" +
+                missingReason(building, options, fitted) + "); it is predicted with the empiric model '" +
+                std::string(toString(WifiModelKind::EmpiricLd)) + "' (P0 " + decibels(params->txPower) + " dBm, exponent " +
+                decibels(params->exponent) + (hasEntryOf(ap, WifiModelKind::EmpiricLd) ? ", its own parameters)" : ")");
+    d.hint = "add references near it, or give its parameters, for a fitted model; mapcompiler build --no-empiric-fallback "
+             "leaves it without predictions";
+    return d;
 }
 
 rt::BundleAccessPoint tableEntry(const Building& building, const WifiEnvironment& environment, const AccessPoint& ap,
@@ -61,8 +122,10 @@ rt::BundleAccessPoint tableEntry(const Building& building, const WifiEnvironment
 
 }  // namespace
 
-WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, WifiModelKind kind,
-                             bool fitWhenMissing, const WorkProgress& progress) {
+WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, const WifiStageOptions& options,
+                             const WorkProgress& progress) {
+    const WifiModelKind kind = options.kind;
+    const bool fitWhenMissing = options.fitWhenMissing;
     WifiModels result;
     Building source = building;
     const bool hasReferences = !building.references.empty() || !building.walks.empty();
@@ -84,10 +147,22 @@ WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& en
         compileProgress.checkpoint(static_cast<double>(i) / static_cast<double>(source.accessPoints.size()));
         std::vector<Diagnostic> diagnostics;
         std::optional<AccessPointModel> model = compileAccessPointModel(environment, source, i, kind, diagnostics);
+        // Entries of the kind that are unusable stay warnings: they are the operator's to fix, not to replace.
+        if (!model && options.empiricFallback && !hasEntryOf(source.accessPoints[i], kind)) {
+            model = empiricModelOf(environment, source, i, diagnostics);
+            if (model) {
+                diagnostics.clear();
+                result.diagnostics.push_back(fallbackNote(source, source.accessPoints[i], *model, options, result.fitted));
+                ++result.empiricFallbacks;
+            }
+        }
         // An access point without a model only lacks predictions: the rest of the bundle is fine.
+        const bool positionWouldDo = options.empiricFallback && !hasEntryOf(source.accessPoints[i], kind);
         for (Diagnostic& d : diagnostics) {
             d.severity = Severity::Warning;
-            d.hint = "the access point gets no predictions; add references near it or give its parameters";
+            d.hint = positionWouldDo ? "the access point gets no predictions; add references near it, give its parameters, "
+                                       "or give it a known position (floor and x, y, z) for the empiric model"
+                                     : "the access point gets no predictions; add references near it or give its parameters";
             result.diagnostics.push_back(std::move(d));
         }
         result.accessPoints.push_back(tableEntry(source, environment, source.accessPoints[i], model ? &*model : nullptr));

@@ -21,18 +21,27 @@ namespace libfloor {
 
 struct WifiModels {
     std::vector<rt::BundleAccessPoint> accessPoints;  // every access point, building order
-    std::vector<AccessPointModel> models;             // those with a usable model of the kind
+    std::vector<AccessPointModel> models;             // those with a usable model: the kind's, or the empiric fallback
     std::vector<std::uint16_t> accessPointOf;         // per model: its index in accessPoints
+    std::size_t empiricFallbacks = 0;                 // of `models`, those predicted with the empiric fallback
     bool fitted = false;
     std::vector<Diagnostic> diagnostics;
 };
 
+struct WifiStageOptions {
+    WifiModelKind kind = WifiModelKind::Ldcw;
+    bool fitWhenMissing = true;
+    bool empiricFallback = true;
+};
+
 // Fits on a copy of the building when `fitWhenMissing`, the building has references (or the
-// kind needs none) and no access point has parameters of `kind`. APs left without a model are
-// warnings: they get no predictions, the build goes on.
+// kind needs none) and no access point has parameters of `kind`. An AP left without an entry of
+// the kind but with a known position gets the empiric model (`empiricFallback`, an info naming
+// it): its own eld-empiric parameters when it has them, else the thesis's P0 = -40 dBm, γ = 3.
+// Every other AP left without a model is a warning: it gets no predictions, the build goes on.
 // `progress` gets the fit's checkpoints (per access point, see fitWifiModel) and one per model compiled.
-WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, WifiModelKind kind,
-                             bool fitWhenMissing, const WorkProgress& progress = {});
+WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, const WifiStageOptions& options,
+                             const WorkProgress& progress = {});
 
 // Predictions of every model at `points` (absolute positions), indexed by access point, with
 // values below `threshold` left out. Works in blocks of points to bound the memory used;

@@ -227,9 +227,11 @@ TEST(MapBuild, GeoOriginIsMovedToTheFrameOrigin) {
 }
 
 TEST(MapBuild, GivenParametersAreUsedAndMissingOnesAreWarnings) {
-    // Without fitting, the office's access points have no ldcw parameters: warnings, no predictions.
+    // Without fitting (and without the empiric fallback, test_map_build_empiric.cpp), the
+    // office's access points have no ldcw parameters: warnings, no predictions.
     MapBuildOptions noFit;
     noFit.fitWhenMissing = false;
+    noFit.empiricFallback = false;
     noFit.includeGrid = false;
     const MapBuildResult bare = buildMapBundle(officeBuilding(), noFit);
     ASSERT_TRUE(bare.ok) << errorsOf(bare);

@@ -4,8 +4,8 @@
 // The build pipeline: a building model in, one map bundle (docs/bundle-format.md) out.
 //
 //   validate → walkable surface → navigation mesh → navigation grid → Wi-Fi (fit when there are
-//   references and no parameters; predict at mesh and grid vertices; quantize) → 3D model
-//   (optional) → chunks → container
+//   references and no parameters; the empiric model for APs at known positions left without
+//   one; predict at mesh and grid vertices; quantize) → 3D model (optional) → chunks → container
 //
 // An error in any stage stops the build: `ok` is false, `bundle` is empty and the diagnostics
 // name the element at fault. The bundle depends only on the building and the options (no time
@@ -33,6 +33,7 @@ struct MapBuildOptions {
     bool includeGrid = true;            // NGRD and WPGV chunks
     std::string wifiModel = "ldcw";     // a model kind name (wifi/model_kind.hpp)
     bool fitWhenMissing = true;         // fit the model when references exist and no AP has its parameters
+    bool empiricFallback = true;        // an AP left without the model but at a known position gets eld-empiric
     int predictionThreshold = -100;     // dBm; weaker predictions are not stored
     double predictionHeight = 1.2;      // metres above the walking surface (a phone in the hand)
     bool embedGlb = false;              // GLB3 chunk: the 3D building as binary glTF
@@ -57,7 +58,8 @@ struct MapBuildCounts {
     std::size_t gridVertices = 0;
     std::size_t gridEdges = 0;
     std::size_t accessPoints = 0;
-    std::size_t modelledAccessPoints = 0;  // with a model of the chosen kind (predictions stored)
+    std::size_t modelledAccessPoints = 0;  // with a model (predictions stored): the chosen kind or the empiric fallback
+    std::size_t empiricAccessPoints = 0;   // of those, predicted with the empiric fallback (eld-empiric)
     bool fitted = false;                   // the parameters were fitted during this build
     std::size_t meshPredictions = 0;       // stored values (above the threshold)
     std::size_t gridPredictions = 0;
