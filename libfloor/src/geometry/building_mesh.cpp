@@ -102,6 +102,147 @@ MeshPart panel(const Floor& floor, const Wall& wall, MeshClass meshClass, const 
     return part;
 }
 
+// The absolute top of a wall after the slab rule (see building_mesh.hpp): lowered to the bottom
+// of every slab whose band (bottom, top] the top lands in and which covers part of the wall;
+// repeated, since a lowered top may land in another slab (split levels). Never raised, and kept
+// when lowering would leave the wall no height.
+double wallTopUnderSlabs(const std::vector<detail::SlabArea>& slabs, const std::vector<WallFootprint>& pieces,
+                         double baseZ, double topZ) {
+    constexpr double kLevelEpsilon = 1e-9;  // m: a top this close to a slab's top counts as on it
+    double top = topZ;
+    for (std::size_t round = 0; round < slabs.size(); ++round) {
+        bool lowered = false;
+        for (const detail::SlabArea& slab : slabs) {
+            if (!(top > slab.bottomZ + kLevelEpsilon && top <= slab.topZ + kLevelEpsilon) ||
+                !(slab.bottomZ > baseZ + kLevelEpsilon)) {
+                continue;
+            }
+            for (const WallFootprint& piece : pieces) {
+                if (detail::coveredArea(slab, piece.outline) > detail::kSliverArea) {
+                    top = slab.bottomZ;
+                    lowered = true;
+                    break;
+                }
+            }
+        }
+        if (!lowered) {
+            break;
+        }
+    }
+    return top;
+}
+
+// Shafts pass through every slab between their bottom and top (not the one they stand on).
+std::vector<detail::Ring> shaftHolesIn(const Floor& floor, const std::vector<std::optional<detail::ShaftSpan>>& shafts) {
+    std::vector<detail::Ring> holes;
+    for (const auto& span : shafts) {
+        if (span && floor.elevation > span->bottomZ + 1e-9 && floor.elevation - floor.slabThickness < span->topZ - 1e-9) {
+            holes.push_back(span->outline);
+        }
+    }
+    return holes;
+}
+
+// A wall as the 3D model draws it.
+struct DrawnWall {
+    std::size_t wallIndex = 0;
+    std::vector<WallFootprint> pieces;
+    double baseZ = 0.0;  // absolute
+    double topZ = 0.0;   // absolute, after the slab rule
+};
+
+bool boundsOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    auto bounds = [](const std::vector<Vec2>& ring) {
+        std::array<double, 4> box{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
+        for (const Vec2& p : ring) {
+            box = {std::min(box[0], p.x), std::min(box[1], p.y), std::max(box[2], p.x), std::max(box[3], p.y)};
+        }
+        return box;
+    };
+    const auto p = bounds(a);
+    const auto q = bounds(b);
+    return p[0] < q[2] && q[0] < p[2] && p[1] < q[3] && q[1] < p[3];
+}
+
+// A floor's walls for the 3D model: tops after the slab rule, and without what walls of earlier
+// floors take up at the same heights (the walls of an upper wing that run into the main hall's
+// walls), so that two walls never share volume and with it top faces. Earlier floors win, as
+// earlier walls do inside a floor.
+std::vector<DrawnWall> drawnWalls(const Floor& floor, const std::string& floorPointer, const FloorFootprints& footprints,
+                                  const std::vector<detail::SlabArea>& slabs, const std::vector<DrawnWall>& earlierFloors,
+                                  const GeometryOptions& options, std::vector<Diagnostic>& diagnostics) {
+    constexpr double kHeightEpsilon = 1e-9;  // m
+    std::vector<DrawnWall> walls;
+    for (std::size_t first = 0; first < footprints.walls.size();) {
+        std::size_t last = first;
+        while (last + 1 < footprints.walls.size() && footprints.walls[last + 1].wallIndex == footprints.walls[first].wallIndex) {
+            ++last;
+        }
+        DrawnWall drawn;
+        drawn.wallIndex = footprints.walls[first].wallIndex;
+        drawn.pieces.assign(footprints.walls.begin() + static_cast<std::ptrdiff_t>(first),
+                            footprints.walls.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+        drawn.baseZ = floor.elevation + footprints.walls[first].baseZ;
+        drawn.topZ = floor.elevation + footprints.walls[first].topZ;
+        if (options.clearOfSlabTops) {
+            drawn.topZ = wallTopUnderSlabs(slabs, drawn.pieces, drawn.baseZ, drawn.topZ);
+        }
+        first = last + 1;
+
+        const Wall& wall = floor.walls[drawn.wallIndex];
+        std::vector<WallFootprint> kept;
+        std::size_t slivers = 0;
+        std::size_t broken = 0;
+        for (const WallFootprint& piece : drawn.pieces) {
+            std::vector<std::vector<Vec2>> clips;
+            for (const DrawnWall& other : earlierFloors) {
+                if (std::min(other.topZ, drawn.topZ) - std::max(other.baseZ, drawn.baseZ) <= kHeightEpsilon) {
+                    continue;
+                }
+                for (const WallFootprint& otherPiece : other.pieces) {
+                    if (boundsOverlap(piece.outline, otherPiece.outline) &&
+                        detail::interiorsOverlap(piece.outline, otherPiece.outline)) {
+                        clips.push_back(otherPiece.outline);
+                    }
+                }
+            }
+            if (clips.empty()) {
+                kept.push_back(piece);
+                continue;
+            }
+            FootprintRemainder remainder =
+                subtractFromFootprint(piece.outline, clips, (wall.end - wall.start) * (1.0 / distance(wall.start, wall.end)));
+            slivers += remainder.slivers;
+            broken += remainder.broken;
+            for (std::vector<Vec2>& outline : remainder.pieces) {
+                WallFootprint rest = piece;
+                rest.outline = std::move(outline);
+                kept.push_back(std::move(rest));
+            }
+        }
+        const std::string pointer = floorPointer + "/walls/" + std::to_string(drawn.wallIndex);
+        if (broken > 0) {
+            diagnostics.push_back({Severity::Warning, "wall-piece-invalid", wall.id, pointer, 0, 0,
+                                   "part of wall '" + wall.id + "' left beside the walls of an earlier floor could not be made a simple polygon and is left out of the 3D model",
+                                   "check the walls of the earlier floors beside it for points a fraction of a millimetre apart"});
+        }
+        if (kept.empty()) {
+            diagnostics.push_back({Severity::Warning, "wall-covered", wall.id, pointer, 0, 0,
+                                   "wall '" + wall.id + "' lies entirely inside walls of an earlier floor at the same heights and is left out of the 3D model",
+                                   "delete the duplicate wall"});
+            continue;
+        }
+        if (slivers > 0) {
+            diagnostics.push_back({Severity::Info, "wall-sliver-dropped", wall.id, pointer, 0, 0,
+                                   "slivers of wall '" + wall.id + "' left beside the walls of an earlier floor (under 0.01 mm²) are left out",
+                                   ""});
+        }
+        drawn.pieces = std::move(kept);
+        walls.push_back(std::move(drawn));
+    }
+    return walls;
+}
+
 bool isGlass(WallMaterial material) {
     return material == WallMaterial::Glass || material == WallMaterial::MetallizedGlass;
 }
@@ -140,21 +281,28 @@ BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& 
         }
     }
 
+    // Every slab first: the walls of a floor stop under the slabs of the floors above.
+    std::vector<detail::SlabArea> slabs;
+    for (std::size_t f = 0; f < building.floors.size(); ++f) {
+        slabs.push_back(detail::computeSlabArea(building.floors[f], "/floors/" + std::to_string(f),
+                                                shaftHolesIn(building.floors[f], shafts)));
+    }
+
+    std::vector<DrawnWall> earlierWalls;  // of the floors already done
     for (std::size_t f = 0; f < building.floors.size(); ++f) {
         const Floor& floor = building.floors[f];
         const std::string floorPointer = "/floors/" + std::to_string(f);
-        FloorFootprints footprints = computeWallFootprints(floor, floorPointer);
+        const FloorFootprints footprints = computeWallFootprints(floor, floorPointer);
         diagnostics.insert(diagnostics.end(), footprints.diagnostics.begin(), footprints.diagnostics.end());
+        const std::vector<DrawnWall> walls =
+            drawnWalls(floor, floorPointer, footprints, slabs, earlierWalls, options, diagnostics);
 
-        for (std::size_t first = 0; first < footprints.walls.size();) {
-            std::size_t last = first;
-            while (last + 1 < footprints.walls.size() && footprints.walls[last + 1].wallIndex == footprints.walls[first].wallIndex) {
-                ++last;
-            }
-            const std::size_t wallIndex = footprints.walls[first].wallIndex;
+        for (const DrawnWall& drawn : walls) {
+            const std::size_t wallIndex = drawn.wallIndex;
             const Wall& wall = floor.walls[wallIndex];
             const std::string wallPointer = floorPointer + "/walls/" + std::to_string(wallIndex);
             const std::vector<PlacedOpening> openings = placeOpenings(wall, wallPointer, diagnostics);
+            const double topZ = drawn.topZ;
 
             MeshPart part;
             part.floorId = floor.id;
@@ -162,15 +310,13 @@ BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& 
             part.elementId = wall.id;
             part.material = wall.material;
             MeshBuilder mesh(part);
-            const double wallTop = footprints.walls[first].topZ;
-            for (std::size_t k = first; k <= last; ++k) {
-                const WallFootprint& footprint = footprints.walls[k];
+            for (const WallFootprint& footprint : drawn.pieces) {
                 detail::WallSolidInput input;
                 input.outline = footprint.outline;
                 input.axisOrigin = wall.start;
                 input.axisDirection = (wall.end - wall.start) * (1.0 / distance(wall.start, wall.end));
                 input.baseZ = floor.elevation + footprint.baseZ;
-                input.topZ = floor.elevation + footprint.topZ;
+                input.topZ = topZ;
                 for (const PlacedOpening& opening : openings) {
                     input.openings.push_back(opening.span);
                 }
@@ -181,7 +327,7 @@ BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& 
 
             for (const PlacedOpening& opening : openings) {
                 const double z0 = floor.elevation + opening.span.bottom;
-                const double z1 = floor.elevation + std::min(opening.span.top, wallTop);
+                const double z1 = std::min(floor.elevation + opening.span.top, topZ);
                 if (z1 <= z0) {
                     continue;
                 }
@@ -196,17 +342,11 @@ BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& 
                                                  options.glazingThickness));
                 }
             }
-            first = last + 1;
         }
+        earlierWalls.insert(earlierWalls.end(), walls.begin(), walls.end());
 
-        // Shafts pass through every slab between their bottom and top (not the one they stand on).
-        std::vector<detail::Ring> shaftHoles;
-        for (const auto& span : shafts) {
-            if (span && floor.elevation > span->bottomZ + 1e-9 && floor.elevation - floor.slabThickness < span->topZ - 1e-9) {
-                shaftHoles.push_back(span->outline);
-            }
-        }
-        MeshPart slab = detail::buildSlab(floor, floorPointer, shaftHoles, diagnostics);
+        diagnostics.insert(diagnostics.end(), slabs[f].diagnostics.begin(), slabs[f].diagnostics.end());
+        MeshPart slab = detail::buildSlab(floor, slabs[f]);
         if (!slab.triangles.empty()) {
             result.parts.push_back(std::move(slab));
         }
@@ -216,7 +356,9 @@ BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& 
             if (stair.lowerFloor != floor.id) {
                 continue;
             }
-            MeshPart part = detail::buildStair(stair, "/stairs/" + std::to_string(s), floor.elevation, options, diagnostics);
+            MeshPart part = detail::buildStair(stair, "/stairs/" + std::to_string(s), floor.elevation, options,
+                                               options.clearOfSlabTops ? slabs : std::vector<detail::SlabArea>{},
+                                               diagnostics);
             if (!part.triangles.empty()) {
                 result.parts.push_back(std::move(part));
             }

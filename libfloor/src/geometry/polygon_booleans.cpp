@@ -80,6 +80,20 @@ std::vector<PolygonWithHoles> unionMinusPolygons(const std::vector<Ring>& adds, 
     return toPlain(set);
 }
 
+std::vector<PolygonWithHoles> subtractAreas(const Ring& subject, const std::vector<PolygonWithHoles>& clips) {
+    ExactPolygonSet set(toExactPolygon(subject));
+    for (const PolygonWithHoles& clip : clips) {
+        std::vector<ExactPolygon> holes;
+        for (const Ring& hole : clip.holes) {
+            ExactPolygon exact = toExactPolygon(hole);
+            exact.reverse_orientation();  // holes run clockwise
+            holes.push_back(std::move(exact));
+        }
+        set.difference(ExactPolygonWithHoles(toExactPolygon(clip.outer), holes.begin(), holes.end()));
+    }
+    return toPlain(set);
+}
+
 bool interiorsOverlap(const Ring& a, const Ring& b) {
     return CGAL::do_intersect(toExactPolygon(a), toExactPolygon(b));
 }

@@ -28,6 +28,9 @@ std::vector<Ring> subtractIntoPieces(const Ring& subject, const std::vector<Ring
 // The union of `adds` minus the union of `removes`.
 std::vector<PolygonWithHoles> unionMinusPolygons(const std::vector<Ring>& adds, const std::vector<Ring>& removes);
 
+// `subject` minus every area of `clips` (outer rings with holes): what of `subject` they leave.
+std::vector<PolygonWithHoles> subtractAreas(const Ring& subject, const std::vector<PolygonWithHoles>& clips);
+
 // Whether the interiors overlap (touching along an edge or at a point does not count).
 bool interiorsOverlap(const Ring& a, const Ring& b);
 

@@ -3,9 +3,11 @@
 
 #include "geometry/mesh_builder.hpp"
 #include "geometry/planar.hpp"
+#include "geometry/polygon_booleans.hpp"
 #include "geometry/triangulation.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace libfloor::detail {
 namespace {
@@ -83,8 +85,31 @@ std::vector<StairQuadOutline> joinStairQuads(const Stair& stair, const std::stri
     return outlines;
 }
 
+namespace {
+
+// What of a level-topped box over `corners` stays when its top z (absolute) is the walking surface
+// of slabs that cover part of it; nullopt when no such slab touches it (the box stays whole).
+std::optional<std::vector<PolygonWithHoles>> partNotUnderSlabs(const std::array<Vec2, 4>& corners, double z,
+                                                               const std::vector<SlabArea>& slabs) {
+    constexpr double kLevelEpsilon = 1e-9;  // m
+    const Ring ring(corners.begin(), corners.end());
+    std::vector<PolygonWithHoles> covering;
+    for (const SlabArea& slab : slabs) {
+        if (std::abs(slab.topZ - z) <= kLevelEpsilon && coveredArea(slab, ring) > kSliverArea) {
+            covering.insert(covering.end(), slab.pieces.begin(), slab.pieces.end());
+        }
+    }
+    if (covering.empty()) {
+        return std::nullopt;
+    }
+    return subtractAreas(ring, covering);
+}
+
+}  // namespace
+
 MeshPart buildStair(const Stair& stair, const std::string& stairPointer, double lowerElevation,
-                    const GeometryOptions& options, std::vector<Diagnostic>& diagnostics) {
+                    const GeometryOptions& options, const std::vector<SlabArea>& slabs,
+                    std::vector<Diagnostic>& diagnostics) {
     MeshPart part;
     part.floorId = stair.lowerFloor;
     part.meshClass = stair.kind == StairKind::Escalator ? MeshClass::Escalator : MeshClass::Stair;
@@ -119,12 +144,27 @@ MeshPart buildStair(const Stair& stair, const std::string& stairPointer, double 
                 // Going up, a tread's top is the height after its riser; going down, before it.
                 const double top = quad.startZ + rise * (rise > 0.0 ? f1 : f0);
                 const std::array<Vec2, 4> corners{lerp(sr, er, f0), lerp(sr, er, f1), lerp(sl, el, f1), lerp(sl, el, f0)};
+                if (auto rest = partNotUnderSlabs(corners, lowerElevation + top, slabs)) {
+                    for (const PolygonWithHoles& piece : *rest) {
+                        appendExtrusion(mesh, piece, lowerElevation + top - riser, lowerElevation + top);
+                    }
+                    continue;
+                }
                 mesh.beginSolid();
                 mesh.hexahedron({at(corners[0], top - riser), at(corners[1], top - riser), at(corners[2], top - riser),
                                  at(corners[3], top - riser)},
                                 {at(corners[0], top), at(corners[1], top), at(corners[2], top), at(corners[3], top)});
             }
             continue;
+        }
+        if (isLevel(quad) && stair.kind != StairKind::Escalator) {
+            if (auto rest = partNotUnderSlabs(quad.corners, lowerElevation + quad.startZ, slabs)) {
+                for (const PolygonWithHoles& piece : *rest) {
+                    appendExtrusion(mesh, piece, lowerElevation + quad.startZ - options.stairSlabThickness,
+                                    lowerElevation + quad.startZ);
+                }
+                continue;
+            }
         }
         // Landings, ramps and escalators: one box whose top follows the quad's slope.
         const double depth = stair.kind == StairKind::Escalator ? options.escalatorDepth : options.stairSlabThickness;

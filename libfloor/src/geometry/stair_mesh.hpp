@@ -7,9 +7,12 @@
 // - a sloped stair quad is cut into ceil(run / treadDepth) treads, each a box one riser high
 //   (8 vertices, 12 triangles);
 // - a level quad (start.z == end.z) is a landing: one slab box;
+// - treads and landings give up what a slab at their top's level covers (see buildStair);
 // - ramps are sloped slab boxes, escalators sloped solids escalatorDepth deep.
 
 #include <libfloor/geometry/building_mesh.hpp>
+
+#include "geometry/slab_mesh.hpp"
 
 #include <array>
 #include <string>
@@ -32,7 +35,11 @@ std::vector<StairQuadOutline> joinStairQuads(const Stair& stair, const std::stri
 // The number of treads of a sloped quad: ceil(run / treadDepth), at least 1.
 int treadCount(double run, double treadDepth);
 
+// A tread or landing whose top is the walking surface of a slab it overlaps (the last tread of a
+// stair drawn onto the upper floor, a landing beside a stairwell) keeps only the part the slab
+// does not cover: the slab is that step, and two tops in one plane would z-fight.
 MeshPart buildStair(const Stair& stair, const std::string& stairPointer, double lowerElevation,
-                    const GeometryOptions& options, std::vector<Diagnostic>& diagnostics);
+                    const GeometryOptions& options, const std::vector<SlabArea>& slabs,
+                    std::vector<Diagnostic>& diagnostics);
 
 }  // namespace libfloor::detail

@@ -289,6 +289,39 @@ struct Box {
 
 }  // namespace
 
+FootprintRemainder subtractFromFootprint(const std::vector<Vec2>& outline, const std::vector<std::vector<Vec2>>& clips,
+                                         Vec2 axisDirection) {
+    // Exact subtraction, then cleaning. A cavity (a ring touching itself around an area it
+    // does not own) is subtracted again; only rounding makes those.
+    FootprintRemainder result;
+    std::vector<Ring> raw = clips.empty() ? std::vector<Ring>{outline}
+                                          : detail::subtractIntoPieces(outline, clips, axisDirection);
+    for (int pass = 0; pass < 2 && !raw.empty(); ++pass) {
+        std::vector<Ring> rings;
+        std::vector<Ring> cavities;
+        for (const Ring& ring : raw) {
+            CleanedPiece cleaned = cleanPiece(ring);
+            rings.insert(rings.end(), cleaned.rings.begin(), cleaned.rings.end());
+            cavities.insert(cavities.end(), cleaned.cavities.begin(), cleaned.cavities.end());
+            result.slivers += cleaned.slivers;
+            result.broken += cleaned.broken;
+        }
+        raw.clear();
+        if (cavities.empty() || pass == 1) {
+            result.pieces = std::move(rings);
+            result.broken += cavities.size();
+            break;
+        }
+        for (const Ring& ring : rings) {
+            for (Ring& piece : detail::subtractIntoPieces(ring, cavities, axisDirection)) {
+                raw.push_back(std::move(piece));
+            }
+        }
+    }
+    result.pieces = withSharedCorners(std::move(result.pieces));
+    return result;
+}
+
 FloorFootprints computeWallFootprints(const Floor& floor, const std::string& floorPointer) {
     FloorFootprints result;
     result.floorId = floor.id;
@@ -522,36 +555,10 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
                 clips.push_back(placed[k]);
             }
         }
-        // Exact subtraction, then cleaning. A cavity (a ring touching itself around an area it
-        // does not own) is subtracted again; only rounding makes those.
-        std::vector<Ring> raw = clips.empty() ? std::vector<Ring>{outlines[i]}
-                                              : detail::subtractIntoPieces(outlines[i], clips, axes[i].direction);
-        std::vector<Ring> wallPieces;
-        std::size_t slivers = 0;
-        std::size_t broken = 0;
-        for (int pass = 0; pass < 2 && !raw.empty(); ++pass) {
-            std::vector<Ring> rings;
-            std::vector<Ring> cavities;
-            for (const Ring& ring : raw) {
-                CleanedPiece cleaned = cleanPiece(ring);
-                rings.insert(rings.end(), cleaned.rings.begin(), cleaned.rings.end());
-                cavities.insert(cavities.end(), cleaned.cavities.begin(), cleaned.cavities.end());
-                slivers += cleaned.slivers;
-                broken += cleaned.broken;
-            }
-            raw.clear();
-            if (cavities.empty() || pass == 1) {
-                wallPieces = std::move(rings);
-                broken += cavities.size();
-                break;
-            }
-            for (const Ring& ring : rings) {
-                for (Ring& piece : detail::subtractIntoPieces(ring, cavities, axes[i].direction)) {
-                    raw.push_back(std::move(piece));
-                }
-            }
-        }
-        wallPieces = withSharedCorners(std::move(wallPieces));
+        FootprintRemainder remainder = subtractFromFootprint(outlines[i], clips, axes[i].direction);
+        std::vector<Ring> wallPieces = std::move(remainder.pieces);
+        const std::size_t slivers = remainder.slivers;
+        const std::size_t broken = remainder.broken;
         if (broken > 0) {
             report(Severity::Warning, "wall-piece-invalid", i,
                    "part of the footprint of wall '" + walls[i].id + "' could not be made a simple polygon and is left out of the 3D model",

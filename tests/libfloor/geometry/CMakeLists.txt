@@ -9,5 +9,7 @@ floor_add_test(test_geometry
         test_random_layouts.cpp
         test_join_regressions.cpp
         test_samples_geometry.cpp
-    LIBS libfloor::geometry libfloor::io CGAL::CGAL)
+        coplanar_faces.cpp
+        test_coplanar_faces.cpp
+    LIBS libfloor::geometry libfloor::io libfloor::generate CGAL::CGAL)
 set_source_files_properties(overlap_area.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -108,6 +108,8 @@ TEST(StairMesh, TreadCountIsRunOverTreadDepthRoundedUp) {
     // Typical stair: slope up to half height, landing, slope back.
     stair.quads = {{{0, 0, 0}, {2.1, 0, 1.5}, 1.2}, {{2.1, 0, 1.5}, {3.3, 0, 1.5}, 1.2}, {{3.3, 0, 1.5}, {3.3, 2.0, 3.0}, 1.2}};
     building.stairs.push_back(stair);
+    // The stairwell: without it the last tread would lie in f1's slab, whose top it is.
+    building.floors[1].polygons.push_back(polygon("well", PolygonRole::Remove, {{0, 0}, {4, 0}, {4, 2}, {0, 2}}));
     const BuildingMesh mesh = buildBuildingMesh(building);
     const MeshPart* part = findPart(mesh, MeshClass::Stair);
     ASSERT_NE(part, nullptr);
@@ -119,6 +121,34 @@ TEST(StairMesh, TreadCountIsRunOverTreadDepthRoundedUp) {
     double top = -1.0;
     for (const Vec3& v : part->vertices) top = std::max(top, v.z);
     EXPECT_DOUBLE_EQ(top, 3.0);
+}
+
+TEST(StairMesh, LastTreadOnTheUpperSlabIsLeftToTheSlab) {
+    Building building = twoFloors();
+    building.floors[1].polygons.push_back(polygon("well", PolygonRole::Remove, {{0, 0}, {2.7, 0}, {2.7, 2}, {0, 2}}));
+    Stair stair;
+    stair.id = "s";
+    stair.lowerFloor = "f0";
+    stair.upperFloor = "f1";
+    stair.treadDepth = 0.3;
+    stair.quads = {{{0, 1, 0}, {3.0, 1, 3.0}, 1.0}};  // ten treads, the last (x 2.7 … 3.0) over f1's slab
+    building.stairs.push_back(stair);
+    const MeshPart* part = findPart(buildBuildingMesh(building), MeshClass::Stair);
+    ASSERT_NE(part, nullptr);
+    EXPECT_EQ(boxCount(*part), 9u);
+    double top = -1.0;
+    double far = -1.0;
+    for (const Vec3& v : part->vertices) {
+        top = std::max(top, v.z);
+        far = std::max(far, v.x);
+    }
+    EXPECT_NEAR(top, 2.7, 1e-12);
+    EXPECT_NEAR(far, 2.7, 1e-12);
+    GeometryOptions plain;
+    plain.clearOfSlabTops = false;
+    const MeshPart* whole = findPart(buildBuildingMesh(building, plain), MeshClass::Stair);
+    ASSERT_NE(whole, nullptr);
+    EXPECT_EQ(boxCount(*whole), 10u);
 }
 
 TEST(StairMesh, StraightStairOfTenTreads) {
@@ -157,6 +187,8 @@ TEST(StairMesh, SpiralChainHasNoGaps) {
         stair.quads.push_back({i == 0 ? start : stair.quads.back().end, end, 1.0});
     }
     building.stairs.push_back(stair);
+    // The stairwell, so that the last tread stays a whole box (not cut by f1's slab).
+    building.floors[1].polygons.push_back(polygon("well", PolygonRole::Remove, {{-3, -3}, {3, -3}, {3, 3}, {-3, 3}}));
     const BuildingMesh mesh = buildBuildingMesh(building);
     const MeshPart* part = findPart(mesh, MeshClass::Stair);
     ASSERT_NE(part, nullptr);

@@ -45,6 +45,11 @@ struct GeometryOptions {
     double stairSlabThickness = 0.15;     // landings and ramps: below their walking surface
     double escalatorDepth = 1.0;          // the truss under an escalator's steps
     double elevatorWallThickness = 0.1;   // shaft walls, floor and roof of the hollow shaft box
+    // Keep tops out of the plane of a slab's top where the slab covers them (viewers z-fight
+    // there): a wall whose top lands in a slab (slab bottom < top <= walking surface) stops at
+    // the slab's bottom, a tread or landing leaves out what the slab at its level covers. Off
+    // only to compare with the plain rule.
+    bool clearOfSlabTops = true;
 };
 
 struct BuildingMesh {
@@ -52,6 +57,20 @@ struct BuildingMesh {
     std::vector<Diagnostic> diagnostics;
 };
 
+// Wall tops: a wall rises from its floor's elevation to its height (the floor's by default), which
+// for the default height is exactly the next floor's walking surface, the top face of that
+// floor's slab. With clearOfSlabTops such a top (any top within (slab bottom, slab top] of
+// some floor) stops at the slab's bottom instead, for the whole wall, when the slab covers any
+// part of the wall's footprint; a wall the slab does not reach (under an atrium, outside a smaller
+// upper floor) keeps its height, and nothing is ever raised. A partly covered wall loses up to one
+// slab thickness beyond the slab's edge too: splitting its top along the slab outline would give
+// slivers and near-touching vertices the slice scheme of the walls cannot take, and the step
+// shows as the slab's edge face above. Walls of different floors that stand in one place at the
+// same heights (an upper wing's walls running into the main hall's) would share volume and so
+// top and side faces: the later floor's wall gives way, its footprint minus the earlier floors'
+// (cleaned like the joins of one floor; a wall left with nothing is reported as wall-covered).
+// Only the mesh changes: the model's wall heights (Wi-Fi models, navigation) stay as they are.
+//
 // Part order: per floor (model order) each wall (one part for all its footprint pieces), then its
 // door leaves and window panes, then the floor's slab, then the stairs whose lower floor it is,
 // then the elevators whose lowest floor it is. Walls with openings follow the thesis's slice

@@ -53,6 +53,18 @@ struct FloorFootprints {
     std::vector<Diagnostic> diagnostics;    // walls that could not be joined cleanly, with the reason
 };
 
+// What is left of a footprint outline outside `clips` (other footprints), cut into pieces and
+// cleaned exactly as computeWallFootprints cleans its own; the 3D model uses it where walls of
+// different floors stand in one place. Without clips the outline is only cleaned.
+struct FootprintRemainder {
+    std::vector<std::vector<Vec2>> pieces;  // counter-clockwise, simple
+    std::size_t slivers = 0;                // loops under 1e-8 m², left out
+    std::size_t broken = 0;                 // loops that could not be made simple, left out
+};
+
+FootprintRemainder subtractFromFootprint(const std::vector<Vec2>& outline, const std::vector<std::vector<Vec2>>& clips,
+                                         Vec2 axisDirection);
+
 // `floorPointer` prefixes the JSON pointers of the diagnostics ("/floors/2" gives "/floors/2/walls/5").
 FloorFootprints computeWallFootprints(const Floor& floor, const std::string& floorPointer = "");
 
