@@ -7,6 +7,7 @@
 #include <libfloor/geometry/building_mesh.hpp>
 
 #include <QMouseEvent>
+#include <QVector2D>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -22,7 +23,9 @@ attribute vec3 normal;
 attribute vec4 colour;
 uniform mat4 mvp;
 varying vec4 shade;
+varying float z;
 void main() {
+    z = position.z;
     vec3 light = normalize(vec3(0.4, 0.3, 0.85));
     float lambert = 0.45 + 0.55 * abs(dot(normalize(normal), light));
     shade = vec4(colour.rgb * lambert, colour.a);
@@ -30,11 +33,18 @@ void main() {
 }
 )";
 constexpr const char* kFragmentShader = R"(
+// A part cut to one storey (an elevator shaft with a floor isolated) drops what lies outside it.
+uniform vec2 zRange;
 varying vec4 shade;
-void main() { gl_FragColor = shade; }
+varying float z;
+void main() {
+    if (z < zRange.x || z > zRange.y) discard;
+    gl_FragColor = shade;
+}
 )";
 
 constexpr float kFovY = 40.0f;
+constexpr float kUncut = 1e9f;
 
 }  // namespace
 
@@ -57,12 +67,18 @@ void BuildingView3D::setBuilding(const Building& building) {
     m_ranges.clear();
     m_buildingBounds = {};
     m_floorBounds.clear();
+    m_storeys.clear();
+    for (const Floor& floor : building.floors)
+        m_storeys[floor.id] = {static_cast<float>(floor.elevation - floor.slabThickness), static_cast<float>(floor.elevation + floor.height)};
     for (const MeshPart& part : mesh.parts) {
         const DisplayMaterial look = displayMaterial(part.meshClass, part.material);
         const auto channel = [](int value) { return static_cast<float>(value) / 255.0f; };
         const float r = channel(look.colour.red), g = channel(look.colour.green), b = channel(look.colour.blue);
         const float a = static_cast<float>(std::max(look.opacity, 0.35));
-        Range range{part.floorId, static_cast<int>(m_vertices.size() / 10), 0, look.opacity < 1.0, part.meshClass == MeshClass::Slab};
+        Range range{part.floorId, static_cast<int>(m_vertices.size() / 10), 0, look.opacity < 1.0, part.meshClass == MeshClass::Slab, {}};
+        if (part.meshClass == MeshClass::Elevator)
+            for (const Elevator& elevator : building.elevators)
+                if (elevator.id == part.elementId) range.servedFloors = elevator.floors;
         Bounds& floorBounds = m_floorBounds[part.floorId];
         for (const auto& triangle : part.triangles) {
             if (triangle[0] >= part.vertices.size() || triangle[1] >= part.vertices.size() || triangle[2] >= part.vertices.size()) continue;
@@ -73,7 +89,11 @@ void BuildingView3D::setBuilding(const Building& building) {
                                                      static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z), r, g, b, a});
                 const QVector3D q(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
                 m_buildingBounds.add(q);
-                floorBounds.add(q);
+                if (range.servedFloors.empty()) floorBounds.add(q);
+                // A shaft counts for each floor it serves, as far as it is drawn with that floor.
+                for (const std::string& served : range.servedFloors)
+                    if (const auto storey = m_storeys.find(served); storey != m_storeys.end())
+                        m_floorBounds[served].add(QVector3D(q.x(), q.y(), std::clamp(q.z(), storey->second.low, storey->second.high)));
             }
             range.count += 3;
         }
@@ -105,16 +125,28 @@ QVector3D BuildingView3D::towardsEye() const {
 void BuildingView3D::frameShownPart() {
     std::vector<QVector3D> points;
     for (const Range& range : m_ranges) {
-        if (!m_isolated.empty() && range.floorId != m_isolated) continue;
+        if (!shown(range)) continue;
+        const Storey* storey = cutTo(range);
         for (int v = range.first; v < range.first + range.count; ++v) {
             const float* p = m_vertices.data() + static_cast<std::size_t>(v) * 10;
-            points.emplace_back(p[0], p[1], p[2]);
+            points.emplace_back(p[0], p[1], storey ? std::clamp(p[2], storey->low, storey->high) : p[2]);
         }
     }
     if (points.empty()) return;
     const CameraFrame frame = frameView(points, towardsEye(), QVector3D(0, 0, 1), kFovY, aspect());
     m_centre = frame.target;
     m_distance = frame.distance;
+}
+
+bool BuildingView3D::shown(const Range& range) const {
+    return m_isolated.empty() || range.floorId == m_isolated ||
+           std::find(range.servedFloors.begin(), range.servedFloors.end(), m_isolated) != range.servedFloors.end();
+}
+
+const BuildingView3D::Storey* BuildingView3D::cutTo(const Range& range) const {
+    if (m_isolated.empty() || range.servedFloors.empty()) return nullptr;
+    const auto storey = m_storeys.find(m_isolated);
+    return storey == m_storeys.end() ? nullptr : &storey->second;
 }
 
 void BuildingView3D::setIsolatedFloor(const std::string& floorId) {
@@ -189,7 +221,9 @@ void BuildingView3D::paintGL() {
             glDepthMask(GL_FALSE);
         }
         for (const Range& range : m_ranges) {
-            if (range.transparent != transparent || (!m_isolated.empty() && range.floorId != m_isolated)) continue;
+            if (range.transparent != transparent || !shown(range)) continue;
+            const Storey* storey = cutTo(range);
+            m_program.setUniformValue("zRange", storey ? QVector2D(storey->low, storey->high) : QVector2D(-kUncut, kUncut));
             // The walls of a floor reach up to the top of the slab above: their tops lie in the
             // slab's top face. The slab is pulled towards the eye by a depth step so that it wins.
             if (range.slab) {

@@ -47,6 +47,14 @@ private:
         int count = 0;
         bool transparent = false;
         bool slab = false;  // drawn pulled towards the eye, over coplanar wall tops below
+        // An elevator shaft is one part (tagged with its lowest floor) through every floor it
+        // stops at: with one of those floors isolated it is drawn cut to that floor's storey.
+        std::vector<std::string> servedFloors;
+    };
+    // The storey of a floor in absolute z: from the bottom of its slab to its height.
+    struct Storey {
+        float low = 0.0f;
+        float high = 0.0f;
     };
     struct Bounds {
         QVector3D low{1e9f, 1e9f, 1e9f};
@@ -59,6 +67,9 @@ private:
     void updateShownSphere();
     // Places the target and distance so that all that is drawn fills the view from the current angles.
     void frameShownPart();
+    // Whether the range is drawn with the current isolation, and cut to which storey (if any).
+    bool shown(const Range& range) const;
+    const Storey* cutTo(const Range& range) const;
     float aspect() const;
     QVector3D towardsEye() const;  // unit vector from the target to the eye
 
@@ -66,6 +77,7 @@ private:
     std::vector<Range> m_ranges;
     Bounds m_buildingBounds;
     std::map<std::string, Bounds> m_floorBounds;
+    std::map<std::string, Storey> m_storeys;
     bool m_dirty = false;
     bool m_framed = false;  // the camera distance suits the building's size
     std::string m_isolated;

@@ -12,6 +12,7 @@
 #include <libfloor/geometry/wall_footprints.hpp>
 
 #include <QDir>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QFileInfo>
 #include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
@@ -34,7 +35,8 @@ constexpr double kBackgroundZ = -100, kPolygonZ = -40, kRoomZ = -30, kFaintZ = -
                  kLabelZ = 40, kSelectionZ = 50;
 
 // Label priorities: the first placed wins a contested spot.
-constexpr int kRoomLabel = 0, kPoiLabel = 1, kAccessPointLabel = 2, kBeaconLabel = 3;
+// Walk ids come last: a walk is also told by its band, a transmitter only by its id.
+constexpr int kRoomLabel = 0, kPoiLabel = 1, kAccessPointLabel = 2, kBeaconLabel = 3, kWalkLabel = 4;
 // Transmitter ids show once their markers are this big on screen: a cloud of ids next to dots
 // too small to see names nothing.
 constexpr double kSmallestLabelledMarkerPixels = 8.0;
@@ -197,11 +199,19 @@ QPainterPath markerPath(Vec2 at, ElementKind kind) {
 
 FloorScene::FloorScene(Document& document, std::string floorId, QObject* parent)
     : QGraphicsScene(parent), m_document(document), m_floorId(std::move(floorId)) {
-    rebuild();
+    connect(&m_footprintJob, &QFutureWatcher<std::pair<FloorFootprints, Floor>>::finished, this, &FloorScene::onFootprintsJoined);
+}
+
+FloorScene::~FloorScene() {
+    // The job works on its own copy of the floor; only its result is dropped.
+    m_footprintJob.disconnect(this);
 }
 
 void FloorScene::rebuild() {
+    m_built = true;
+    m_wallsAsQuads = false;
     clear();
+    m_overlayItems.clear();
     m_labels.clear();
     m_markerRects.clear();
     m_contentRect = QRectF();
@@ -288,9 +298,11 @@ void FloorScene::addElements() {
     }
 
     // Walls as libfloor joins them; a wall without a footprint (zero length, covered) as its plain quad.
-    const FloorFootprints footprints = computeWallFootprints(*floor);
+    // Until a large floor's joins are ready its walls show as plain quads.
+    const FloorFootprints* footprints = wallFootprints(*floor);
+    m_wallsAsQuads = !footprints && !floor->walls.empty();
     std::vector<QPainterPath> wallPaths(floor->walls.size());
-    for (const WallFootprint& footprint : footprints.walls) {
+    for (const WallFootprint& footprint : footprints ? footprints->walls : std::vector<WallFootprint>{}) {
         if (footprint.wallIndex >= wallPaths.size()) continue;
         wallPaths[footprint.wallIndex].addPolygon(toScene(footprint.outline));
         wallPaths[footprint.wallIndex].closeSubpath();
@@ -372,9 +384,43 @@ void FloorScene::addElements() {
     for (const ReferenceMeasurement& ref : building.references) addPoint(ref.id, ref.floor, xy(ref.position), ElementKind::Reference);
     for (const ReferenceWalk& walk : building.walks)  // over walls and doors, under the point markers
         if (walk.floor == m_floorId)
-            if (QGraphicsItem* item = addWalkDrawing(*this, walk, kOpeningZ + 1, kLabelZ)) grow(item);
+            if (QGraphicsItem* item = addWalkDrawing(*this, walk, kOpeningZ + 1)) {
+                grow(item);
+                addLabel(QString::fromStdString(walk.id), toScene(walk.waypoints.front().position),
+                         kindColour(ElementKind::Walk).darker(140), kWalkLabel, kWalkDotRadius);
+            }
     for (const GroundTruthPoint& gt : building.groundTruth) addPoint(gt.id, gt.floor, xy(gt.position), ElementKind::GroundTruth);
     m_contentRect = content;
+}
+
+const FloorFootprints* FloorScene::wallFootprints(const Floor& floor) {
+    // Joining the walls is the costly part of a rebuild (hundreds of milliseconds for a floor of
+    // a thousand walls): only redone when the walls, or the height their footprints take,
+    // changed, and for a large floor in the background so that opening and editing stay quick.
+    if (m_footprints && m_footprintWalls == floor.walls && m_footprintHeight == floor.height) return &*m_footprints;
+    if (floor.walls.size() < kWallsJoinedInBackground) {
+        m_footprints = computeWallFootprints(floor);
+        m_footprintWalls = floor.walls;
+        m_footprintHeight = floor.height;
+        return &*m_footprints;
+    }
+    if (!m_footprintJob.isRunning()) {
+        // On a copy: the document may change while the job runs. When it is done the scene is
+        // drawn again, which starts the next job if the walls have changed in the meantime.
+        Floor copy = floor;
+        m_footprintJob.setFuture(QtConcurrent::run([copy = std::move(copy)] {
+            return std::make_pair(computeWallFootprints(copy), copy);
+        }));
+    }
+    return nullptr;
+}
+
+void FloorScene::onFootprintsJoined() {
+    auto [footprints, floor] = m_footprintJob.result();
+    m_footprints = std::move(footprints);
+    m_footprintWalls = std::move(floor.walls);
+    m_footprintHeight = floor.height;
+    rebuild();
 }
 
 void FloorScene::addOverlays() {
@@ -382,6 +428,7 @@ void FloorScene::addOverlays() {
         auto* item = addPolygon(polygon, QPen(colour, 0), colour);
         item->setOpacity(0.7);
         item->setZValue(kHeatmapZ);
+        m_overlayItems.push_back(item);
     }
     if (!m_navTriangles.empty()) {
         QPainterPath path;
@@ -389,18 +436,30 @@ void FloorScene::addOverlays() {
             path.addPolygon(triangle);
             path.closeSubpath();
         }
-        addShape(*this, path, cosmetic(QColor(0, 150, 90, 110)), QColor(0, 200, 120, 40), kNavMeshZ, {});
+        m_overlayItems.push_back(addShape(*this, path, cosmetic(QColor(0, 150, 90, 110)), QColor(0, 200, 120, 40), kNavMeshZ, {}));
     }
     if (!m_gridPoints.empty()) {
         QPainterPath path;
         for (const QPointF& p : m_gridPoints) path.addRect(QRectF(p - QPointF(0.03, 0.03), QSizeF(0.06, 0.06)));
-        addShape(*this, path, Qt::NoPen, QColor(0, 90, 200, 150), kNavMeshZ + 1, {});
+        m_overlayItems.push_back(addShape(*this, path, Qt::NoPen, QColor(0, 90, 200, 150), kNavMeshZ + 1, {}));
     }
     if (!m_route.isEmpty()) {
         QPainterPath path;
         path.addPolygon(m_route);
-        addShape(*this, path, cosmetic(QColor(230, 0, 120), 4), Qt::NoBrush, kOverlayZ + 1, {});
+        m_overlayItems.push_back(addShape(*this, path, cosmetic(QColor(230, 0, 120), 4), Qt::NoBrush, kOverlayZ + 1, {}));
     }
+}
+
+void FloorScene::rebuildOverlays() {
+    // Not built yet: the first rebuild() draws them. The overlays carry no ids and no labels, so
+    // the rest of the drawing stands as it is.
+    if (!m_built) return;
+    for (QGraphicsItem* item : m_overlayItems) {
+        removeItem(item);
+        delete item;
+    }
+    m_overlayItems.clear();
+    addOverlays();
 }
 
 void FloorScene::applySelection() {
@@ -447,29 +506,33 @@ std::vector<std::string> FloorScene::elementsInside(const QRectF& sceneRect) con
 }
 
 void FloorScene::setNavMeshOverlay(std::vector<QPolygonF> triangles) {
+    if (triangles.empty() && m_navTriangles.empty()) return;
     m_navTriangles = std::move(triangles);
-    rebuild();
+    rebuildOverlays();
 }
 
 void FloorScene::setNavGridOverlay(std::vector<QPointF> points) {
+    if (points.empty() && m_gridPoints.empty()) return;
     m_gridPoints = std::move(points);
-    rebuild();
+    rebuildOverlays();
 }
 
 void FloorScene::setHeatmapOverlay(std::vector<std::pair<QPolygonF, QColor>> cells) {
+    if (cells.empty() && m_heatCells.empty()) return;
     m_heatCells = std::move(cells);
-    rebuild();
+    rebuildOverlays();
 }
 
 void FloorScene::setRouteOverlay(const QPolygonF& route) {
+    if (route.isEmpty() && m_route.isEmpty()) return;
     m_route = route;
-    rebuild();
+    rebuildOverlays();
 }
 
 void FloorScene::setShowFaintFloors(bool show) {
     if (show == m_showFaint) return;
     m_showFaint = show;
-    rebuild();
+    if (m_built) rebuild();
 }
 
 QRectF FloorScene::contentRect() const { return m_contentRect; }
@@ -502,6 +565,12 @@ void FloorScene::layOutLabels() {
             // A room's name: centred, else just clear of a marker on the centre, above or below.
             const double dodge = size.height() / 2 + kAccessPointRadius * pixelsPerMetre + 2;
             request.offsets = {{0, 0}, {0, -dodge}, {0, dodge}};
+        } else if (label.priority == kWalkLabel) {
+            // Beside the first waypoint, at any zoom (the band shows where the walk is): up and
+            // right, else down and right, else up and left.
+            const double dx = label.markerRadius * pixelsPerMetre + size.width() / 2 + 4;
+            const double dy = label.markerRadius * pixelsPerMetre + size.height() / 2 + 2;
+            request.offsets = {{dx, -dy}, {dx, dy}, {-dx, -dy}};
         } else if (label.priority >= kAccessPointLabel && markerPixels < kSmallestLabelledMarkerPixels) {
             request.offsets.clear();  // no position to take: hidden at this zoom
         } else if (label.priority == kPoiLabel) {

@@ -7,11 +7,15 @@
 // edit goes through the document's commands. The selection is kept as element ids so that it
 // survives rebuilds.
 
+#include <QFutureWatcher>
 #include <QGraphicsScene>
 #include <QHash>
 #include <QImage>
 #include <QTransform>
 
+#include <libfloor/geometry/wall_footprints.hpp>
+
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,12 +30,22 @@ class FloorScene : public QGraphicsScene {
 public:
     static constexpr int kIdRole = 0;  // QGraphicsItem::data: the element id (QString)
 
+    // Draws nothing until the first rebuild(), so that a window over many floors builds only the
+    // floors that are shown.
     FloorScene(Document& document, std::string floorId, QObject* parent = nullptr);
+    ~FloorScene() override;
+
+    // Floors with this many walls or more have their walls joined in a worker thread.
+    static constexpr std::size_t kWallsJoinedInBackground = 300;
 
     const std::string& floorId() const { return m_floorId; }
     Document& document() const { return m_document; }
 
     void rebuild();
+    // False until the first rebuild().
+    bool isBuilt() const { return m_built; }
+    // True while the walls show as plain quads because their joins are still being computed.
+    bool wallJoinsPending() const { return m_wallsAsQuads; }
 
     const std::vector<std::string>& selectedIds() const { return m_selected; }
     void setSelectedIds(std::vector<std::string> ids);
@@ -68,6 +82,10 @@ private:
     void addFaintFloor(const std::string& floorId, const QColor& colour);
     void addElements();
     void addOverlays();
+    void rebuildOverlays();
+    // The joined walls of `floor` when known, else null (and they are being computed).
+    const FloorFootprints* wallFootprints(const Floor& floor);
+    void onFootprintsJoined();
     void applySelection();
     // A label for an element at `anchor` (scene); `markerRadius` (metres) is the size of the
     // element's marker, which the label sits beside; rooms (radius 0) sit centred and dodge
@@ -92,6 +110,14 @@ private:
     std::vector<std::pair<QPolygonF, QColor>> m_heatCells;
     QPolygonF m_route;
     bool m_showFaint = true;
+    bool m_built = false;
+    bool m_wallsAsQuads = false;  // the last rebuild had no joins for the walls yet
+    std::vector<QGraphicsItem*> m_overlayItems;  // owned by the scene; replaced without a full rebuild
+    // The wall joins of the last rebuild and the walls they were computed from.
+    std::optional<FloorFootprints> m_footprints;
+    std::vector<Wall> m_footprintWalls;
+    double m_footprintHeight = 0.0;
+    QFutureWatcher<std::pair<FloorFootprints, Floor>> m_footprintJob;
     QRectF m_contentRect;
     QRectF m_backgroundRect;
     QHash<QString, QImage> m_backgroundCache;

@@ -13,12 +13,16 @@
 #include <QScrollBar>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace libfloor::editor {
 namespace {
 
 constexpr double kPickPixels = 6.0;
+// Fit margins (pixels): all round, and at the bottom the scale bar's plate.
+constexpr double kFitMarginPixels = 12.0;
+constexpr double kScaleBarPixels = 36.0;
 
 // A "nice" length (1, 2 or 5 times a power of ten) close to `metres`.
 double niceLength(double metres) {
@@ -67,6 +71,7 @@ double FloorView::pickTolerance() const { return kPickPixels / zoomFactor(); }
 void FloorView::zoomBy(double factor) {
     const double next = zoomFactor() * factor;
     if (next < 0.2 || next > 2000.0) return;
+    m_autoFit = false;
     scale(factor, factor);
     m_scene->setLabelTransform(transform());
 }
@@ -74,8 +79,27 @@ void FloorView::zoomBy(double factor) {
 void FloorView::zoomToFit() {
     const QRectF content = m_scene->contentRect();
     if (content.isEmpty()) return;
-    fitInView(content.adjusted(-1, -1, 1, 1), Qt::KeepAspectRatio);
+    // By hand rather than fitInView: the bottom band is the scale bar's, which would cover the
+    // plan's lowest edge.
+    const QRectF viewport = this->viewport()->rect();
+    const double width = viewport.width() - 2 * kFitMarginPixels;
+    const double height = viewport.height() - kFitMarginPixels - kScaleBarPixels;
+    if (width <= 0 || height <= 0) return;
+    const double pixelsPerMetre = std::clamp(std::min(width / content.width(), height / content.height()), 0.2, 2000.0);
+    setTransform(QTransform::fromScale(pixelsPerMetre, pixelsPerMetre));
+    // The content's centre sits in the middle of the band above the scale bar.
+    centerOn(content.center() + QPointF(0, (kScaleBarPixels - kFitMarginPixels) / 2 / pixelsPerMetre));
     m_scene->setLabelTransform(transform());
+}
+
+void FloorView::fitUntilUserZooms() {
+    m_autoFit = true;
+    zoomToFit();
+}
+
+void FloorView::resizeEvent(QResizeEvent* event) {
+    QGraphicsView::resizeEvent(event);
+    if (m_autoFit) zoomToFit();
 }
 
 Vec2 FloorView::snappedAt(QPoint viewPosition, Qt::KeyboardModifiers modifiers) const {
@@ -104,6 +128,7 @@ void FloorView::wheelEvent(QWheelEvent* event) {
 void FloorView::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::MiddleButton || (m_spaceHeld && event->button() == Qt::LeftButton)) {
         m_panning = true;
+        m_autoFit = false;
         m_panOrigin = event->position().toPoint();
         setCursor(Qt::ClosedHandCursor);
         return;

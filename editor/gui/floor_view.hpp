@@ -36,7 +36,11 @@ public:
     double zoomFactor() const;
 
     void zoomBy(double factor);
+    // Fits the floor's content, with room for the scale bar below it.
     void zoomToFit();
+    // Fits now and after every resize of the view (the window and its docks settling, scroll
+    // bars coming and going) until the user zooms or pans.
+    void fitUntilUserZooms();
 
     // The point a view-relative position maps to, snapped for the active tool.
     Vec2 snappedAt(QPoint viewPosition, Qt::KeyboardModifiers modifiers) const;
@@ -51,6 +55,7 @@ protected:
     void keyReleaseEvent(QKeyEvent* event) override;
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     ToolEvent makeEvent(QMouseEvent* event) const;
@@ -62,6 +67,7 @@ private:
     std::optional<QPointF> m_snapMarker;  // scene point of the last snap
     bool m_panning = false;
     bool m_spaceHeld = false;
+    bool m_autoFit = false;
     QPoint m_panOrigin;
 };
 

@@ -206,27 +206,45 @@ void MainWindow::createActions() {
 
     QToolBar* tools = addToolBar(QStringLiteral("Tools"));
     tools->setObjectName(QStringLiteral("tools"));
-    const QList<QPair<QString, QKeySequence>> shortcuts{
-        {QStringLiteral("Select"), Qt::Key_S},       {QStringLiteral("Wall"), Qt::Key_W},
-        {QStringLiteral("Door"), Qt::Key_D},         {QStringLiteral("Window"), Qt::Key_N},
-        {QStringLiteral("Floor area"), Qt::Key_F},   {QStringLiteral("Floor cut-out"), Qt::Key_X},
-        {QStringLiteral("Room"), Qt::Key_R},         {QStringLiteral("Stair"), Qt::Key_T},
-        {QStringLiteral("Elevator"), Qt::Key_E},     {QStringLiteral("poi"), Qt::Key_I},
-        {QStringLiteral("access-point"), Qt::Key_A}, {QStringLiteral("beacon"), Qt::Key_B},
-        {QStringLiteral("reference"), Qt::Key_M},    {QStringLiteral("ground-truth"), Qt::Key_G},
-        {QStringLiteral("walk"), Qt::Key_K},
-        {QStringLiteral("Calibrate background"), QKeySequence()}, {QStringLiteral("Move background"), QKeySequence()},
-        {QStringLiteral("Route"), Qt::Key_U}};
-    for (const auto& [name, key] : shortcuts) {
-        QAction* action = tools->addAction(name);
+    // The tool's name (its key for selectTool; the point tools are named by their element kind)
+    // and the words the toolbar shows.
+    struct ToolButton {
+        QString name;
+        QString label;
+        QKeySequence key;
+    };
+    const QList<ToolButton> buttons{
+        {QStringLiteral("Select"), QStringLiteral("Select"), Qt::Key_S},
+        {QStringLiteral("Wall"), QStringLiteral("Wall"), Qt::Key_W},
+        {QStringLiteral("Door"), QStringLiteral("Door"), Qt::Key_D},
+        {QStringLiteral("Window"), QStringLiteral("Window"), Qt::Key_N},
+        {QStringLiteral("Floor area"), QStringLiteral("Floor area"), Qt::Key_F},
+        {QStringLiteral("Floor cut-out"), QStringLiteral("Floor cut-out"), Qt::Key_X},
+        {QStringLiteral("Room"), QStringLiteral("Room"), Qt::Key_R},
+        {QStringLiteral("Stair"), QStringLiteral("Stair"), Qt::Key_T},
+        {QStringLiteral("Elevator"), QStringLiteral("Elevator"), Qt::Key_E},
+        {QStringLiteral("poi"), QStringLiteral("POI"), Qt::Key_I},
+        {QStringLiteral("access-point"), QStringLiteral("Access point"), Qt::Key_A},
+        {QStringLiteral("beacon"), QStringLiteral("Beacon"), Qt::Key_B},
+        {QStringLiteral("reference"), QStringLiteral("Reference"), Qt::Key_M},
+        {QStringLiteral("ground-truth"), QStringLiteral("Ground truth"), Qt::Key_G},
+        {QStringLiteral("walk"), QStringLiteral("Walk"), Qt::Key_K},
+        {QStringLiteral("Calibrate background"), QStringLiteral("Calibrate background"), QKeySequence()},
+        {QStringLiteral("Move background"), QStringLiteral("Move background"), QKeySequence()},
+        {QStringLiteral("Route"), QStringLiteral("Route"), Qt::Key_U}};
+    for (const ToolButton& button : buttons) {
+        QAction* action = tools->addAction(button.label);
+        action->setObjectName(QStringLiteral("tool ") + button.name);
         action->setCheckable(true);
-        action->setData(name);
-        action->setShortcut(key);
-        action->setToolTip(QStringLiteral("%1 (%2)").arg(name, key.toString()));
+        action->setData(button.name);
+        action->setShortcut(button.key);
+        action->setToolTip(button.key.isEmpty() ? button.label : QStringLiteral("%1 (%2)").arg(button.label, button.key.toString()));
         m_toolActions->addAction(action);
-        connect(action, &QAction::triggered, this, [this, name = name] { selectTool(name); });
+        connect(action, &QAction::triggered, this, [this, name = button.name] { selectTool(name); });
     }
 
+    // The drawing options get a row of their own: next to the tools they would not fit 1400 pixels.
+    addToolBarBreak();
     QToolBar* draw = addToolBar(QStringLiteral("Drawing"));
     draw->setObjectName(QStringLiteral("drawing"));
     auto* thickness = new QDoubleSpinBox;
@@ -323,6 +341,8 @@ void MainWindow::rebuildViews() {
     }
     m_views.clear();
     m_stale.clear();
+    // Scenes are drawn when their floor is first shown (setCurrentFloor): a site of many floors
+    // opens at the cost of one.
     for (const Floor& floor : m_document->building().floors) {
         auto* scene = new FloorScene(*m_document, floor.id);
         auto* view = new FloorView(scene, &m_snap);
@@ -330,6 +350,7 @@ void MainWindow::rebuildViews() {
         connect(scene, &FloorScene::selectionIdsChanged, this, &MainWindow::onSelectionChanged);
         m_stack->addWidget(view);
         m_views[floor.id] = view;
+        m_stale[floor.id] = true;
     }
     m_isolateFloor->clear();
     m_isolateFloor->addItem(QStringLiteral("All floors"), QString());
@@ -339,7 +360,6 @@ void MainWindow::rebuildViews() {
     if (m_view3d) m_view3d->setIsolatedFloor({});
     refreshOverlays();
     setCurrentFloor(current.empty() && !m_document->building().floors.empty() ? m_document->building().floors.front().id : current);
-    for (auto& [id, view] : m_views) QTimer::singleShot(0, view, [view] { view->zoomToFit(); });
 }
 
 FloorView* MainWindow::currentView() const {
@@ -360,8 +380,11 @@ void MainWindow::setCurrentFloor(const std::string& floorId) {
     const auto it = m_views.find(floorId);
     if (it == m_views.end()) return;
     if (m_stale[floorId]) {
+        const bool first = !it->second->floorScene()->isBuilt();
         it->second->floorScene()->rebuild();
         m_stale[floorId] = false;
+        // Fitted once drawn, and again as the window settles until the user zooms or pans.
+        if (first) it->second->fitUntilUserZooms();
     }
     if (FloorView* old = currentView(); old && old != it->second) old->setTool(nullptr);
     m_stack->setCurrentWidget(it->second);

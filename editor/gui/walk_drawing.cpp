@@ -6,7 +6,6 @@
 #include "gui/scene_coordinates.hpp"
 
 #include <QGraphicsPathItem>
-#include <QGraphicsSimpleTextItem>
 #include <QPainterPath>
 #include <QPainterPathStroker>
 #include <QPen>
@@ -14,12 +13,12 @@
 namespace libfloor::editor {
 namespace {
 
-constexpr double kBandWidth = 0.3;   // metres: wide enough to pick, narrow enough to see the plan
-constexpr double kDotRadius = 0.14;  // metres
+constexpr double kBandWidth = 0.3;  // metres: wide enough to pick, narrow enough to see the plan
+constexpr double kDotRadius = kWalkDotRadius;
 
 }  // namespace
 
-QGraphicsItem* addWalkDrawing(QGraphicsScene& scene, const ReferenceWalk& walk, double z, double labelZ) {
+QGraphicsItem* addWalkDrawing(QGraphicsScene& scene, const ReferenceWalk& walk, double z) {
     if (walk.waypoints.empty()) return nullptr;
     QPainterPath line;
     line.moveTo(toScene(walk.waypoints.front().position));
@@ -48,14 +47,6 @@ QGraphicsItem* addWalkDrawing(QGraphicsScene& scene, const ReferenceWalk& walk, 
     QPainterPath dots;
     for (const Waypoint& w : walk.waypoints) dots.addEllipse(toScene(w.position), kDotRadius * 0.6, kDotRadius * 0.6);
     scene.addPath(dots, Qt::NoPen, colour)->setZValue(z + 0.2);
-
-    auto* label = scene.addSimpleText(QString::fromStdString(walk.id));
-    label->setBrush(colour.darker(140));
-    label->setFlag(QGraphicsItem::ItemIgnoresTransformations);
-    label->setPos(toScene(walk.waypoints.front().position));
-    // Beside the first waypoint, up and to the right (pixels: the label ignores the zoom).
-    label->setTransform(QTransform::fromTranslate(6, -label->boundingRect().height() - 4));
-    label->setZValue(labelZ);
     return item;
 }
 

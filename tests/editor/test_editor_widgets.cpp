@@ -20,6 +20,7 @@
 #include "gui/scene_coordinates.hpp"
 
 #include <libfloor/generate/building_generator.hpp>
+#include <libfloor/geometry/wall_footprints.hpp>
 #include <libfloor/import/ilc_import.hpp>
 #include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/validate/validate.hpp>
@@ -36,6 +37,9 @@
 #include <QDir>
 #include <QFile>
 #include <QGraphicsItem>
+#include <QGraphicsPathItem>
+#include <QGraphicsSimpleTextItem>
+#include <QToolBar>
 #include <QSet>
 #include <QTemporaryDir>
 #include <QFileInfo>
@@ -646,6 +650,145 @@ private slots:
         // Zooming back out hides the second label again.
         view()->zoomBy(20.0 / view()->zoomFactor());
         QVERIFY(!scene->visibleLabels().contains("Desk B"));
+    }
+
+    void walkLabelsTakePartInTheLabelPlacement() {
+        const std::string input = std::string(FLOOR_SOURCE_DIR) + "/tests/editor/cases/edit-walk/input.floorplan.json";
+        QVERIFY(m_window->openFile(QString::fromStdString(input)));
+        QCoreApplication::processEvents();
+        FloorScene* scene = view()->floorScene();
+        view()->zoomBy(20.0 / view()->zoomFactor());
+        QVERIFY2(scene->visibleLabels().contains("walk-1"), qPrintable(scene->visibleLabels().join(", ")));
+        const auto walkLabelRect = [&] {
+            for (QGraphicsItem* item : scene->items())
+                if (auto* text = dynamic_cast<QGraphicsSimpleTextItem*>(item); text && text->text() == "walk-1")
+                    return text->deviceTransform(view()->viewportTransform()).mapRect(text->boundingRect());
+            return QRectF();
+        };
+        const QRectF alone = walkLabelRect();
+        // A point of interest whose name lies where the walk's id would go first (up and to the
+        // right of the first waypoint): the id moves to a free spot instead of covering it.
+        const Vec2 first = document().building().walks[0].waypoints.front().position;
+        PointOfInterest kiosk;
+        kiosk.name = "Information kiosk";
+        kiosk.position = {first.x + 1.2, first.y + 1.3};
+        QVERIFY(addElement(document(), kiosk, "F0").isEmpty());
+        QCoreApplication::processEvents();
+        view()->zoomBy(20.0 / view()->zoomFactor());
+        const QStringList shown = scene->visibleLabels();
+        QVERIFY2(shown.contains("walk-1") && shown.contains("Information kiosk"), qPrintable(shown.join(", ")));
+        QVERIFY(walkLabelRect() != alone);  // moved off its first spot
+        std::vector<std::pair<QString, QRectF>> rects;
+        for (QGraphicsItem* item : scene->items()) {
+            auto* text = dynamic_cast<QGraphicsSimpleTextItem*>(item);
+            if (!text || !text->isVisible()) continue;
+            rects.emplace_back(text->text(), text->deviceTransform(view()->viewportTransform()).mapRect(text->boundingRect()));
+        }
+        for (std::size_t a = 0; a < rects.size(); ++a)
+            for (std::size_t b = a + 1; b < rects.size(); ++b)
+                QVERIFY2(!rects[a].second.intersects(rects[b].second),
+                         qPrintable(rects[a].first + QStringLiteral(" covers ") + rects[b].first));
+    }
+
+    void toolsAreNamedInWordsAndDrawingOptionsHaveTheirOwnRow() {
+        const QList<QPair<QString, QString>> named{{"poi", "POI"},           {"access-point", "Access point"},
+                                                   {"beacon", "Beacon"},     {"reference", "Reference"},
+                                                   {"ground-truth", "Ground truth"}, {"walk", "Walk"}};
+        auto* tools = m_window->findChild<QToolBar*>(QStringLiteral("tools"));
+        QVERIFY(tools);
+        for (const auto& [key, label] : named) {
+            QAction* action = m_window->findChild<QAction*>(QStringLiteral("tool ") + key);
+            QVERIFY2(action, qPrintable(key));
+            QCOMPARE(action->text(), label);
+            QVERIFY(tools->actions().contains(action));
+            // The key still selects the tool, and the button shows it.
+            m_window->selectTool(key);
+            QVERIFY(action->isChecked());
+            QCOMPARE(view()->tool()->name(), key);
+        }
+        for (QAction* action : tools->actions())
+            QVERIFY2(action->text().isEmpty() || action->text().front().isUpper(), qPrintable(action->text()));
+        auto* drawing = m_window->findChild<QToolBar*>(QStringLiteral("drawing"));
+        QVERIFY(drawing);
+        QVERIFY(m_window->toolBarBreak(drawing));
+        // At the window's 1400 pixels every option of the row is on screen, none behind the » menu.
+        m_window->resize(1400, 900);
+        QCoreApplication::processEvents();
+        for (const char* name : {"wallThickness", "wallMaterial"}) {
+            auto* widget = drawing->findChild<QWidget*>(QString::fromLatin1(name));
+            QVERIFY2(widget && widget->isVisible(), name);
+            QVERIFY(drawing->rect().contains(widget->geometry()));
+        }
+    }
+
+    void floorScenesAreDrawnWhenFirstShownAndShowTheirOwnFloor() {
+        QVERIFY(m_window->openFile(QString::fromLatin1(FLOOR_SOURCE_DIR "/samples/museum/museum.floorplan.json")));
+        QCoreApplication::processEvents();
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        const std::vector<Floor>& floors = document().building().floors;
+        QVERIFY(floors.size() >= 3);
+        const QList<FloorView*> views = m_window->findChildren<FloorView*>();
+        QCOMPARE(static_cast<std::size_t>(views.size()), floors.size());
+        QCOMPARE(std::count_if(views.begin(), views.end(), [](FloorView* v) { return v->floorScene()->isBuilt(); }), std::ptrdiff_t{1});
+        QVERIFY(view()->floorScene()->isBuilt());
+        // A change on a floor not shown yet is there when it is shown.
+        PointOfInterest desk;
+        desk.name = "Late desk";
+        desk.position = {1.0, 1.0};
+        QVERIFY(addElement(document(), desk, floors.back().id).isEmpty());
+        for (auto floor = floors.rbegin(); floor != floors.rend(); ++floor) {
+            m_window->setCurrentFloor(floor->id);
+            QCoreApplication::processEvents();
+            FloorScene* scene = view()->floorScene();
+            QCOMPARE(scene->floorId(), floor->id);
+            QVERIFY(scene->isBuilt());
+            QSet<QString> ids;
+            for (QGraphicsItem* item : scene->items()) ids.insert(item->data(FloorScene::kIdRole).toString());
+            for (const Floor& other : floors)
+                for (const Wall& wall : other.walls)
+                    QCOMPARE(ids.contains(QString::fromStdString(wall.id)), other.id == floor->id);
+            QCOMPARE(scene->visibleLabels().contains("Late desk"), floor->id == floors.back().id);
+            // Fitted when first drawn: the whole floor is in the view.
+            QVERIFY(view()->mapToScene(view()->viewport()->rect()).boundingRect().contains(scene->contentRect()));
+            // ...and its lowest edge stays above the scale bar in the bottom-left corner.
+            QVERIFY(view()->mapFromScene(scene->contentRect().bottomLeft()).y() <= view()->viewport()->height() - 30);
+        }
+    }
+
+    void largeFloorsShowTheirWallsJoinedOnceTheWorkerIsDone() {
+        Building building;
+        building.id = "grid";
+        Floor floor;
+        floor.id = "F0";
+        for (std::size_t i = 0; i < FloorScene::kWallsJoinedInBackground + 20; ++i) {
+            Wall wall;
+            wall.id = "w" + std::to_string(i);
+            const double x = static_cast<double>(i % 20) * 3.0, y = static_cast<double>(i / 20) * 3.0;
+            wall.start = {x, y};
+            wall.end = {x + 3.0, y};  // chains of walls along each row, joined end to end
+            floor.walls.push_back(wall);
+        }
+        building.floors.push_back(floor);
+        m_window->setDocument(std::make_unique<Document>(building));
+        FloorScene* scene = view()->floorScene();
+        QVERIFY(scene->wallJoinsPending());
+        QTRY_VERIFY_WITH_TIMEOUT(!scene->wallJoinsPending(), 20000);
+        const FloorFootprints joined = computeWallFootprints(floor);
+        QCOMPARE(joined.walls.size(), floor.walls.size());
+        std::size_t checked = 0;
+        for (QGraphicsItem* item : scene->items()) {
+            auto* path = dynamic_cast<QGraphicsPathItem*>(item);
+            if (!path || item->data(FloorScene::kIdRole).toString() != QStringLiteral("w21")) continue;
+            QCOMPARE(path->path().boundingRect(), toScene(joined.walls[21].outline).boundingRect());
+            ++checked;
+        }
+        QCOMPARE(checked, std::size_t{1});
+        // A room added later reuses the joins: nothing is pending.
+        Room room;
+        room.name = "Hall";
+        room.points = {{0, 0}, {6, 0}, {6, 3}, {0, 3}};
+        QVERIFY(addElement(document(), room, "F0").isEmpty());
+        QVERIFY(!view()->floorScene()->wallJoinsPending());
     }
 
     void cameraFramingShowsTheWholeBuildingWithATightDepthRange() {
