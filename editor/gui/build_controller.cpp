@@ -34,7 +34,11 @@ void runBuild(QPromise<std::shared_ptr<BuiltMap>>& promise, const Building& buil
         map->ok = status == rt::Status::Ok;
         map->summary = map->ok ? "Built: " + std::to_string(result.counts.meshTriangles) + " mesh triangles, " +
                                      std::to_string(result.counts.gridVertices) + " grid vertices, " +
-                                     std::to_string(result.counts.modelledAccessPoints) + " modelled access points, " +
+                                     std::to_string(result.counts.modelledAccessPoints) + " modelled access points" +
+                                     (result.counts.empiricAccessPoints > 0
+                                          ? " (" + std::to_string(result.counts.empiricAccessPoints) + " empiric)"
+                                          : std::string()) +
+                                     ", " +
                                      std::to_string(map->bytes.size() / 1024) + " KiB"
                                : "The bundle was built but cannot be read back: " + map->bundle.detail();
     } else {

@@ -414,6 +414,11 @@ private slots:
         QTRY_VERIFY(m_window->builtMap() != nullptr);  // delivered through the event loop
         QVERIFY2(m_window->builtMap()->ok, m_window->builtMap()->summary.c_str());
         QVERIFY(!view()->floorScene()->navMeshOverlay().empty());
+        // The drawn access point has no references: the empiric model predicts it all the same.
+        QVERIFY2(QString::fromStdString(m_window->builtMap()->summary).contains(QStringLiteral("1 modelled access points (1 empiric)")),
+                 m_window->builtMap()->summary.c_str());
+        const std::vector<int> heard = m_window->builtMap()->audibleAccessPoints(-80.0);
+        QVERIFY(*std::max_element(heard.begin(), heard.end()) == 1);
         m_window->selectTool(QStringLiteral("Route"));
         click({2.0, 6.0});
         click({8.0, 2.0});
