@@ -70,6 +70,9 @@ public:
 
     void startBuild();
     void applyBuiltMap(std::shared_ptr<BuiltMap> map);
+    // File > Import GeoJSON / IMDF after its dialog: a GeoJSON file or an IMDF folder becomes a
+    // new unsaved document. On failure the importer's errors are shown and nothing changes.
+    bool importGeoJsonPath(const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -95,7 +98,6 @@ private:
     void importIlc();
     void importGeoJsonFile();
     void importImdfFolder();
-    void importGeoJsonPath(const QString& path);
     void exportGltf();
     void exportSvg();
     void setBackground();

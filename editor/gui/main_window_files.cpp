@@ -180,11 +180,11 @@ void MainWindow::importImdfFolder() {
     if (!folder.isEmpty()) importGeoJsonPath(folder);
 }
 
-void MainWindow::importGeoJsonPath(const QString& path) {
+bool MainWindow::importGeoJsonPath(const QString& path) {
     ImportResult result = importGeoJson(path.toStdString());
     if (!result.building) {
         QMessageBox::critical(this, QStringLiteral("Import failed"), describe(result.diagnostics, path));
-        return;
+        return false;
     }
     const std::size_t floors = result.building->floors.size();
     auto document = std::make_unique<Document>(std::move(*result.building));
@@ -192,6 +192,7 @@ void MainWindow::importGeoJsonPath(const QString& path) {
     setDocument(std::move(document));
     showStatus(QStringLiteral("Imported %1 floors from %2 (%3 notes); save it as a floorplan")
                    .arg(floors).arg(path).arg(result.diagnostics.size()));
+    return true;
 }
 
 void MainWindow::exportGltf() {

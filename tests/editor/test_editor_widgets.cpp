@@ -435,6 +435,21 @@ private slots:
         QCOMPARE(document().undoStack()->count(), 0);  // building, routing and overlays change nothing
     }
 
+    void importingAnImdfFolderGivesAnUnsavedDocumentShownFloorByFloor() {
+        QVERIFY(m_window->importGeoJsonPath(QStringLiteral(FLOOR_SOURCE_DIR "/tests/data/geojson/imdf-venue")));
+        const Building& building = document().building();
+        QCOMPARE(building.floors.size(), std::size_t{2});
+        QCOMPARE(building.floors[0].id, std::string("G"));
+        QCOMPARE(building.elevators.size(), std::size_t{1});
+        QVERIFY(document().isDirty());
+        QVERIFY(m_window->windowTitle().contains(QLatin1Char('*')));
+        QCOMPARE(view()->floorScene()->floorId(), std::string("G"));
+        QVERIFY(!building.floors[0].walls.empty());
+        m_window->setCurrentFloor("1");
+        QCOMPARE(view()->floorScene()->floorId(), std::string("1"));
+        QVERIFY(!hasErrors(document().diagnostics()));
+    }
+
     void coverageOverlayCountsTheAccessPointsHeard() {
         // The office's 8 access points are fitted to its reference measurements in the build.
         QVERIFY(m_window->openFile(QStringLiteral(FLOOR_SOURCE_DIR "/samples/office/office.floorplan.json")));
