@@ -79,6 +79,9 @@ void BuildingView3D::setBuilding(const Building& building) {
         if (part.meshClass == MeshClass::Elevator)
             for (const Elevator& elevator : building.elevators)
                 if (elevator.id == part.elementId) range.servedFloors = elevator.floors;
+        if (part.meshClass == MeshClass::Stair || part.meshClass == MeshClass::Escalator)
+            for (const Stair& stair : building.stairs)
+                if (stair.id == part.elementId && stair.upperFloor != part.floorId) range.upperFloor = stair.upperFloor;
         Bounds& floorBounds = m_floorBounds[part.floorId];
         for (const auto& triangle : part.triangles) {
             if (triangle[0] >= part.vertices.size() || triangle[1] >= part.vertices.size() || triangle[2] >= part.vertices.size()) continue;
@@ -90,6 +93,7 @@ void BuildingView3D::setBuilding(const Building& building) {
                 const QVector3D q(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
                 m_buildingBounds.add(q);
                 if (range.servedFloors.empty()) floorBounds.add(q);
+                if (!range.upperFloor.empty()) m_floorBounds[range.upperFloor].add(q);
                 // A shaft counts for each floor it serves, as far as it is drawn with that floor.
                 for (const std::string& served : range.servedFloors)
                     if (const auto storey = m_storeys.find(served); storey != m_storeys.end())
@@ -139,7 +143,7 @@ void BuildingView3D::frameShownPart() {
 }
 
 bool BuildingView3D::shown(const Range& range) const {
-    return m_isolated.empty() || range.floorId == m_isolated ||
+    return m_isolated.empty() || range.floorId == m_isolated || range.upperFloor == m_isolated ||
            std::find(range.servedFloors.begin(), range.servedFloors.end(), m_isolated) != range.servedFloors.end();
 }
 

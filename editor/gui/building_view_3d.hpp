@@ -50,6 +50,9 @@ private:
         // An elevator shaft is one part (tagged with its lowest floor) through every floor it
         // stops at: with one of those floors isolated it is drawn cut to that floor's storey.
         std::vector<std::string> servedFloors;
+        // A stair, escalator or ramp is tagged with its lower floor; with its upper floor
+        // isolated it is drawn whole too, so the opening it climbs through is not an empty hole.
+        std::string upperFloor;
     };
     // The storey of a floor in absolute z: from the bottom of its slab to its height.
     struct Storey {
