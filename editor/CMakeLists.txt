@@ -55,6 +55,7 @@ add_library(floor_editor_gui STATIC
     gui/opening_tool.cpp
     gui/plan_label.cpp
     gui/point_tool.cpp
+    gui/point_chain_tool.cpp
     gui/polygon_tool.cpp
     gui/property_panel.cpp
     gui/property_table.cpp

@@ -24,57 +24,13 @@ QString nameOf(PolygonTool::Target target) {
 
 }  // namespace
 
-PolygonTool::PolygonTool(Target target, QObject* parent) : Tool(nameOf(target), parent), m_target(target) {}
+PolygonTool::PolygonTool(Target target, QObject* parent) : PointChainTool(nameOf(target), parent), m_target(target) {}
 
-void PolygonTool::deactivate() {
-    m_points.clear();
-    Tool::deactivate();
+bool PolygonTool::finishesAt(Vec2 point) const {
+    return m_points.size() >= 3 && distance(point, m_points.front()) < view()->pickTolerance();
 }
 
-std::optional<Vec2> PolygonTool::anchor() const {
-    if (m_points.empty()) return std::nullopt;
-    return m_points.back();
-}
-
-void PolygonTool::mousePressed(const ToolEvent& event) {
-    if (event.button == Qt::RightButton) {
-        close();
-        return;
-    }
-    if (event.button != Qt::LeftButton) return;
-    if (m_points.size() >= 3 && distance(event.snapped, m_points.front()) < view()->pickTolerance()) {
-        close();
-        return;
-    }
-    if (!m_points.empty() && distance(event.snapped, m_points.back()) < 1e-6) return;
-    m_points.push_back(event.snapped);
-    updatePreview();
-}
-
-void PolygonTool::mouseMoved(const ToolEvent& event) {
-    m_mouse = event.snapped;
-    updatePreview();
-}
-
-void PolygonTool::mouseDoubleClicked(const ToolEvent&) { close(); }
-
-bool PolygonTool::keyPressed(QKeyEvent* event) {
-    switch (event->key()) {
-    case Qt::Key_Return:
-    case Qt::Key_Enter: close(); return true;
-    case Qt::Key_Backspace:
-        if (!m_points.empty()) m_points.pop_back();
-        updatePreview();
-        return true;
-    case Qt::Key_Escape:
-        m_points.clear();
-        view()->setPreview({});
-        return true;
-    default: return false;
-    }
-}
-
-void PolygonTool::close() {
+void PolygonTool::finish() {
     if (m_points.size() < 3) {
         if (!m_points.empty()) emit status(QStringLiteral("%1: a polygon needs at least three points").arg(name()));
         return;
@@ -105,8 +61,7 @@ void PolygonTool::close() {
         break;
     }
     }
-    m_points.clear();
-    view()->setPreview({});
+    dropChain();
     emit status(error.isEmpty() ? QStringLiteral("%1 added").arg(name()) : error);
 }
 

@@ -11,47 +11,6 @@
 
 namespace libfloor::editor {
 
-void StairTool::deactivate() {
-    m_points.clear();
-    Tool::deactivate();
-}
-
-std::optional<Vec2> StairTool::anchor() const {
-    if (m_points.empty()) return std::nullopt;
-    return m_points.back();
-}
-
-void StairTool::mousePressed(const ToolEvent& event) {
-    if (event.button == Qt::RightButton) {
-        finish();
-        return;
-    }
-    if (event.button != Qt::LeftButton) return;
-    if (!m_points.empty() && distance(m_points.back(), event.snapped) < 1e-6) return;
-    m_points.push_back(event.snapped);
-    updatePreview();
-}
-
-void StairTool::mouseMoved(const ToolEvent& event) {
-    m_mouse = event.snapped;
-    updatePreview();
-}
-
-void StairTool::mouseDoubleClicked(const ToolEvent&) { finish(); }
-
-bool StairTool::keyPressed(QKeyEvent* event) {
-    if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) {
-        finish();
-        return true;
-    }
-    if (event->key() == Qt::Key_Escape) {
-        m_points.clear();
-        view()->setPreview({});
-        return true;
-    }
-    return false;
-}
-
 void StairTool::finish() {
     const std::vector<Vec2> points = std::move(m_points);
     m_points.clear();

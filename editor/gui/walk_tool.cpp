@@ -27,51 +27,7 @@ std::vector<Waypoint> timedWaypoints(const std::vector<Vec2>& points, double spe
 }
 
 WalkTool::WalkTool(const DrawDefaults& defaults, QObject* parent)
-    : Tool(QStringLiteral("walk"), parent), m_defaults(defaults) {}
-
-void WalkTool::deactivate() {
-    m_points.clear();
-    Tool::deactivate();
-}
-
-std::optional<Vec2> WalkTool::anchor() const {
-    if (m_points.empty()) return std::nullopt;
-    return m_points.back();
-}
-
-void WalkTool::mousePressed(const ToolEvent& event) {
-    if (event.button == Qt::RightButton) {
-        finish();
-        return;
-    }
-    if (event.button != Qt::LeftButton) return;
-    if (!m_points.empty() && distance(event.snapped, m_points.back()) < 1e-6) return;
-    m_points.push_back(event.snapped);
-    updatePreview();
-}
-
-void WalkTool::mouseMoved(const ToolEvent& event) {
-    m_mouse = event.snapped;
-    updatePreview();
-}
-
-void WalkTool::mouseDoubleClicked(const ToolEvent&) { finish(); }
-
-bool WalkTool::keyPressed(QKeyEvent* event) {
-    switch (event->key()) {
-    case Qt::Key_Return:
-    case Qt::Key_Enter: finish(); return true;
-    case Qt::Key_Backspace:
-        if (!m_points.empty()) m_points.pop_back();
-        updatePreview();
-        return true;
-    case Qt::Key_Escape:
-        m_points.clear();
-        view()->setPreview({});
-        return true;
-    default: return false;
-    }
-}
+    : PointChainTool(QStringLiteral("walk"), parent), m_defaults(defaults) {}
 
 void WalkTool::finish() {
     if (m_points.size() < 2) {
@@ -85,8 +41,7 @@ void WalkTool::finish() {
     walk.waypoints = timedWaypoints(m_points, kWalkingSpeed);
     std::string added;
     const QString error = addElement(scene->document(), walk, {}, &added);
-    m_points.clear();
-    view()->setPreview({});
+    dropChain();
     if (error.isEmpty()) scene->setSelectedIds({added});
     emit status(error.isEmpty() ? QStringLiteral("walk %1 added: %2 waypoints over %3 s")
                                       .arg(QString::fromStdString(added))

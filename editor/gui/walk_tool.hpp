@@ -2,7 +2,7 @@
 #pragma once
 
 #include "gui/draw_defaults.hpp"
-#include "gui/tool.hpp"
+#include "gui/point_chain_tool.hpp"
 
 #include <libfloor/model/building.hpp>
 
@@ -14,27 +14,19 @@ namespace libfloor::editor {
 // distance at walking speed (the first waypoint at 0 ms); edit them in the property panel to
 // match a survey log. Enter, double-click or right-click finishes (two waypoints at least),
 // Backspace takes the last waypoint back, Escape drops the walk.
-class WalkTool : public Tool {
+class WalkTool : public PointChainTool {
     Q_OBJECT
 public:
     static constexpr double kWalkingSpeed = 1.2;  // m/s
 
     explicit WalkTool(const DrawDefaults& defaults, QObject* parent = nullptr);
 
-    void deactivate() override;
-    void mousePressed(const ToolEvent& event) override;
-    void mouseMoved(const ToolEvent& event) override;
-    void mouseDoubleClicked(const ToolEvent& event) override;
-    bool keyPressed(QKeyEvent* event) override;
-    std::optional<Vec2> anchor() const override;
 
 private:
-    void finish();
-    void updatePreview();
+    void finish() override;
+    void updatePreview() override;
 
     const DrawDefaults& m_defaults;
-    std::vector<Vec2> m_points;
-    Vec2 m_mouse;
 };
 
 // Waypoints through `points` with times by distance at `speed` m/s, strictly ascending.
