@@ -5,17 +5,37 @@
 
 namespace libfloor::editor {
 
+namespace {
+
+QPolygonF sceneTriangle(const rt::NavMeshView& mesh, const rt::NavTriangle& t) {
+    QPolygonF polygon;
+    for (std::uint32_t v : t.v) polygon << QPointF(mesh.vertices[v].x, -mesh.vertices[v].y);
+    return polygon;
+}
+
+// The floor's mesh triangles, each coloured by the mean of a value at its three corners.
+template <typename ValueAtVertex>
+std::vector<std::pair<QPolygonF, QColor>> colouredTriangles(const rt::NavMeshView& mesh, int floor, ValueAtVertex valueAt,
+                                                            QColor (*colour)(double)) {
+    std::vector<std::pair<QPolygonF, QColor>> cells;
+    for (const rt::NavTriangle& t : mesh.triangles) {
+        if (t.floor != floor) continue;
+        double sum = 0.0;
+        for (std::uint32_t v : t.v) sum += valueAt(v);
+        cells.emplace_back(sceneTriangle(mesh, t), colour(sum / 3.0));
+    }
+    return cells;
+}
+
+}  // namespace
+
 std::vector<QPolygonF> BuiltMap::navTriangles(const std::string& floorId) const {
     std::vector<QPolygonF> triangles;
     const int floor = ok ? bundle.floorIndex(floorId) : -1;
     if (floor < 0) return triangles;
     const rt::NavMeshView& mesh = bundle.navMesh();
-    for (const rt::NavTriangle& t : mesh.triangles) {
-        if (t.floor != floor) continue;
-        QPolygonF polygon;
-        for (std::uint32_t v : t.v) polygon << QPointF(mesh.vertices[v].x, -mesh.vertices[v].y);
-        triangles.push_back(polygon);
-    }
+    for (const rt::NavTriangle& t : mesh.triangles)
+        if (t.floor == floor) triangles.push_back(sceneTriangle(mesh, t));
     return triangles;
 }
 
@@ -35,25 +55,13 @@ std::vector<QPointF> BuiltMap::gridPoints(const std::string& floorId) const {
 
 std::vector<std::pair<QPolygonF, QColor>> BuiltMap::heatmap(const std::string& floorId,
                                                            const std::string& accessPointId) const {
-    std::vector<std::pair<QPolygonF, QColor>> cells;
     const int floor = ok ? bundle.floorIndex(floorId) : -1;
     const auto& aps = bundle.accessPoints();
     const auto ap = std::find_if(aps.begin(), aps.end(), [&](const rt::BundleAccessPoint& a) { return a.id == accessPointId; });
     const rt::WifiPredictionView& predictions = bundle.meshPredictions();
-    if (floor < 0 || ap == aps.end() || predictions.pointCount == 0) return cells;
+    if (floor < 0 || ap == aps.end() || predictions.pointCount == 0) return {};
     const auto apIndex = static_cast<std::uint32_t>(ap - aps.begin());
-    const rt::NavMeshView& mesh = bundle.navMesh();
-    for (const rt::NavTriangle& t : mesh.triangles) {
-        if (t.floor != floor) continue;
-        QPolygonF polygon;
-        double sum = 0.0;
-        for (std::uint32_t v : t.v) {
-            polygon << QPointF(mesh.vertices[v].x, -mesh.vertices[v].y);
-            sum += predictions.at(v, apIndex);
-        }
-        cells.emplace_back(polygon, rssiColour(sum / 3.0));
-    }
-    return cells;
+    return colouredTriangles(bundle.navMesh(), floor, [&](std::uint32_t v) { return predictions.at(v, apIndex); }, rssiColour);
 }
 
 std::vector<int> BuiltMap::audibleAccessPoints(double thresholdDbm) const {
@@ -67,22 +75,11 @@ std::vector<int> BuiltMap::audibleAccessPoints(double thresholdDbm) const {
 }
 
 std::vector<std::pair<QPolygonF, QColor>> BuiltMap::coverage(const std::string& floorId, double thresholdDbm) const {
-    std::vector<std::pair<QPolygonF, QColor>> cells;
     const int floor = ok ? bundle.floorIndex(floorId) : -1;
-    if (floor < 0 || bundle.meshPredictions().pointCount == 0) return cells;
+    if (floor < 0 || bundle.meshPredictions().pointCount == 0) return {};
     const std::vector<int> counts = audibleAccessPoints(thresholdDbm);
-    const rt::NavMeshView& mesh = bundle.navMesh();
-    for (const rt::NavTriangle& t : mesh.triangles) {
-        if (t.floor != floor) continue;
-        QPolygonF polygon;
-        double sum = 0.0;
-        for (std::uint32_t v : t.v) {
-            polygon << QPointF(mesh.vertices[v].x, -mesh.vertices[v].y);
-            sum += v < counts.size() ? counts[v] : 0;
-        }
-        cells.emplace_back(polygon, coverageColour(sum / 3.0));
-    }
-    return cells;
+    return colouredTriangles(bundle.navMesh(), floor,
+                             [&](std::uint32_t v) { return v < counts.size() ? counts[v] : 0.0; }, coverageColour);
 }
 
 QColor coverageColour(double accessPoints) {
