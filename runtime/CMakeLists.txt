@@ -57,6 +57,7 @@ add_library(floor_runtime STATIC
     src/sensors/orientation_filter.cpp
     src/sensors/pdr_evaluation.cpp
     src/sensors/quaternion.cpp
+    src/sensors/rotation_heading.cpp
     src/sensors/sensor_events.cpp
     src/sensors/step_detector.cpp
     src/sensors/step_length.cpp

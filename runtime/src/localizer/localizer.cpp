@@ -103,6 +103,8 @@ bool Localizer::push(const SensorEvent& event) {
         const double t = inertialSeconds(gyro->time);
         m_lastInertialS = std::max(m_lastInertialS, t);
         m_turns.pushGyroscope(t, gyro->value);
+    } else if (const auto* rot = std::get_if<RotationVectorEvent>(&event)) {
+        if (m_config.useRotationVector) m_rotation.push(inertialSeconds(rot->time), rot->value);
     } else if (const auto* mag = std::get_if<MagnetometerEvent>(&event)) {
         if (m_turns.orientation().initialized())
             m_compass.pushMagnetometer(inertialSeconds(mag->time), mag->value, m_turns.orientation().upInDevice(),
@@ -132,7 +134,11 @@ void Localizer::runUpdate(std::int64_t tMs, bool step, double strength) {
     obs.motion.headingChange = m_turns.takeHeadingChange();
 
     const double nowS = m_lastInertialS;
-    if (const auto& c = m_compass.last(); c && c->stable && nowS - c->tS <= static_cast<double>(m_config.compassMaxAgeMs) * 1e-3)
+    if (const auto azimuth = m_rotation.take(nowS, m_config.rotationVectorMaxAgeS))
+        obs.motion.absoluteHeading = planHeadingOfAzimuth(*azimuth, m_map.northAngleRad);
+    // The rotation vector already holds the compass: weighing the eCompass too would count it twice.
+    if (const auto& c = m_compass.last();
+        !obs.motion.absoluteHeading && c && c->stable && nowS - c->tS <= static_cast<double>(m_config.compassMaxAgeMs) * 1e-3)
         obs.compassHeading = c->headingRad;
 
     if (m_lastActivity && nowS - m_lastActivity->tS <= 2.0) {

@@ -26,6 +26,43 @@ void stepLengthFor(const MotionInput& input, NavSurfaceClass ground, const Local
 
 namespace {
 
+double stepLengthOf(const Particle& particle, const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config,
+                    RandomStream& random) noexcept {
+    double mean = 0.0, sigma = 0.0;
+    stepLengthFor(input, ground, config, mean, sigma);
+    if (input.step && ground != NavSurfaceClass::Stair) mean *= particle.stepScale;  // a tread is a tread
+    return mean + sigma * random.normal();
+}
+
+}  // namespace
+
+void drawSensorErrors(Particle& particle, const LocalizerConfig& config, RandomStream& random) noexcept {
+    particle.headingBias = static_cast<float>(config.headingBiasSigmaRad * random.normal());
+    particle.stepScale = static_cast<float>(
+        std::clamp(1.0 + config.stepScaleSigma * random.normal(), config.stepScaleMin, config.stepScaleMax));
+}
+
+namespace {
+
+// Where the particle's heading goes this update before noise: the rotation vector's direction
+// plus its bias (which first wanders a little), or the previous heading turned by the gyroscope.
+double headingBase(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    if (!input.absoluteHeading) return particle.heading + input.headingChange;
+    particle.headingBias = static_cast<float>(wrapHeading(particle.headingBias + config.headingBiasWalkRad * random.normal()));
+    return *input.absoluteHeading + particle.headingBias;
+}
+
+double headingNoise(const MotionInput& input, const LocalizerConfig& config) noexcept {
+    return input.absoluteHeading ? config.absoluteHeadingSigmaRad : config.turnSigmaRad;
+}
+
+// The gait wanders slowly too; only steps inform it.
+void walkStepScale(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    if (!input.step || config.stepScaleWalk <= 0.0) return;
+    particle.stepScale = static_cast<float>(
+        std::clamp(particle.stepScale + config.stepScaleWalk * random.normal(), config.stepScaleMin, config.stepScaleMax));
+}
+
 // Probabilistic step detection (L9068): only a share `strength` of the particles takes the step.
 MotionInput sampledInput(const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
     MotionInput sampled = input;
@@ -39,10 +76,11 @@ bool predictOnMesh(Particle& particle, const MotionInput& input, const Localizer
                    const NavMeshLocator& locator, const LocalizerMap& map, RandomStream& random) noexcept {
     const MotionInput in = sampledInput(input, config, random);
     const NavTriangle& triangle = map.mesh.triangles[particle.cell];
-    double mean = 0.0, sigma = 0.0;
-    stepLengthFor(in, static_cast<NavSurfaceClass>(triangle.surfaceClass), config, mean, sigma);
-    const double d = mean + sigma * random.normal();
-    double heading = wrapHeading(particle.heading + in.headingChange + config.turnSigmaRad * random.normal());
+    walkStepScale(particle, in, config, random);
+    const double d = stepLengthOf(particle, in, static_cast<NavSurfaceClass>(triangle.surfaceClass), config, random);
+    const float biasBefore = particle.headingBias;
+    const double base = headingBase(particle, in, config, random);
+    double heading = wrapHeading(base + headingNoise(in, config) * random.normal());
     for (int attempt = 0;; ++attempt) {
         const double tx = particle.x + d * std::cos(heading);
         const double ty = particle.y + d * std::sin(heading);
@@ -60,8 +98,11 @@ bool predictOnMesh(Particle& particle, const MotionInput& input, const Localizer
         // Only on stairs: on level ground a blocked move is the evidence that sorts out wrong
         // headings (retrying everywhere doubled the median error of unknown starts).
         const auto ground = static_cast<NavSurfaceClass>(triangle.surfaceClass);
-        if (attempt >= config.blockedRetries || (ground != NavSurfaceClass::Stair && ground != NavSurfaceClass::Landing)) return false;
-        heading = wrapHeading(particle.heading + in.headingChange + config.retryTurnSigmaRad * random.normal());
+        if (attempt >= config.blockedRetries || (ground != NavSurfaceClass::Stair && ground != NavSurfaceClass::Landing)) {
+            particle.headingBias = biasBefore;  // "unchanged" (the caller may keep it)
+            return false;
+        }
+        heading = wrapHeading(base + config.retryTurnSigmaRad * random.normal());
     }
 }
 
@@ -69,11 +110,10 @@ bool predictOnGrid(Particle& particle, const MotionInput& input, const Localizer
                    RandomStream& random) noexcept {
     const NavGridView& grid = map.grid;
     const MotionInput in = sampledInput(input, config, random);
-    particle.heading = wrapHeading(particle.heading + in.headingChange + config.turnSigmaRad * random.normal());
-    double mean = 0.0, sigma = 0.0;
+    particle.heading = wrapHeading(headingBase(particle, in, config, random) + headingNoise(in, config) * random.normal());
+    walkStepScale(particle, in, config, random);
     // Stairs are slowed down edge by edge below (×2.5), so the walk length is the level one.
-    stepLengthFor(in, NavSurfaceClass::Floor, config, mean, sigma);
-    const double walk = std::abs(mean + sigma * random.normal());
+    const double walk = std::abs(stepLengthOf(particle, in, NavSurfaceClass::Floor, config, random));
 
     std::uint32_t v = particle.cell;
     double walked = particle.distanceError;

@@ -25,7 +25,8 @@ constexpr std::uint64_t kRecoveryStream = 0x5245534545440000ull;
 ParticleFilter::ParticleFilter(const LocalizerMap& map, const LocalizerConfig& config)
     : m_map(map), m_config(config), m_locator(map.mesh), m_sampler(map.mesh), m_elevators(buildElevatorIndex(map.mesh)),
       m_cluster(map, config.clusterCellM, config.clusterRadiusM), m_runner(config.threads), m_random(config.seed),
-      m_smoother(config.smoothingLag) {
+      m_smoother(config.smoothingLag),
+      m_wifiModel{config.wifiSigmaDb, config.wifiOutlierCap, config.wifiEffectiveAps, config.wifiUnheardDbm} {
     if (m_config.particleCount == 0) m_config.particleCount = 1;
     if (m_config.transition == TransitionModel::GridRandomWalk && (!map.hasGrid || map.grid.vertices.empty()))
         m_config.transition = TransitionModel::Mesh;  // checkLocalizerMap reports it; never walk a missing grid
@@ -53,6 +54,8 @@ Particle ParticleFilter::uniformParticle(std::mt19937_64& random) const {
     p.heading = wrapAngle(uniformFrom(random) * kTwoPi);
     p.floor = floorOfHeight(m_map, p.z);
     p.zAnchor = p.z;
+    RandomStream errors(random(), 0, 0);
+    drawSensorErrors(p, m_config, errors);
     return p;
 }
 
@@ -64,6 +67,7 @@ void ParticleFilter::initializeUniform() {
         p.weight = 1.0 / static_cast<double>(n);
     }
     m_initialized = true;
+    m_awaitingFirstScan = m_config.wifiInitialization;
     m_baroReference.reset();
     m_smoother.clear();
     computeEstimate(m_estimate.tMs);
@@ -108,12 +112,15 @@ bool ParticleFilter::initializeAt(double x, double y, int floor, std::optional<d
             p = centre;
         }
         p.heading = headingRad ? wrapAngle(*headingRad) : wrapAngle(uniformFrom(m_random) * kTwoPi);
+        RandomStream errors(m_random(), 0, 0);
+        drawSensorErrors(p, m_config, errors);
         p.floor = floorOfHeight(m_map, p.z);
         p.zAnchor = p.z;
         p.weight = 1.0 / static_cast<double>(n);
     }
     m_particles.swap(particles);
     m_initialized = true;
+    m_awaitingFirstScan = false;
     m_baroReference.reset();
     m_smoother.clear();
     computeEstimate(m_estimate.tMs);
@@ -135,7 +142,7 @@ void ParticleFilter::prepareWifi(const WifiObservation& observation, std::span<c
     const bool grid = m_config.transition == TransitionModel::GridRandomWalk;
     const WifiPredictionView& view = grid ? m_map.gridPredictions : m_map.meshPredictions;
     if (particles.data() == m_particles.data()) {  // a new scan
-        m_wifi.begin(view, observation);
+        m_wifi.begin(view, observation, m_wifiModel);
         m_wifiFilled = 0;
     }
     for (const Particle& p : particles) {
@@ -155,6 +162,11 @@ void ParticleFilter::prepareWifi(const WifiObservation& observation, std::span<c
 double ParticleFilter::wifiSquaredResidual(const Particle& p) const noexcept {
     if (m_config.transition == TransitionModel::GridRandomWalk) return m_wifi.squaredResidual(p.cell);
     return m_wifi.squaredResidual(m_map.mesh.triangles[p.cell].v, p.barycentric);
+}
+
+double ParticleFilter::wifiLogLikelihood(const Particle& p, double& squared) const noexcept {
+    if (m_config.transition == TransitionModel::GridRandomWalk) return m_wifi.logLikelihood(p.cell, m_wifiModel, squared);
+    return m_wifi.logLikelihood(m_map.mesh.triangles[p.cell].v, p.barycentric, m_wifiModel, squared);
 }
 
 void ParticleFilter::update(const FilterObservations& obs) {
@@ -182,6 +194,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
     // ---- prediction
     LocalizerConfig motionConfig = m_config;
     motionConfig.turnSigmaRad *= m_turnBoost;  // raised for one update after a deadlock (L9247)
+    motionConfig.absoluteHeadingSigmaRad *= m_turnBoost;
     m_turnBoost = 1.0;
     // Only what the evaluation compares against: the height (activity) and the distance to the
     // destination (navigation prior) before the move; copying whole particles cost 10 % of an update.
@@ -226,7 +239,6 @@ void ParticleFilter::update(const FilterObservations& obs) {
     m_report.wifiUsed = useWifi;
     m_report.compassUsed = m_config.useCompass && obs.compassHeading.has_value();
     if (m_report.compassUsed) m_report.compassHeading = *obs.compassHeading;
-    const double wifiScale = 0.5 / (m_config.wifiSigmaDb * m_config.wifiSigmaDb);
     const double apCount = static_cast<double>(std::max<std::size_t>(1, m_wifi.apCount()));
     const bool useBle = m_config.useBle && !obs.ble.empty();
     const bool useGps = m_config.useGps && obs.gps.has_value();
@@ -251,8 +263,8 @@ void ParticleFilter::update(const FilterObservations& obs) {
                 ll += gaussianLog(m_baroResidual[i], m_config.barometerSigmaM);
             }
             if (useWifi) {
-                const double squared = wifiSquaredResidual(p);
-                ll -= squared * wifiScale;
+                double squared = 0.0;
+                ll += wifiLogLikelihood(p, squared);
                 m_wifiRms[i] = std::sqrt(squared / apCount);
             }
             if (useBle) {
@@ -314,7 +326,16 @@ void ParticleFilter::update(const FilterObservations& obs) {
     m_blockedStreak = blockedShare >= m_config.lostZeroShare ? m_blockedStreak + 1 : 0;
     m_report.lost = m_blockedStreak >= 2 || m_wifiMisses >= m_config.lostWifiScans ||
                     m_barometerMisses >= m_config.lostBarometerUpdates;
-    if (!m_report.lost && m_config.recover && useWifi && m_config.wifiReseedShare > 0.0) {
+    if (useWifi && m_awaitingFirstScan) {
+        // Unknown start: the uniform cloud knew nothing, so the whole cloud is drawn from what
+        // the first scan says, over every floor (the barometer has nothing to say yet).
+        m_awaitingFirstScan = false;
+        FilterObservations forStart;
+        forStart.compassHeading = obs.compassHeading;
+        forStart.wifi = obs.wifi;
+        reseed(n, forStart, std::nullopt);
+        m_report.reseeded = n;
+    } else if (!m_report.lost && m_config.recover && useWifi && m_config.wifiReseedShare > 0.0) {
         FilterObservations forReseed;
         forReseed.compassHeading = obs.compassHeading;
         forReseed.wifi = obs.wifi;
@@ -372,11 +393,11 @@ void ParticleFilter::reseed(std::size_t count, const FilterObservations& obs, st
     std::vector<Particle> pool(candidates);
     for (Particle& p : pool) p = uniformParticle(m_random);
     if (obs.wifi) prepareWifi(*obs.wifi, pool);
-    const double wifiScale = 0.5 / (m_config.wifiSigmaDb * m_config.wifiSigmaDb);
     std::vector<double> ll(candidates, 0.0);
     double maxLog = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < candidates; ++k) {
-        if (obs.wifi) ll[k] -= wifiSquaredResidual(pool[k]) * wifiScale;
+        double squared = 0.0;
+        if (obs.wifi) ll[k] += wifiLogLikelihood(pool[k], squared);
         if (climb && totalWeight > 0.0) ll[k] += gaussianLog(pool[k].z - (zReference + *climb), m_config.barometerSigmaM);
         maxLog = std::max(maxLog, ll[k]);
     }

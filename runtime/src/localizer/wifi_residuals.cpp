@@ -2,11 +2,14 @@
 #include <libfloor_rt/localizer/wifi_residuals.hpp>
 
 #include <algorithm>
+#include <limits>
 
 namespace libfloor::rt {
 
-void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation& observation) {
+void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation& observation, const WifiLikelihoodModel& model) {
     m_view = view;
+    m_model = model;
+    m_unheard = model.unheardDbm > static_cast<double>(view.threshold);
     m_apIndex.clear();
     m_measured.clear();
     for (const ApReading& r : observation.readings) {
@@ -31,19 +34,35 @@ void WifiResiduals::markPoint(std::uint32_t point) {
     m_stamp[point] = m_scan;
     m_rowOf[point] = static_cast<std::uint32_t>(m_marked.size());
     m_marked.push_back(point);
-    m_rows.resize(m_marked.size() * m_apIndex.size());
+    m_rows.resize(m_marked.size() * stride());
 }
 
 void WifiResiduals::fillRow(std::size_t i) noexcept {
     const std::uint32_t p = m_marked[i];
-    float* out = m_rows.data() + i * m_apIndex.size();
+    float* out = m_rows.data() + i * stride();
+    const double scale = 0.5 / (m_model.sigmaDb * m_model.sigmaDb);
+    const double cap = m_model.outlierCap > 0.0 ? m_model.outlierCap : std::numeric_limits<double>::infinity();
+    double unheard = 0.0;
+    const auto addUnheard = [&](std::int8_t predicted) {
+        const double excess = static_cast<double>(predicted) - m_model.unheardDbm;
+        if (excess > 0.0) unheard += std::min(excess * excess * scale, cap);
+    };
     // Both the stored values of the point and the scan's APs ascend: one merge.
     std::uint32_t k = m_view.pointStart[p];
     const std::uint32_t end = m_view.pointStart[p + 1];
     for (std::size_t a = 0; a < m_apIndex.size(); ++a) {
-        while (k < end && m_view.accessPoint[k] < m_apIndex[a]) ++k;
-        const double predicted = (k < end && m_view.accessPoint[k] == m_apIndex[a]) ? m_view.rssi[k] : m_view.threshold;
+        while (k < end && m_view.accessPoint[k] < m_apIndex[a]) {
+            if (m_unheard) addUnheard(m_view.rssi[k]);
+            ++k;
+        }
+        const bool stored = k < end && m_view.accessPoint[k] == m_apIndex[a];
+        const double predicted = stored ? m_view.rssi[k] : m_view.threshold;
+        if (stored) ++k;
         out[a] = m_measured[a] - static_cast<float>(predicted);
+    }
+    if (m_unheard) {
+        for (; k < end; ++k) addUnheard(m_view.rssi[k]);
+        out[m_apIndex.size()] = static_cast<float>(unheard);
     }
 }
 
@@ -55,6 +74,47 @@ double WifiResiduals::squaredResidual(const std::uint32_t points[3], const float
         sum += r * r;
     }
     return sum;
+}
+
+namespace {
+
+double scanWeight(const WifiLikelihoodModel& model, std::size_t aps) noexcept {
+    if (model.effectiveAps <= 0.0 || aps == 0) return 1.0;
+    return std::min(1.0, model.effectiveAps / static_cast<double>(aps));
+}
+
+}  // namespace
+
+double WifiResiduals::logLikelihood(const std::uint32_t points[3], const float b[3], const WifiLikelihoodModel& model,
+                                    double& squared) const noexcept {
+    const std::span<const float> r0 = row(points[0]), r1 = row(points[1]), r2 = row(points[2]);
+    const double scale = 0.5 / (model.sigmaDb * model.sigmaDb);
+    const double cap = model.outlierCap > 0.0 ? model.outlierCap : std::numeric_limits<double>::infinity();
+    double sum = 0.0, penalty = 0.0;
+    for (std::size_t a = 0; a < r0.size(); ++a) {
+        const double r = b[0] * r0[a] + b[1] * r1[a] + b[2] * r2[a];
+        sum += r * r;
+        penalty += std::min(r * r * scale, cap);
+    }
+    if (m_unheard)
+        penalty += b[0] * unheardPenalty(points[0]) + b[1] * unheardPenalty(points[1]) + b[2] * unheardPenalty(points[2]);
+    squared = sum;
+    return -penalty * scanWeight(model, r0.size());
+}
+
+double WifiResiduals::logLikelihood(std::uint32_t point, const WifiLikelihoodModel& model, double& squared) const noexcept {
+    const double scale = 0.5 / (model.sigmaDb * model.sigmaDb);
+    const double cap = model.outlierCap > 0.0 ? model.outlierCap : std::numeric_limits<double>::infinity();
+    double sum = 0.0, penalty = 0.0;
+    const std::span<const float> r = row(point);
+    for (const float v : r) {
+        const double x = static_cast<double>(v) * v;
+        sum += x;
+        penalty += std::min(x * scale, cap);
+    }
+    penalty += unheardPenalty(point);
+    squared = sum;
+    return -penalty * scanWeight(model, r.size());
 }
 
 double WifiResiduals::squaredResidual(std::uint32_t point) const noexcept {

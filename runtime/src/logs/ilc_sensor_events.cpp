@@ -20,12 +20,13 @@ std::optional<int> floorFromName(std::string_view name) noexcept {
 
 SensorEventLog toSensorEvents(const IlcWalk& walk) {
     SensorEventLog log;
-    log.events.reserve(walk.accelerometer.size() + walk.gyroscope.size() + walk.magneticField.size() +
+    log.events.reserve(walk.accelerometer.size() + walk.gyroscope.size() + walk.magneticField.size() + walk.rotationVector.size() +
                        walk.wifiScans.size() + walk.beacons.size() + walk.waypoints.size());
     const auto at = [](std::int64_t tMs) { return SensorTime{tMs, std::nullopt}; };
     for (const IlcSensorSample& s : walk.accelerometer) log.events.emplace_back(AccelerometerEvent{at(s.tMs), s.values});
     for (const IlcSensorSample& s : walk.gyroscope) log.events.emplace_back(GyroscopeEvent{at(s.tMs), s.values});
     for (const IlcSensorSample& s : walk.magneticField) log.events.emplace_back(MagnetometerEvent{at(s.tMs), s.values});
+    for (const IlcSensorSample& s : walk.rotationVector) log.events.emplace_back(RotationVectorEvent{at(s.tMs), s.values});
     for (const IlcWifiScan& scan : walk.wifiScans) {
         WifiScanEvent e{at(scan.tMs), {}};
         e.readings.reserve(scan.readings.size());

@@ -99,6 +99,24 @@ struct Reader {
         else emit(MagnetometerEvent{t, v});
     }
 
+    // AHRS: pitch, roll, yaw in degrees, then the rotation vector's x, y, z (quaternion
+    // components 2-4); only the rotation vector is kept, the angles are derived from it.
+    void rotation(const LineFields& f) {
+        if (!count(f, 9, 10)) return;  // accuracy is optional
+        SensorTime t;
+        double appS = 0.0;
+        if (!seconds(f.at[1], appS, t.tMs) || !sensorSeconds(f.at[2], t.sensorNs)) return;
+        std::array<double, 3> v{};
+        for (std::size_t i = 0; i < 3; ++i) {
+            if (!number(f.at[6 + i], v[i])) return;
+        }
+        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1.0 + 1e-6) {
+            skip(LogSkipReason::BadValue);
+            return;
+        }
+        emit(RotationVectorEvent{t, v});
+    }
+
     void pressure(const LineFields& f) {
         if (!count(f, 4, 5)) return;
         BarometerEvent e;
@@ -228,6 +246,7 @@ struct Reader {
         if (type == "ACCE") vectorRecord(f, 0);
         else if (type == "GYRO") vectorRecord(f, 1);
         else if (type == "MAGN") vectorRecord(f, 2);
+        else if (type == "AHRS") rotation(f);
         else if (type == "PRES") pressure(f);
         else if (type == "WIFI") wifi(f);
         else if (type == "BLE4") ble(f);

@@ -61,6 +61,8 @@ void formatInto(std::string& s, const SensorEvent& event) {
                 appendVector(s, e.time, "GYR", e.value);
             } else if constexpr (std::is_same_v<T, MagnetometerEvent>) {
                 appendVector(s, e.time, "MAG", e.value);
+            } else if constexpr (std::is_same_v<T, RotationVectorEvent>) {
+                appendVector(s, e.time, "ROT", e.value);
             } else if constexpr (std::is_same_v<T, BarometerEvent>) {
                 s += "BAR ";
                 appendNumber(s, e.pressureHpa);
@@ -175,11 +177,15 @@ bool readVector(LineParser& p, const LineFields& f, SensorTime& t, std::array<do
 std::optional<SensorEvent> parseRecord(LineParser& p, const LineFields& f, std::int64_t tMs, std::string_view line) {
     const std::string_view type = f.at[1];
     SensorTime time{tMs, std::nullopt};
-    if (type == "ACC" || type == "GYR" || type == "MAG") {
+    if (type == "ACC" || type == "GYR" || type == "MAG" || type == "ROT") {
         std::array<double, 3> v{};
         if (!readVector(p, f, time, v)) return std::nullopt;
         if (type == "ACC") return AccelerometerEvent{time, v};
         if (type == "GYR") return GyroscopeEvent{time, v};
+        if (type == "ROT") {
+            if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1.0 + 1e-6) return p.skip(LogSkipReason::BadValue);
+            return RotationVectorEvent{time, v};
+        }
         return MagnetometerEvent{time, v};
     }
     if (type == "BAR") {

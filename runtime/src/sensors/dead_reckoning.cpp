@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/dead_reckoning.hpp>
 
+#include <libfloor_rt/sensors/rotation_heading.hpp>
 #include <libfloor_rt/sensors/turn_detector.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace libfloor::rt {
 
@@ -35,6 +37,7 @@ PdrTrack runPdr(const SensorEventLog& log, const PdrConfig& config) {
     StepDetector detector(config.steps);
     StepLengthEstimator lengths(config.stepLength);
     TurnDetector turns(config.orientation);
+    RotationHeading rotation;
     PdrPoint current;
     bool started = false;
 
@@ -53,7 +56,16 @@ PdrTrack runPdr(const SensorEventLog& log, const PdrConfig& config) {
                     return;
                 }
                 const StepLength length = lengths.onStep(step);
-                current.headingRad += turns.takeHeadingChange();
+                const double turn = turns.takeHeadingChange();
+                // East is the track's +x axis, so north lies at +90°.
+                const std::optional<double> azimuth =
+                    rotation.take(static_cast<double>(acc->time.tMs) * 1e-3, config.rotationVectorMaxAgeS);
+                if (config.useRotationVector && azimuth) {
+                    current.headingRad = planHeadingOfAzimuth(*azimuth, std::numbers::pi / 2.0);
+                    ++track.rotationVectorSteps;
+                } else {
+                    current.headingRad += turn;
+                }
                 current.x += length.meanM * std::cos(current.headingRad);
                 current.y += length.meanM * std::sin(current.headingRad);
                 current.distanceM += length.meanM;
@@ -63,6 +75,9 @@ PdrTrack runPdr(const SensorEventLog& log, const PdrConfig& config) {
             });
         } else if (const auto* gyro = std::get_if<GyroscopeEvent>(&event)) {
             turns.pushGyroscope(seconds(gyro->time), gyro->value);
+        } else if (const auto* rot = std::get_if<RotationVectorEvent>(&event)) {
+            // On the log clock: the rotation vector's own timestamps need not share the others'.
+            if (config.useRotationVector) rotation.push(static_cast<double>(rot->time.tMs) * 1e-3, rot->value);
         }
     }
     track.pathLengthM = current.distanceM;

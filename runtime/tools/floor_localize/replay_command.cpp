@@ -47,7 +47,10 @@ struct ReplayOptions {
     std::size_t smoothLag = 0;
     std::string truthFloors = "auto";
     std::vector<std::string> disable;
-    double wifiSigma = 10.0;
+    double wifiSigma = LocalizerConfig{}.wifiSigmaDb;
+    double wifiCap = LocalizerConfig{}.wifiOutlierCap;
+    double wifiEffectiveAps = LocalizerConfig{}.wifiEffectiveAps;
+    double wifiUnheard = LocalizerConfig{}.wifiUnheardDbm;
     double wifiReseed = 0.02;
     std::string output;
     std::string plot;
@@ -130,6 +133,9 @@ int runReplayCommand(const ReplayOptions& o) {
     config.transition = o.transition == "grid" ? TransitionModel::GridRandomWalk : TransitionModel::Mesh;
     config.smoothingLag = o.smoothLag;
     config.wifiSigmaDb = o.wifiSigma;
+    config.wifiOutlierCap = o.wifiCap;
+    config.wifiEffectiveAps = o.wifiEffectiveAps;
+    config.wifiUnheardDbm = o.wifiUnheard;
     config.wifiReseedShare = o.wifiReseed;
     for (const std::string& d : o.disable) {
         if (d == "compass") config.useCompass = false;
@@ -139,6 +145,8 @@ int runReplayCommand(const ReplayOptions& o) {
         if (d == "ble") config.useBle = false;
         if (d == "gps") config.useGps = false;
         if (d == "recovery") config.recover = false;
+        if (d == "rotation-vector") config.useRotationVector = false;
+        if (d == "wifi-start") config.wifiInitialization = false;
     }
     Localizer localizer(map, config);
     if (localizer.status() != Status::Ok) {
@@ -293,11 +301,20 @@ void addReplayCommand(CLI::App& app) {
         ->check(CLI::IsMember({"auto", "index", "named"}));
     cmd->add_option("--wifi-sigma", options->wifiSigma, "σ of the Wi-Fi likelihood per access point, dB (thesis: 10)")
         ->check(CLI::Range(1.0, 50.0));
+    cmd->add_option("--wifi-cap", options->wifiCap, "Cap of each access point's r²/(2σ²) in the Wi-Fi likelihood (0: none)")
+        ->check(CLI::Range(0.0, 1000.0));
+    cmd->add_option("--wifi-effective-aps", options->wifiEffectiveAps,
+                    "A scan counts as at most this many independent access points (0: all)")
+        ->check(CLI::Range(0.0, 1000.0));
+    cmd->add_option("--wifi-unheard", options->wifiUnheard,
+                    "An access point predicted above this many dBm but not heard counts as heard at it (default: off)")
+        ->check(CLI::Range(-200.0, 0.0));
     cmd->add_option("--wifi-reseed", options->wifiReseed, "Share of particles drawn from every Wi-Fi scan's likelihood (0: off)")
         ->check(CLI::Range(0.0, 0.5));
-    cmd->add_option("--disable", options->disable, "Leave sensors or stages out: compass, activity, barometer, wifi, ble, gps, recovery")
+    cmd->add_option("--disable", options->disable,
+                    "Leave sensors or stages out: compass, activity, barometer, wifi, ble, gps, recovery, rotation-vector, wifi-start")
         ->delimiter(',')
-        ->check(CLI::IsMember({"compass", "activity", "barometer", "wifi", "ble", "gps", "recovery"}));
+        ->check(CLI::IsMember({"compass", "activity", "barometer", "wifi", "ble", "gps", "recovery", "rotation-vector", "wifi-start"}));
     cmd->add_option("-o,--output", options->output, "Track CSV (t_ms,x,y,z,floor,...), one row per update");
     cmd->add_option("--plot", options->plot, "SVG of the estimated and true paths on the plan and the error over time");
     cmd->add_flag("--json", options->json, "Print JSON instead of text");

@@ -136,6 +136,7 @@ TEST(MeshTransition, AMoveThroughAWallKeepsTheParticleInPlace) {
     LocalizerConfig config;
     config.turnSigmaRad = 0.0;
     config.stepSigmaM = 0.0;
+    config.stepScaleWalk = 0.0;  // the particle's gait stays at its scale of 1
     Particle p;
     p.x = 1.6;
     p.y = 0.5;

@@ -25,6 +25,7 @@
 #include <libfloor_rt/sensors/ble_observation.hpp>
 #include <libfloor_rt/sensors/ecompass.hpp>
 #include <libfloor_rt/sensors/gps_observation.hpp>
+#include <libfloor_rt/sensors/rotation_heading.hpp>
 #include <libfloor_rt/sensors/sensor_events.hpp>
 #include <libfloor_rt/sensors/step_detector.hpp>
 #include <libfloor_rt/sensors/turn_detector.hpp>
@@ -91,6 +92,7 @@ private:
 
     StepDetector m_steps;
     TurnDetector m_turns;
+    RotationHeading m_rotation;
     ECompass m_compass;
     BarometricAltimeter m_altimeter;
     ActivityDetector m_activity;

@@ -50,6 +50,24 @@ struct LocalizerConfig {
     double retryTurnSigmaRad = 0.2617993877991494;  // 15°
     double gridEdgeSigmaRad = 0.35;  // (3.25) edge choice around the compensated heading (ours)
 
+    // Heading from the phone's rotation vector where the log has one (ours, beyond the thesis:
+    // sensors/rotation_heading.hpp). A particle's heading is the rotation vector's walking
+    // direction plus its own bias: drawn N(0, headingBiasSigmaRad) when the particle is made (a
+    // disturbed compass, a phone not quite pointing ahead), wandering by headingBiasWalkRad per
+    // update, plus absoluteHeadingSigmaRad of noise per step. Without a rotation vector the
+    // gyroscope turns the heading as in the thesis.
+    bool useRotationVector = true;
+    double rotationVectorMaxAgeS = 0.5;
+    double headingBiasSigmaRad = 0.2617993877991494;      // 15°
+    double headingBiasWalkRad = 0.017453292519943295;     // 1° per update
+    double absoluteHeadingSigmaRad = 0.08726646259971647; // 5°
+    // Step length scale per particle (ours): level steps are stepM · scale, the scale drawn
+    // N(1, stepScaleSigma) within [min, max] and wandering by stepScaleWalk per step.
+    double stepScaleSigma = 0.15;
+    double stepScaleWalk = 0.01;
+    double stepScaleMin = 0.6;
+    double stepScaleMax = 1.5;
+
     // Evaluation.
     bool useCompass = true;
     double compassWidthRad = 1.0471975511965976;  // (2.21), 60° wide (L12688)
@@ -58,6 +76,13 @@ struct LocalizerConfig {
     double activityMatch = 0.6;      // κ_match (L12686)
     bool useWifi = true;
     double wifiSigmaDb = 10.0;       // σ_rssi per AP (L12685)
+    // Ours (localizer/wifi_residuals.hpp): the per-AP term r²/(2σ²) stops at this cap (0: none),
+    // and a scan counts as at most this many independent APs (0: every AP fully).
+    double wifiOutlierCap = 0.0;
+    double wifiEffectiveAps = 0.0;
+    // An AP the map predicts above this but the scan did not hear counts as a reading at this
+    // level (ours; at or below the bundle's prediction threshold: off).
+    double wifiUnheardDbm = -200.0;
     std::size_t wifiMinAps = 3;
     // Wi-Fi quality (5.2): the mean RSSI of the seen APs mapped onto [0, 1] between these;
     // Wi-Fi is not used below the cut-off (thresholds are ours: L9370 gives none).
@@ -93,6 +118,10 @@ struct LocalizerConfig {
     // that lost the walker finds back without waiting for the lost detector.
     double wifiReseedShare = 0.0;  // off: on six simulated office walks it made the median worse (2.3 vs 1.3 m)
     std::size_t reseedCandidatesPerParticle = 4;
+    // Unknown start (ours, beyond the thesis's uniform start): the first usable scan re-draws
+    // every particle from its likelihood over all floors (from reseedCandidatesPerParticle times
+    // as many uniform candidates), instead of waiting for the uniform cloud to collapse.
+    bool wifiInitialization = true;
 
     // Estimation.
     double clusterCellM = 1.0;

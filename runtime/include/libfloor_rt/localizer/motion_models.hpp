@@ -2,8 +2,10 @@
 #pragma once
 
 // The filter's transitions (thesis 4.4 and Chapter 3), one particle at a time:
-//  - predictOnMesh: (3.37) heading update by the gyroscope turn plus noise, then (3.35) a
-//    straight move by the step length (per ground type: tread on stairs) along the new heading,
+//  - predictOnMesh: (3.37) heading update by the gyroscope turn plus noise (or, ours, the
+//    rotation vector's walking direction plus the particle's slowly wandering bias), then (3.35)
+//    a straight move by the step length (per ground type: tread on stairs; on level ground
+//    scaled by the particle's gait) along the new heading,
 //    checked against the mesh: a target that is off the mesh or behind a wall is unreachable
 //    and the particle stays where it was (the caller gives it weight 0, L12676). Stairs change
 //    the height because the move crosses onto the stair's triangles.
@@ -21,6 +23,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace libfloor::rt {
@@ -35,7 +38,13 @@ struct MotionInput {
     bool step = false;           // a detected step; false: a forced update (µ = 0, L12681)
     double strength = 1.0;       // the step's probability (2.30)
     double headingChange = 0.0;  // gyroscope turn since the previous update, radians
+    // The walking direction from the rotation vector (plan radians), when the phone gives one:
+    // then the heading is this plus the particle's bias, and headingChange is not used.
+    std::optional<double> absoluteHeading;
 };
+
+// A new hypothesis's sensor errors (Particle::headingBias, stepScale), drawn from their priors.
+void drawSensorErrors(Particle& particle, const LocalizerConfig& config, RandomStream& random) noexcept;
 
 // The step length a particle on `ground` draws (mean and σ) for this update.
 void stepLengthFor(const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config, double& mean,

@@ -71,7 +71,7 @@ struct UpdateReport {
     double barometerBestResidualM = 0.0;  // smallest |particle climb − barometric climb|
     bool resampled = false;
     bool lost = false;               // the deadlock detector fired
-    std::size_t reseeded = 0;        // particles re-drawn by the recovery
+    std::size_t reseeded = 0;        // particles re-drawn by the recovery (or by the start from the first scan)
     std::size_t elevatorRides = 0;
     double effectiveSampleSize = 0.0;
 };
@@ -115,6 +115,7 @@ private:
     Particle uniformParticle(std::mt19937_64& random) const;
     void prepareWifi(const WifiObservation& observation, std::span<const Particle> particles);
     double wifiSquaredResidual(const Particle& p) const noexcept;
+    double wifiLogLikelihood(const Particle& p, double& squared) const noexcept;
     void reseed(std::size_t count, const FilterObservations& observations, std::optional<double> climb);
     void computeEstimate(std::int64_t tMs);
     double destinationAt(const Particle& p) const noexcept;
@@ -142,7 +143,9 @@ private:
     std::vector<std::uint32_t> m_ancestors;
     std::vector<float> m_destination;
 
+    WifiLikelihoodModel m_wifiModel;
     bool m_initialized = false;
+    bool m_awaitingFirstScan = false;  // uniform start: the first usable scan re-draws the whole cloud
     std::uint64_t m_update = 0;
     std::optional<double> m_baroReference;
     std::int64_t m_baroReferenceMs = 0;

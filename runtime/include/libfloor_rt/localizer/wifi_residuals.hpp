@@ -9,6 +9,12 @@
 //     log p = −Σ_ap (Σ_i b_i r_i,ap)² / (2σ²)      ((2.111), a Gaussian per AP).
 // Points are gathered serially (markPoint), the residual rows filled in parallel (fillRow, one
 // row per call, independent), the particles evaluated in parallel (rows are read only).
+//
+// The likelihood itself (ours, beyond (2.111)): a per-AP term that stops growing at `outlierCap`
+// (an access point moved, switched off, or modelled badly costs at most that much, instead of
+// outweighing every other AP), and the sum scaled by min(1, effectiveAps / APs in the scan): the
+// errors of one scan's APs are correlated (the same body, the same model errors nearby), so 60
+// APs do not carry 60 independent pieces of evidence.
 
 #include <libfloor_rt/map_bundle.hpp>
 #include <libfloor_rt/sensors/wifi_observation.hpp>
@@ -19,10 +25,20 @@
 
 namespace libfloor::rt {
 
+struct WifiLikelihoodModel {
+    double sigmaDb = 10.0;
+    double outlierCap = 0.0;     // cap of r²/(2σ²) per AP; 0 = none (pure Gaussian)
+    double effectiveAps = 0.0;   // 0 = every AP counts fully
+    // Access points the map predicts at a point but the scan did not hear (ours): each costs
+    // min((predicted − unheardDbm)², ...) like a reading at unheardDbm, when predicted above it.
+    // Off when unheardDbm is not above the predictions' threshold.
+    double unheardDbm = -200.0;
+};
+
 class WifiResiduals {
 public:
     // Starts a scan: forgets the previous scan's rows. `view` must stay valid until the next begin.
-    void begin(const WifiPredictionView& view, const WifiObservation& observation);
+    void begin(const WifiPredictionView& view, const WifiObservation& observation, const WifiLikelihoodModel& model = {});
 
     // Serial: makes sure point p gets a row.
     void markPoint(std::uint32_t point);
@@ -33,12 +49,22 @@ public:
     std::size_t apCount() const noexcept { return m_apIndex.size(); }
     // The residual row of a marked point (apCount() values).
     std::span<const float> row(std::uint32_t point) const noexcept {
-        return {m_rows.data() + static_cast<std::size_t>(m_rowOf[point]) * m_apIndex.size(), m_apIndex.size()};
+        return {m_rows.data() + static_cast<std::size_t>(m_rowOf[point]) * stride(), m_apIndex.size()};
+    }
+    // Σ over the point's unheard APs of min((predicted − unheard)²/(2σ²), cap); 0 when off.
+    float unheardPenalty(std::uint32_t point) const noexcept {
+        return m_unheard ? m_rows[static_cast<std::size_t>(m_rowOf[point]) * stride() + m_apIndex.size()] : 0.0f;
     }
 
     // Σ over APs of the squared interpolated residual at barycentric weights b on three points.
     double squaredResidual(const std::uint32_t points[3], const float b[3]) const noexcept;
     double squaredResidual(std::uint32_t point) const noexcept;
+
+    // The scan's log-likelihood at barycentric weights b on three points (or at one point) under
+    // `model`, with Σ r² on the side for the lost-track test.
+    double logLikelihood(const std::uint32_t points[3], const float b[3], const WifiLikelihoodModel& model,
+                         double& squared) const noexcept;
+    double logLikelihood(std::uint32_t point, const WifiLikelihoodModel& model, double& squared) const noexcept;
 
     std::size_t workingSetBytes() const noexcept {
         return (m_apIndex.capacity() + m_stamp.capacity() + m_rowOf.capacity() + m_marked.capacity()) * 4 +
@@ -46,7 +72,11 @@ public:
     }
 
 private:
+    std::size_t stride() const noexcept { return m_apIndex.size() + (m_unheard ? 1 : 0); }
+
     WifiPredictionView m_view;
+    WifiLikelihoodModel m_model;
+    bool m_unheard = false;
     std::vector<std::uint32_t> m_apIndex;  // the scan's APs, ascending
     std::vector<float> m_measured;
     std::vector<std::uint32_t> m_stamp;    // per point: scan number when marked

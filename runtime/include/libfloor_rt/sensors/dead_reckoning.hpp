@@ -3,8 +3,9 @@
 
 // Pedestrian dead reckoning alone, the prediction half of the localizer without a map: every
 // detected step moves the walker by its step length along the heading, which the turn detector
-// changes by the tilt-compensated gyroscope turn cumulated since the previous step. The start
-// is (0, 0) with heading 0 (the +x axis); evaluatePdr() aligns the track with ground truth.
+// changes by the tilt-compensated gyroscope turn cumulated since the previous step, or which the
+// rotation vector gives (x east, y north) where the log has one. The start is (0, 0) with heading
+// 0 (the +x axis) or the rotation vector's; evaluatePdr() aligns the track with ground truth.
 
 #include <libfloor_rt/sensors/sensor_events.hpp>
 #include <libfloor_rt/sensors/orientation_filter.hpp>
@@ -22,6 +23,10 @@ struct PdrConfig {
     StepLengthConfig stepLength;
     OrientationFilterConfig orientation;
     double minStepStrength = 0.5;  // weaker step candidates do not move the walker
+    // The heading of a step from the rotation vector (sensors/rotation_heading.hpp) where the log
+    // has one: absolute, so it does not drift; else the gyroscope's turns from heading 0.
+    bool useRotationVector = true;
+    double rotationVectorMaxAgeS = 0.5;
 };
 
 struct PdrPoint {
@@ -36,6 +41,7 @@ struct PdrTrack {
     std::vector<PdrPoint> points;  // the start, then one per counted step
     std::size_t stepCount = 0;
     std::size_t weakStepCandidates = 0;  // below minStepStrength
+    std::size_t rotationVectorSteps = 0; // steps whose heading came from the rotation vector
     double pathLengthM = 0.0;
     bool usedSensorClock = false;  // inertial data integrated on the sensors' own clock
     ResamplerCounts accelerometer;

@@ -36,6 +36,14 @@ struct MagnetometerEvent {
     std::array<double, 3> value{};  // µT
 };
 
+// Android's rotation vector (TYPE_ROTATION_VECTOR): the vector part (x, y, z) of the unit quaternion
+// that turns the device frame into the earth frame (x east, y magnetic north, z up); the scalar
+// part is sqrt(1 − x² − y² − z²). The phone's own fusion of gyroscope, accelerometer and compass.
+struct RotationVectorEvent {
+    SensorTime time;
+    std::array<double, 3> value{};
+};
+
 struct BarometerEvent {
     SensorTime time;
     double pressureHpa = 0.0;
@@ -86,7 +94,7 @@ struct GroundTruthEvent {
 
 using SensorEvent = std::variant<AccelerometerEvent, GyroscopeEvent, MagnetometerEvent,
                                  BarometerEvent, WifiScanEvent, BleBeaconEvent, GpsFixEvent,
-                                 GroundTruthEvent>;
+                                 GroundTruthEvent, RotationVectorEvent>;
 
 const SensorTime& timeOf(const SensorEvent& event) noexcept;
 
