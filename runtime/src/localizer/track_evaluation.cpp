@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace libfloor::rt {
 
@@ -18,8 +19,6 @@ double quantile(std::vector<double> values, double q) {
 TrackEvaluation evaluateTrack(std::span<const TrackPoint> track, std::span<const TruthPoint> truth) {
     TrackEvaluation ev;
     if (track.empty()) return ev;
-    std::vector<double> errors;
-    std::size_t floorKnown = 0, floorHits = 0, lost = 0;
     for (const TruthPoint& t : truth) {
         const auto after = std::upper_bound(track.begin(), track.end(), t.tMs,
                                             [](std::int64_t tMs, const TrackPoint& p) { return tMs < p.tMs; });
@@ -32,24 +31,66 @@ TrackEvaluation evaluateTrack(std::span<const TrackPoint> track, std::span<const
         if (t.floor) {
             pe.floorKnown = true;
             pe.floorHit = e.floor == *t.floor;
-            ++floorKnown;
-            floorHits += pe.floorHit;
+            pe.floorDifference = std::abs(e.floor - *t.floor);
         }
-        lost += pe.lost;
-        errors.push_back(pe.errorM);
         ev.points.push_back(pe);
     }
-    if (errors.empty()) return ev;
-    ev.medianM = quantile(errors, 0.5);
-    ev.p75M = quantile(errors, 0.75);
-    ev.p90M = quantile(errors, 0.9);
-    double sum = 0.0;
-    for (const double e : errors) sum += e;
-    ev.meanM = sum / static_cast<double>(errors.size());
-    ev.maxM = *std::max_element(errors.begin(), errors.end());
-    ev.floorHitRate = floorKnown ? static_cast<double>(floorHits) / static_cast<double>(floorKnown) : 0.0;
-    ev.lostShare = static_cast<double>(lost) / static_cast<double>(errors.size());
+    const ErrorFigures f = errorFiguresOf(ev.points);
+    ev.medianM = f.medianM;
+    ev.p75M = f.p75M;
+    ev.p90M = f.p90M;
+    ev.meanM = f.meanM;
+    ev.maxM = f.maxM;
+    ev.floorHitRate = f.floorHitRate;
+    ev.lostShare = f.lostShare;
+    ev.ipinScoreM = f.ipinScoreM;
     return ev;
+}
+
+ErrorFigures errorFiguresOf(std::span<const PointError> points) {
+    ErrorFigures f;
+    f.points = points.size();
+    if (points.empty()) return f;
+    std::vector<double> errors;
+    errors.reserve(points.size());
+    std::size_t floorHits = 0, lost = 0;
+    double sum = 0.0;
+    for (const PointError& p : points) {
+        errors.push_back(p.errorM);
+        sum += p.errorM;
+        f.maxM = std::max(f.maxM, p.errorM);
+        f.floorKnown += p.floorKnown;
+        floorHits += p.floorKnown && p.floorHit;
+        lost += p.lost;
+    }
+    f.medianM = quantile(errors, 0.5);
+    f.p75M = quantile(errors, 0.75);
+    f.p90M = quantile(errors, 0.9);
+    f.meanM = sum / static_cast<double>(points.size());
+    f.floorHitRate = f.floorKnown ? static_cast<double>(floorHits) / static_cast<double>(f.floorKnown) : 0.0;
+    f.ipinScoreM = ipinScore(points);
+    f.lostShare = static_cast<double>(lost) / static_cast<double>(points.size());
+    return f;
+}
+
+double ipinScore(std::span<const PointError> points, double floorPenaltyM) {
+    std::vector<double> scores;
+    scores.reserve(points.size());
+    for (const PointError& p : points) scores.push_back(p.errorM + floorPenaltyM * static_cast<double>(p.floorDifference));
+    return quantile(std::move(scores), 0.75);
+}
+
+std::optional<std::int64_t> timeToFirstFixMs(std::span<const PointError> points, std::int64_t startMs, double radiusM) {
+    for (const PointError& p : points)
+        if (p.errorM <= radiusM && (!p.floorKnown || p.floorHit)) return p.tMs - startMs;
+    return std::nullopt;
+}
+
+std::int64_t lostTimeMs(std::span<const TrackPoint> track) {
+    std::int64_t lost = 0;
+    for (std::size_t i = 0; i + 1 < track.size(); ++i)
+        if (track[i].lost) lost += track[i + 1].tMs - track[i].tMs;
+    return lost;
 }
 
 }  // namespace libfloor::rt

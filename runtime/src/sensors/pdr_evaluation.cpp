@@ -34,6 +34,14 @@ std::vector<TruthPoint> inMetres(const std::vector<GroundTruthEvent>& truth) {
     return points;
 }
 
+// The middle value (mean of the two middle ones); 0 for none.
+double medianOf(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2.0;
+}
+
 }  // namespace
 
 PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEvent>& truthEvents, double minSegmentM) {
@@ -103,12 +111,32 @@ PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEv
         double sum = 0.0;
         for (double e : absErrors) sum += e;
         ev.meanAbsHeadingErrorRad = sum / static_cast<double>(absErrors.size());
-        std::sort(absErrors.begin(), absErrors.end());
-        const std::size_t n = absErrors.size();
-        ev.medianAbsHeadingErrorRad = n % 2 == 1 ? absErrors[n / 2] : (absErrors[n / 2 - 1] + absErrors[n / 2]) / 2.0;
+        ev.medianAbsHeadingErrorRad = medianOf(std::move(absErrors));
     }
     ev.valid = true;
     return ev;
+}
+
+double perHundredMetres(double errorM, double truthPathLengthM) noexcept {
+    return truthPathLengthM > 0.0 ? errorM / truthPathLengthM * 100.0 : 0.0;
+}
+
+PooledPdrEvaluation poolPdrEvaluations(std::span<const PdrEvaluation> walks) {
+    std::vector<double> finalPer100, meanPer100, lengthError, heading;
+    for (const PdrEvaluation& w : walks) {
+        if (!w.valid || !(w.truthPathLengthM > 0.0)) continue;
+        finalPer100.push_back(perHundredMetres(w.finalPositionErrorM, w.truthPathLengthM));
+        meanPer100.push_back(perHundredMetres(w.meanPositionErrorM, w.truthPathLengthM));
+        lengthError.push_back(w.pathLengthErrorPercent);
+        heading.push_back(w.medianAbsHeadingErrorRad);
+    }
+    PooledPdrEvaluation pooled;
+    pooled.walks = finalPer100.size();
+    pooled.finalErrorPer100M = medianOf(std::move(finalPer100));
+    pooled.meanErrorPer100M = medianOf(std::move(meanPer100));
+    pooled.pathLengthErrorPercent = medianOf(std::move(lengthError));
+    pooled.medianAbsHeadingErrorRad = medianOf(std::move(heading));
+    return pooled;
 }
 
 }  // namespace libfloor::rt

@@ -5,8 +5,9 @@
 // force then (the newest update at or before it) is compared with the true position. The
 // figures are those of the thesis's Chapter 6 and the competitions: median, 75th and 90th
 // percentile of the horizontal error, the share of points on the right floor, and the share of
-// the time the filter considered itself lost.
+// the time the filter considered itself lost; and the IPIN/ILC competitions' score.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -34,7 +35,22 @@ struct PointError {
     double errorM = 0.0;  // horizontal
     bool floorKnown = false;
     bool floorHit = false;
+    int floorDifference = 0;  // |estimated − true floor index|; 0 when the floor is not known
     bool lost = false;
+};
+
+// The figures of a set of scored points (one track, or the points of many walks pooled).
+struct ErrorFigures {
+    std::size_t points = 0;
+    double medianM = 0.0;
+    double p75M = 0.0;
+    double p90M = 0.0;
+    double meanM = 0.0;
+    double maxM = 0.0;
+    std::size_t floorKnown = 0;  // points with a known true floor
+    double floorHitRate = 0.0;   // over those
+    double ipinScoreM = 0.0;     // see ipinScore()
+    double lostShare = 0.0;      // of the points, whose estimate in force was flagged lost
 };
 
 struct TrackEvaluation {
@@ -46,6 +62,7 @@ struct TrackEvaluation {
     double maxM = 0.0;
     double floorHitRate = 0.0;  // over the points with a known floor
     double lostShare = 0.0;     // of the scored points
+    double ipinScoreM = 0.0;
 };
 
 // `track` ascending in time. Truth points before the first estimate are not scored.
@@ -53,5 +70,23 @@ TrackEvaluation evaluateTrack(std::span<const TrackPoint> track, std::span<const
 
 // The q-quantile (0..1) of the values by linear interpolation; 0 for none.
 double quantile(std::vector<double> values, double q);
+
+ErrorFigures errorFiguresOf(std::span<const PointError> points);
+
+// The score of the IPIN and ILC competitions: the 75th percentile over the points of the
+// horizontal error plus `floorPenaltyM` per floor of difference (15 m in both competitions).
+inline constexpr double kIpinFloorPenaltyM = 15.0;
+double ipinScore(std::span<const PointError> points, double floorPenaltyM = kIpinFloorPenaltyM);
+
+// Time to first fix: from `startMs` (the log's first event) to the first scored point whose
+// estimate was within `radiusM` horizontally and on the right floor (points without a known
+// floor need only the distance). None when no point gets there.
+inline constexpr double kFirstFixRadiusM = 5.0;
+std::optional<std::int64_t> timeToFirstFixMs(std::span<const PointError> points, std::int64_t startMs,
+                                             double radiusM = kFirstFixRadiusM);
+
+// Time lost: each estimate is in force from its update to the next one; the time from the first
+// update to the last during which the estimate in force carried the lost flag, in ms.
+std::int64_t lostTimeMs(std::span<const TrackPoint> track);
 
 }  // namespace libfloor::rt

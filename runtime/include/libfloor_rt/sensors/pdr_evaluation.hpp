@@ -15,6 +15,7 @@
 #include <libfloor_rt/sensors/dead_reckoning.hpp>
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace libfloor::rt {
@@ -37,5 +38,21 @@ struct PdrEvaluation {
 };
 
 PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEvent>& truth, double minSegmentM = 2.0);
+
+// Drift: a position error per 100 m of true path (the polyline through the ground truth);
+// 0 without a path.
+double perHundredMetres(double errorM, double truthPathLengthM) noexcept;
+
+// Dead reckoning over many walks: medians over the walks whose evaluation is valid and whose
+// true path is longer than zero.
+struct PooledPdrEvaluation {
+    std::size_t walks = 0;
+    double finalErrorPer100M = 0.0;       // median of perHundredMetres(final error)
+    double meanErrorPer100M = 0.0;        // median of perHundredMetres(mean error)
+    double pathLengthErrorPercent = 0.0;  // median
+    double medianAbsHeadingErrorRad = 0.0;  // median of the walks' medians
+};
+
+PooledPdrEvaluation poolPdrEvaluations(std::span<const PdrEvaluation> walks);
 
 }  // namespace libfloor::rt
