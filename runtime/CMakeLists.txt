@@ -18,6 +18,7 @@ add_library(floor_runtime STATIC
     src/localizer/track_evaluation.cpp
     src/localizer/track_plot.cpp
     src/localizer/walk_evaluation.cpp
+    src/localizer/wifi_fix.cpp
     src/localizer/wifi_residuals.cpp
     src/map_bundle.cpp
     src/map_bundle/decode_access_points.cpp

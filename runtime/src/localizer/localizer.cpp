@@ -8,13 +8,6 @@ namespace libfloor::rt {
 
 namespace {
 
-BssidApTable makeBssidTable(const LocalizerMap& map) {
-    std::vector<BssidToAp> entries;
-    for (std::size_t ap = 0; ap < map.accessPointBssids.size(); ++ap)
-        for (const std::string& bssid : map.accessPointBssids[ap]) entries.push_back({bssid, static_cast<std::uint32_t>(ap)});
-    return BssidApTable(entries);
-}
-
 WifiObservationConfig wifiConfig(const LocalizerConfig& config) {
     WifiObservationConfig c;
     c.maxScanAgeMs = config.wifiMaxScanAgeMs;
@@ -30,7 +23,7 @@ ECompassConfig compassConfig(const LocalizerMap& map) {
 }  // namespace
 
 Localizer::Localizer(const LocalizerMap& map, LocalizerConfig config)
-    : m_map(map), m_config(config), m_compass(compassConfig(map)), m_bssids(makeBssidTable(map)), m_wifi(wifiConfig(config)) {
+    : m_map(map), m_config(config), m_compass(compassConfig(map)), m_bssids(bssidTableOf(map)), m_wifi(wifiConfig(config)) {
     m_detail = checkLocalizerMap(map);
     if (!m_detail.empty()) {
         m_status = Status::InvalidArgument;

@@ -46,6 +46,13 @@ LocalizerMap localizerMapOf(const MapBundle& bundle) {
     return map;
 }
 
+BssidApTable bssidTableOf(const LocalizerMap& map) {
+    std::vector<BssidToAp> entries;
+    for (std::size_t ap = 0; ap < map.accessPointBssids.size(); ++ap)
+        for (const std::string& bssid : map.accessPointBssids[ap]) entries.push_back({bssid, static_cast<std::uint32_t>(ap)});
+    return BssidApTable(entries);
+}
+
 std::uint16_t floorOfHeight(const LocalizerMap& map, double z) noexcept {
     // The floor whose elevation is nearest, the lower one on a tie (a landing half-way up): the
     // rule the walk simulator labels its truth with. On split levels (the museum's L1 1.2 m above

@@ -11,6 +11,7 @@
 #include <libfloor_rt/nav_grid.hpp>
 #include <libfloor_rt/nav_mesh.hpp>
 #include <libfloor_rt/sensors/gps_observation.hpp>
+#include <libfloor_rt/sensors/wifi_observation.hpp>
 
 #include <optional>
 #include <string>
@@ -43,6 +44,9 @@ struct LocalizerMap {
 
 // The localizer's view of an opened bundle (the bundle must outlive it).
 LocalizerMap localizerMapOf(const MapBundle& bundle);
+
+// BSSID -> access-point index for every BSSID of the map's access points.
+BssidApTable bssidTableOf(const LocalizerMap& map);
 
 // The floor whose elevation is nearest to z, the lower one on a tie (0 without floors).
 std::uint16_t floorOfHeight(const LocalizerMap& map, double z) noexcept;
