@@ -6,6 +6,7 @@ add_library(floor_runtime STATIC
     src/crc32.cpp
     src/ilc_walk_reader.cpp
     src/c_api/floor_localizer.cpp
+    src/localizer/error_cdf_plot.cpp
     src/localizer/estimators.cpp
     src/localizer/fixed_lag_smoother.cpp
     src/localizer/localizer.cpp
@@ -17,7 +18,9 @@ add_library(floor_runtime STATIC
     src/localizer/resampling.cpp
     src/localizer/track_evaluation.cpp
     src/localizer/track_plot.cpp
+    src/localizer/truth_points.cpp
     src/localizer/walk_evaluation.cpp
+    src/localizer/walk_replay.cpp
     src/localizer/wifi_fix.cpp
     src/localizer/wifi_residuals.cpp
     src/map_bundle.cpp

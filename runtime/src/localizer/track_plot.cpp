@@ -94,7 +94,7 @@ std::string trackPlotSvg(const TrackPlotInput& in) {
         const std::string name = floor >= 0 && static_cast<std::size_t>(floor) < in.floorNames.size() ? in.floorNames[floor]
                                                                                                     : std::to_string(floor);
         svg += "<text x=\"" + number(kMargin) + "\" y=\"" + number(top + 14.0) + "\">floor " + escapeXml(name) +
-               " — green: truth, blue: estimate</text>\n";
+               " — green: truth, blue: estimate, orange rings: estimate flagged lost</text>\n";
         if (in.display) {
             for (const DisplayPolygon& p : in.display->polygons) {
                 if (p.floor != floor || p.points.size() < 3) continue;
@@ -137,6 +137,10 @@ std::string trackPlotSvg(const TrackPlotInput& in) {
             }
         }
         svg += polyline(run, f, "stroke=\"#2050d0\" stroke-width=\"1.5\" stroke-opacity=\"0.8\"");
+        for (const TrackPoint& p : in.track)
+            if (p.lost && p.floor == floor)
+                svg += "<circle cx=\"" + number(f.px(p.x)) + "\" cy=\"" + number(f.py(p.y)) +
+                       "\" r=\"4\" fill=\"none\" stroke=\"#e07000\" stroke-width=\"1.5\"/>\n";
         top += panelHeight + 50.0;
     }
 

@@ -41,6 +41,15 @@ std::optional<LogFormat> detectLogFormat(std::string_view text) noexcept {
     return found;
 }
 
+std::optional<LogFormat> detectLogFormatOfFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string head(8192, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return detectLogFormat(head);
+}
+
 namespace {
 
 LogSkipReason nearest(IlcSkipReason r) noexcept {

@@ -3,7 +3,7 @@
 
 // An SVG of a localization run for people: one panel per floor the walk touched, with the
 // plan (floor outlines, walls and openings from the bundle's display geometry), the true path
-// and the estimated path on that floor; below them the error over time, with the floor misses
+// and the estimated path on that floor (estimates flagged lost ringed); below them the error over time, with the floor misses
 // and the lost spans marked.
 
 #include <libfloor_rt/localizer/track_evaluation.hpp>

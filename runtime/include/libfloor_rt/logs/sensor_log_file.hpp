@@ -19,6 +19,8 @@ std::optional<LogFormat> logFormatFromName(std::string_view name) noexcept;
 // From the first non-blank line: the native header, an ILC '#\t' header or "\tTYPE_" record,
 // or an IPIN '%' comment or "TYPE;" record.
 std::optional<LogFormat> detectLogFormat(std::string_view text) noexcept;
+// The same from the file's first 8 KiB; none when it cannot be read or is no known format.
+std::optional<LogFormat> detectLogFormatOfFile(const std::string& path);
 
 // Reads any supported log as sensor events (ILC: through readIlcWalk and toSensorEvents; its
 // skipped lines are reported with the nearest LogSkipReason). Without a format it is detected.

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: Apache-2.0
+#include <libfloor_rt/localizer/error_cdf_plot.hpp>
+
+#include <libfloor_rt/localizer/track_evaluation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace libfloor::rt {
+
+namespace {
+
+constexpr double kWidth = 760.0;
+constexpr double kPlotHeight = 300.0;
+constexpr double kLeft = 60.0, kRight = 20.0, kTop = 50.0;
+constexpr double kLegendTop = 56.0, kLegendLine = 18.0;
+constexpr const char* kColours[] = {"#2050d0", "#1a9a3a", "#d07020", "#a02090", "#606060"};
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
+}
+
+std::string escapeXml(const std::string& s) {
+    std::string out;
+    for (const char c : s) {
+        switch (c) {
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '&': out += "&amp;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+// A step of 1, 2 or 5 times a power of ten giving at most about eight ticks.
+double tickStep(double span) {
+    const double raw = span / 8.0;
+    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    for (const double m : {1.0, 2.0, 5.0})
+        if (m * power >= raw) return m * power;
+    return 10.0 * power;
+}
+
+}  // namespace
+
+std::string errorCdfSvg(std::span<const ErrorCdfSeries> series, const std::string& title) {
+    double xMax = 1.0;
+    for (const ErrorCdfSeries& s : series)
+        if (!s.errorsM.empty()) xMax = std::max(xMax, std::ceil(quantile(s.errorsM, 0.95)));
+    const double plotW = kWidth - kLeft - kRight, plotH = kPlotHeight;
+    const double height = kTop + plotH + kLegendTop + kLegendLine * static_cast<double>(series.size());
+    const auto px = [&](double e) { return kLeft + std::min(e, xMax) / xMax * plotW; };
+    const auto py = [&](double share) { return kTop + (1.0 - share) * plotH; };
+
+    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(kWidth) + "\" height=\"" + number(height) +
+                      "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    svg += "<text x=\"" + number(kLeft) + "\" y=\"24\" font-size=\"15\">" + escapeXml(title) + "</text>\n";
+    svg += "<rect x=\"" + number(kLeft) + "\" y=\"" + number(kTop) + "\" width=\"" + number(plotW) + "\" height=\"" + number(plotH) +
+           "\" fill=\"none\" stroke=\"#888888\"/>\n";
+    const double step = tickStep(xMax);
+    for (double e = 0.0; e <= xMax + 1e-9; e += step) {
+        svg += "<line x1=\"" + number(px(e)) + "\" y1=\"" + number(kTop) + "\" x2=\"" + number(px(e)) + "\" y2=\"" +
+               number(kTop + plotH) + "\" stroke=\"#eeeeee\"/>\n";
+        svg += "<text x=\"" + number(px(e) - 8.0) + "\" y=\"" + number(kTop + plotH + 16.0) + "\" font-size=\"10\">" + number(e) +
+               "</text>\n";
+    }
+    for (int k = 0; k <= 4; ++k) {
+        const double share = k / 4.0;
+        svg += "<line x1=\"" + number(kLeft) + "\" y1=\"" + number(py(share)) + "\" x2=\"" + number(kLeft + plotW) + "\" y2=\"" +
+               number(py(share)) + "\" stroke=\"#eeeeee\"/>\n";
+        svg += "<text x=\"" + number(kLeft - 40.0) + "\" y=\"" + number(py(share) + 4.0) + "\" font-size=\"10\">" +
+               std::to_string(25 * k) + " %</text>\n";
+    }
+    svg += "<text x=\"" + number(kLeft + plotW / 2.0 - 70.0) + "\" y=\"" + number(kTop + plotH + 34.0) +
+           "\">horizontal error (m)</text>\n";
+
+    double legendY = kTop + plotH + kLegendTop;
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        const ErrorCdfSeries& s = series[i];
+        const char* colour = kColours[i % std::size(kColours)];
+        std::vector<double> sorted = s.errorsM;
+        std::sort(sorted.begin(), sorted.end());
+        if (!sorted.empty()) {
+            // A step function: the share rises by 1/n at each error.
+            const double n = static_cast<double>(sorted.size());
+            std::string points = number(px(0.0)) + "," + number(py(0.0)) + " ";
+            for (std::size_t k = 0; k < sorted.size(); ++k) {
+                points += number(px(sorted[k])) + "," + number(py(static_cast<double>(k) / n)) + " ";
+                points += number(px(sorted[k])) + "," + number(py(static_cast<double>(k + 1) / n)) + " ";
+            }
+            points += number(px(xMax)) + "," + number(py(1.0));
+            svg += "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\" stroke-width=\"2\" points=\"" + points + "\"/>\n";
+        }
+        svg += "<line x1=\"" + number(kLeft) + "\" y1=\"" + number(legendY - 4.0) + "\" x2=\"" + number(kLeft + 24.0) + "\" y2=\"" +
+               number(legendY - 4.0) + "\" stroke=\"" + colour + "\" stroke-width=\"3\"/>\n";
+        const std::string figures = sorted.empty() ? "no points"
+                                                   : std::to_string(sorted.size()) + " points, median " + number(quantile(sorted, 0.5)) +
+                                                         " m, p75 " + number(quantile(sorted, 0.75)) + " m";
+        svg += "<text x=\"" + number(kLeft + 32.0) + "\" y=\"" + number(legendY) + "\">" + escapeXml(s.label) + ": " + figures +
+               "</text>\n";
+        legendY += kLegendLine;
+    }
+    svg += "</svg>\n";
+    return svg;
+}
+
+}  // namespace libfloor::rt
