@@ -47,8 +47,10 @@ TruthPoints truthPointsOf(std::span<const GroundTruthEvent> truth, const std::ma
         if (g.floor) {
             if (const auto it = floorIndex.find(*g.floor); it != floorIndex.end()) {
                 t.floor = it->second;
-            } else if (!std::binary_search(out.unknownFloors.begin(), out.unknownFloors.end(), *g.floor)) {
-                out.unknownFloors.insert(std::upper_bound(out.unknownFloors.begin(), out.unknownFloors.end(), *g.floor), *g.floor);
+            } else {
+                ++out.onUnknownFloors;
+                const auto at = std::lower_bound(out.unknownFloors.begin(), out.unknownFloors.end(), *g.floor);
+                if (at == out.unknownFloors.end() || *at != *g.floor) out.unknownFloors.insert(at, *g.floor);
             }
         }
         out.points.push_back(t);

@@ -7,7 +7,7 @@
 #include <libfloor_rt/localizer/localizer.hpp>
 #include <libfloor_rt/localizer/track_evaluation.hpp>
 #include <libfloor_rt/localizer/track_plot.hpp>
-#include <libfloor_rt/logs/ilc_sensor_events.hpp>
+#include <libfloor_rt/localizer/truth_points.hpp>
 #include <libfloor_rt/logs/sensor_log_file.hpp>
 #include <libfloor_rt/map_bundle.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -58,33 +57,6 @@ struct Row {
     PositionEstimate estimate;
     UpdateReport report;
 };
-
-// Ground-truth floor numbers -> bundle floor indices. Native and IPIN logs written for a bundle
-// (the simulator) carry the index; ILC walks carry the floor's name as a number (F1 -> 0,
-// B1 -> -1), which the bundle's floor ids or names give back.
-std::map<int, int> truthFloorMapping(const MapBundle& bundle, bool named) {
-    std::map<int, int> mapping;
-    const auto& floors = bundle.metadata().floors;
-    for (std::size_t i = 0; i < floors.size(); ++i) {
-        if (!named) {
-            mapping[static_cast<int>(i)] = static_cast<int>(i);
-            continue;
-        }
-        std::optional<int> number = floorFromName(floors[i].name);
-        if (!number) number = floorFromName(floors[i].id);
-        if (number) mapping[*number] = static_cast<int>(i);
-    }
-    return mapping;
-}
-
-// The format readSensorLogFile detected, from the file's first lines.
-LogFormat detectedFormat(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string head(8192, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
-    return detectLogFormat(head).value_or(LogFormat::Native);
-}
 
 std::string csvOf(const std::vector<Row>& rows) {
     std::string csv = "t_ms,x,y,z,floor,heading_deg,sigma_m,floor_probability,ess,lost,wifi_used,wifi_best_rms_db,compass_deg,resampled,blocked\n";
@@ -179,33 +151,14 @@ int runReplayCommand(const ReplayOptions& o) {
     }
 
     // Ground truth in the plan frame with bundle floor indices.
-    const LogFormat usedFormat = format ? *format : detectedFormat(o.log);
-    const bool named = o.truthFloors == "named" || (o.truthFloors == "auto" && usedFormat == LogFormat::Ilc);
-    const std::map<int, int> floorMap = truthFloorMapping(bundle, named);
-    std::vector<TruthPoint> truth;
-    std::size_t unmappedFloors = 0, geoWithoutReference = 0;
-    for (const GroundTruthEvent& g : groundTruthOf(read.log)) {
-        TruthPoint t;
-        t.tMs = g.time.tMs;
-        if (g.frame == GroundTruthFrame::Wgs84) {
-            if (!map.geo) {
-                ++geoWithoutReference;
-                continue;
-            }
-            const PlanPosition p = toPlan(*map.geo, g.y, g.x, map.geo->altitudeM);
-            t.x = p.x;
-            t.y = p.y;
-        } else {
-            t.x = g.x;
-            t.y = g.y;
-        }
-        if (g.floor) {
-            const auto it = floorMap.find(*g.floor);
-            if (it != floorMap.end()) t.floor = it->second;
-            else ++unmappedFloors;
-        }
-        truth.push_back(t);
-    }
+    const LogFormat usedFormat = format ? *format : detectLogFormatOfFile(o.log).value_or(LogFormat::Native);
+    const TruthFloorNumbering numbering = o.truthFloors == "auto"    ? truthFloorNumberingOf(usedFormat)
+                                          : o.truthFloors == "named" ? TruthFloorNumbering::FloorName
+                                                                     : TruthFloorNumbering::BundleIndex;
+    const TruthPoints truthPoints = truthPointsOf(groundTruthOf(read.log), truthFloorIndices(bundle.metadata(), numbering), map.geo);
+    const std::vector<TruthPoint>& truth = truthPoints.points;
+    const std::size_t geoWithoutReference = truthPoints.withoutGeoreference;
+    const std::size_t unmappedFloors = truthPoints.onUnknownFloors;
     std::vector<TrackPoint> track;
     for (const Row& r : rows) track.push_back({r.estimate.tMs, r.estimate.x, r.estimate.y, r.estimate.floor, r.report.lost});
     const TrackEvaluation ev = evaluateTrack(track, truth);

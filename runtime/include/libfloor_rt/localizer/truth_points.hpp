@@ -35,6 +35,7 @@ std::map<int, int> truthFloorIndices(const BundleMetadata& metadata, TruthFloorN
 struct TruthPoints {
     std::vector<TruthPoint> points;  // in time order; a point whose floor the bundle lacks has none
     std::vector<int> unknownFloors;  // distinct ground-truth floor numbers without a bundle floor, ascending
+    std::size_t onUnknownFloors = 0; // points on those floors (kept, without a floor)
     std::size_t withoutGeoreference = 0;  // WGS-84 points left out: the map has no georeference
 };
 
