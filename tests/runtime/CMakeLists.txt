@@ -62,3 +62,10 @@ add_test(NAME runtime.floor_localize_simulate
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_simulate
         -P ${CMAKE_CURRENT_SOURCE_DIR}/simulation/check_floor_localize_simulate.cmake)
+add_test(NAME runtime.floor_localize_evaluate
+    COMMAND ${CMAKE_COMMAND}
+        -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_evaluate
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/localizer/check_floor_localize_evaluate.cmake)

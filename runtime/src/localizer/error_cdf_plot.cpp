@@ -67,7 +67,9 @@ std::string errorCdfSvg(std::span<const ErrorCdfSeries> series, const std::strin
     for (double e = 0.0; e <= xMax + 1e-9; e += step) {
         svg += "<line x1=\"" + number(px(e)) + "\" y1=\"" + number(kTop) + "\" x2=\"" + number(px(e)) + "\" y2=\"" +
                number(kTop + plotH) + "\" stroke=\"#eeeeee\"/>\n";
-        svg += "<text x=\"" + number(px(e) - 8.0) + "\" y=\"" + number(kTop + plotH + 16.0) + "\" font-size=\"10\">" + number(e) +
+        char label[32];
+        std::snprintf(label, sizeof label, step >= 1.0 ? "%.0f" : "%.1f", e);
+        svg += "<text x=\"" + number(px(e) - 8.0) + "\" y=\"" + number(kTop + plotH + 16.0) + "\" font-size=\"10\">" + label +
                "</text>\n";
     }
     for (int k = 0; k <= 4; ++k) {

@@ -5,6 +5,8 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(floor_localize
     main.cpp
     tool_output.cpp
+    evaluate_command.cpp
+    evaluate_report.cpp
     info_command.cpp
     pdr_command.cpp
     replay_command.cpp
