@@ -52,6 +52,9 @@ std::string firstFixCell(const WalkScore& s) {
 
 std::string walkRow(const std::string& name, std::size_t nameWidth, const char* track, const WalkResult& w, const WalkScore& s) {
     const TrackEvaluation& ev = s.evaluation;
+    if (!s.scored())
+        return format("%-*s  %-9s %7.1f %6d  no truth point at or after the first estimate\n", static_cast<int>(nameWidth), name.c_str(),
+                      track, seconds(w.durationMs), 0);
     return format("%-*s  %-9s %7.1f %6zu %7.2f %7.2f %7.2f %7.2f %7.1f %8s %6.1f\n", static_cast<int>(nameWidth), name.c_str(), track,
                   seconds(w.durationMs), ev.points.size(), ev.medianM, ev.p75M, ev.p90M, ev.meanM, 100.0 * ev.floorHitRate,
                   firstFixCell(s).c_str(), 100.0 * s.lostTimeShare());
@@ -173,16 +176,17 @@ std::string evaluationText(const Evaluation& e) {
         out += walkRow(w.name, nameWidth, "rt", w, w.realTime.score);
         if (w.smoothed) out += walkRow("", nameWidth, "sm", w, w.smoothed->score);
     }
-    if (withTruth == 0) {
-        out += "\nno walk has ground truth: nothing to pool\n";
+    const PooledScore realTime = pooledRealTime(e);
+    if (realTime.walks == 0) {
+        out += "\nno walk has a scored truth point: nothing to pool\n";
         return out;
     }
 
-    const PooledScore realTime = pooledRealTime(e);
     const std::optional<PooledScore> smoothed = pooledSmoothed(e);
     const PooledScore wifi = pooledWifiAlone(e);
     const char* header = "%-28s %6s %7s %7s %7s %7s %7s %7s %8s %5s %7s\n";
-    out += format("\npooled over %zu walks with ground truth (every truth point; first fix: median over the walks)\n", realTime.walks);
+    out += format("\npooled over the %zu walks with scored truth points (every such point; first fix: median over the walks)\n",
+                  realTime.walks);
     out += format(header, "track", "points", "median", "p75", "p90", "mean", "floor%", "IPIN", "1st fix", "never", "lost%");
     out += pooledRow("real time", realTime, true);
     if (smoothed) out += pooledRow("smoothed", *smoothed, true);
@@ -252,12 +256,11 @@ std::string evaluationJson(const Evaluation& e) {
         j += "    }";
     }
     j += e.walks.empty() ? "],\n" : "\n  ],\n";
-    std::size_t withTruth = 0;
-    for (const WalkResult& w : e.walks) withTruth += w.hasTruth();
-    if (withTruth == 0) return j + "  \"pooled\": null\n}\n";
+    const PooledScore realTime = pooledRealTime(e);
+    if (realTime.walks == 0) return j + "  \"pooled\": null\n}\n";
     const std::optional<PooledScore> smoothed = pooledSmoothed(e);
     j += "  \"pooled\": {\n";
-    j += "    \"real_time\": " + pooledJson(pooledRealTime(e), "    ") + ",\n";
+    j += "    \"real_time\": " + pooledJson(realTime, "    ") + ",\n";
     j += "    \"smoothed\": " + (smoothed ? pooledJson(*smoothed, "    ") : std::string("null")) + ",\n";
     j += "    \"wifi_alone\": " + pooledJson(pooledWifiAlone(e), "    ") + ",\n";
     j += "    \"dead_reckoning\": " + pooledPdrJson(poolPdrEvaluations(pdrOf(e)), "    ") + "\n";

@@ -55,7 +55,7 @@ foreach(walk walk-3.log walk-4.log)
         message(FATAL_ERROR "floor-localize evaluate: no real-time and smoothed rows for ${walk}")
     endif()
 endforeach()
-foreach(pattern "\nno-truth.log +no truth" "pooled over 2 walks with ground truth" "\nreal time +[1-9][0-9]* +${number}"
+foreach(pattern "\nno-truth.log +no truth" "pooled over the 2 walks with scored truth points" "\nreal time +[1-9][0-9]* +${number}"
                 "\nsmoothed +[1-9][0-9]* +${number}" "\nWi-Fi alone +[1-9][0-9]* +${number}" "\nfilter, real time +[1-9]"
                 "\nfilter, smoothed +[1-9]" "dead reckoning alone from the true start [^\n]*medians over 2 walks"
                 "drift ${number} m per 100 m walked")
