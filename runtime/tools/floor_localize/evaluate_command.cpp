@@ -169,13 +169,17 @@ WalkResult evaluateWalk(const std::string& path, const Context& c, std::string& 
 }
 
 // Plot files: "error-cdf.svg" and "walk-<log file stem>.svg" (a repeated stem gets "-2", "-3").
-bool writePlots(const Evaluation& e, const MapBundle& bundle, const std::string& dir, std::string& error) {
+bool makePlotFolder(const std::string& dir, std::string& error) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) {
-        error = "cannot create the plot folder " + dir + ": " + ec.message();
+    if (ec || !std::filesystem::is_directory(dir)) {
+        error = "cannot create the plot folder " + dir + (ec ? ": " + ec.message() : ": a file is in the way");
         return false;
     }
+    return true;
+}
+
+bool writePlots(const Evaluation& e, const MapBundle& bundle, const std::string& dir, std::string& error) {
     const std::filesystem::path folder(dir);
     std::vector<ErrorCdfSeries> series(e.settings.smoothing.mode == SmoothingMode::None ? 2 : 3);
     series[0].label = "filter, real time";
@@ -234,8 +238,13 @@ int runEvaluateCommand(const EvaluateOptions& o) {
     c.smoothing.lag = o.lag;
     const unsigned threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
 
-    // First every log is read and its ground truth placed, so that a bad file fails the command
-    // before the long part.
+    // First the plot folder, every log read and its ground truth placed, so that a bad argument
+    // fails the command before the long part.
+    std::string error;
+    if (!o.plots.empty() && !makePlotFolder(o.plots, error)) {
+        std::fprintf(stderr, "%s: %s\n", me, error.c_str());
+        return 1;
+    }
     std::vector<std::string> errors(o.logs.size());
     forEachInParallel(o.logs.size(), threads, [&](std::size_t i) { errors[i] = readWalk(o.logs[i], c).error; });
     bool failed = false;
@@ -258,7 +267,6 @@ int runEvaluateCommand(const EvaluateOptions& o) {
     }
     if (failed) return 1;
 
-    std::string error;
     if (!o.json.empty() && !saveAtomically(o.json, evaluationJson(evaluation), error)) {
         std::fprintf(stderr, "%s: %s\n", me, error.c_str());
         return 1;
