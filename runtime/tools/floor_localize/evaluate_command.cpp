@@ -155,30 +155,36 @@ WalkResult evaluateWalk(const std::string& path, const Context& c, std::string& 
         return w;
     }
     w.realTime = scored(std::move(realTime), w, startMs);
-    if (c.smoothing.mode != SmoothingMode::None) w.smoothed = scored(smoothedTrackOf(c.smoothing, c.map, log, c.config, start), w, startMs);
+    if (c.smoothing.mode != SmoothingMode::None) {
+        ReplayedTrack smoothed = smoothedTrackOf(c.smoothing, c.map, log, c.config, start);
+        if (smoothed.status != Status::Ok) {
+            error = path + ": smoothing: " + smoothed.detail;
+            return w;
+        }
+        w.smoothed = scored(std::move(smoothed), w, startMs);
+    }
 
     const std::vector<WifiFix> fixes = wifiFixesOf(c.map, log, c.config);
     w.wifiScans = wifiScansOf(log);
     w.wifiFixes = fixes.size();
-    w.wifiTrack = trackOf(fixes);
-    w.wifiAlone = scoreWalk(w.wifiTrack, w.truth, startMs, startMs + w.durationMs);
+    w.wifiAlone = scoreWalk(trackOf(fixes), w.truth, startMs, startMs + w.durationMs);
 
     w.pdrTrack = runPdr(log);
     w.pdr = evaluatePdr(w.pdrTrack, groundTruthOf(log));
     return w;
 }
 
-// Plot files: "error-cdf.svg" and "walk-<log file stem>.svg" (a repeated stem gets "-2", "-3").
 bool makePlotFolder(const std::string& dir, std::string& error) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir)) {
+    if (ec || !std::filesystem::is_directory(dir, ec)) {
         error = "cannot create the plot folder " + dir + (ec ? ": " + ec.message() : ": a file is in the way");
         return false;
     }
     return true;
 }
 
+// Plot files: "error-cdf.svg" and "walk-<log file stem>.svg" (a repeated stem gets "-2", "-3").
 bool writePlots(const Evaluation& e, const MapBundle& bundle, const std::string& dir, std::string& error) {
     const std::filesystem::path folder(dir);
     std::vector<ErrorCdfSeries> series(e.settings.smoothing.mode == SmoothingMode::None ? 2 : 3);

@@ -50,7 +50,6 @@ struct WalkResult {
     std::optional<ScoredTrack> smoothed;
     std::size_t wifiScans = 0;     // scans in the log
     std::size_t wifiFixes = 0;     // of those, the ones that passed the filter's gates
-    std::vector<TrackPoint> wifiTrack;
     WalkScore wifiAlone;
     PdrTrack pdrTrack;
     PdrEvaluation pdr;             // valid == false: too little ground truth to align
