@@ -30,6 +30,9 @@ floor_add_test(test_runtime_localizer_real
 floor_add_test(test_runtime_localizer
     SOURCES localizer/test_c_api.cpp localizer/test_filter_core.cpp localizer/test_localizer_simulated.cpp
     LIBS libfloor::core libfloor::runtime)
+floor_add_test(test_runtime_evaluation
+    SOURCES localizer/test_walk_evaluation.cpp localizer/test_wifi_fix.cpp
+    LIBS libfloor::runtime)
 floor_add_test(test_runtime_simulation_bundle
     SOURCES simulation/test_sim_bundle.cpp
     LIBS libfloor::bundle libfloor::io libfloor::runtime)
@@ -59,3 +62,10 @@ add_test(NAME runtime.floor_localize_simulate
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_simulate
         -P ${CMAKE_CURRENT_SOURCE_DIR}/simulation/check_floor_localize_simulate.cmake)
+add_test(NAME runtime.floor_localize_evaluate
+    COMMAND ${CMAKE_COMMAND}
+        -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_evaluate
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/localizer/check_floor_localize_evaluate.cmake)
