@@ -18,7 +18,7 @@ std::vector<std::byte> accessPointsChunk(const std::vector<rt::BundleAccessPoint
         bssidCount += static_cast<std::uint32_t>(ap.bssids.size());
         records.put(ap.floor);
         records.put(static_cast<std::uint8_t>(ap.hasPosition ? 1 : 0));
-        records.put(std::uint8_t{0});
+        records.put(static_cast<std::uint8_t>(ap.positionEstimated ? 1 : 0));
         records.put(std::uint32_t{0});
         for (double v : {ap.x, ap.y, ap.z, ap.txPower, ap.exponent, ap.floorAttenuation}) records.put(v);
         for (float a : ap.wallAttenuation) records.put(a);

@@ -98,6 +98,11 @@ rt::BundleAccessPoint tableEntry(const Building& building, const WifiEnvironment
         entry.x = params->position.x;
         entry.y = params->position.y;
         entry.z = params->position.z;
+        // A position other than the access point's own known one came from a fit (now or
+        // earlier): the walk simulator must not take it as the truth.
+        const bool known = ap.position && isFinite(*ap.position) && floor;
+        const Vec3 own = known ? environment.toAbsolute(*floor, *ap.position) : Vec3{};
+        entry.positionEstimated = !known || std::abs(own.x - entry.x) + std::abs(own.y - entry.y) + std::abs(own.z - entry.z) > 1e-6;
         floor = storeyOf(environment, params->position.z);
         entry.txPower = params->txPower;
         entry.exponent = params->exponent;

@@ -138,7 +138,7 @@ struct AccessPointRecord {
     std::uint32_t bssidCount;
     std::uint16_t floor;
     std::uint8_t hasPosition;
-    std::uint8_t reserved0;
+    std::uint8_t positionEstimated;  // 1: fitted, the source gave no position (0 in older bundles)
     std::uint32_t reserved1;
     double x, y, z;
     double txPower;

@@ -123,6 +123,7 @@ struct BundleAccessPoint {
     std::vector<std::string> bssids;  // lower-case "aa:bb:cc:dd:ee:ff"
     std::string model;                // "ld", "ldcw", ...; empty when the AP has no fitted model
     bool hasPosition = false;
+    bool positionEstimated = false;    // the position is the fit's estimate: the source gave none
     double x = 0.0, y = 0.0, z = 0.0;  // absolute, metres
     std::uint16_t floor = 0;
     double txPower = -40.0;            // P0, dBm at 1 m

@@ -32,6 +32,7 @@ DecodeResult decodeAccessPoints(std::span<const std::byte> payload, std::size_t 
         if (!allFinite({rec.x, rec.y, rec.z, rec.txPower, rec.exponent, rec.floorAttenuation, rec.doorAttenuation}))
             return decodeFailure(Status::InconsistentIndices, name + ": position or parameters are not finite");
         ap.hasPosition = rec.hasPosition != 0;
+        ap.positionEstimated = ap.hasPosition && rec.positionEstimated != 0;
         ap.x = rec.x;
         ap.y = rec.y;
         ap.z = rec.z;
