@@ -69,6 +69,7 @@ add_library(floor_runtime STATIC
     src/simulation/phone_pose.cpp
     src/simulation/radio_propagation.cpp
     src/simulation/radio_synthesis.cpp
+    src/simulation/radio_world.cpp
     src/simulation/simulation_scene.cpp
     src/simulation/trajectory.cpp
     src/simulation/walk_plan.cpp

@@ -22,7 +22,7 @@ add_test(NAME runtime.floor_localize_route
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_route
         -P ${CMAKE_CURRENT_SOURCE_DIR}/routing/check_floor_localize_route.cmake)
 floor_add_test(test_runtime_simulation
-    SOURCES simulation/test_sim_gait.cpp simulation/test_sim_sensors.cpp
+    SOURCES simulation/test_sim_gait.cpp simulation/test_sim_radio_world.cpp simulation/test_sim_sensors.cpp
     LIBS libfloor::runtime)
 floor_add_test(test_runtime_localizer_real
     SOURCES localizer/test_localizer_real_ilc.cpp

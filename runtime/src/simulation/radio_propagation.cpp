@@ -60,16 +60,19 @@ double WallObstacles::attenuationDb(double x0, double y0, double z0, double x1, 
     return total;
 }
 
-ShadowingField::ShadowingField(double sigmaDb, SimRandom& random) {
-    m_scale = sigmaDb * std::sqrt(2.0 / static_cast<double>(m_waves.size()));
+ShadowingField::ShadowingField(double sigmaDb, double correlationLengthM, std::size_t features, SimRandom& random) {
+    if (!(sigmaDb > 0.0) || !(correlationLengthM > 0.0) || features == 0) return;  // no shadowing
+    m_scale = sigmaDb * std::sqrt(2.0 / static_cast<double>(features));
+    m_waves.resize(features);
     for (Wave& w : m_waves) {
-        const double wavelength = random.uniform(4.0, 15.0);
-        const double k = 2.0 * std::numbers::pi / wavelength;
-        const double azimuth = random.uniform(0.0, 2.0 * std::numbers::pi);
-        const double elevation = random.uniform(-0.3, 0.3);
-        w.kx = k * std::cos(elevation) * std::cos(azimuth);
-        w.ky = k * std::cos(elevation) * std::sin(azimuth);
-        w.kz = k * std::sin(elevation);
+        const double gx = random.normal(), gy = random.normal(), gz = random.normal();
+        // |g0| is never exactly 0 (Box-Muller's radius is > 0, its cosine almost never 0), and
+        // a huge wave number is what the kernel's roughness at d → 0 asks for.
+        const double g0 = std::max(std::abs(random.normal()), 1e-12);
+        const double scale = 1.0 / (correlationLengthM * g0);
+        w.kx = gx * scale;
+        w.ky = gy * scale;
+        w.kz = gz * scale;
         w.phase = random.uniform(0.0, 2.0 * std::numbers::pi);
     }
 }

@@ -2,8 +2,6 @@
 #include <libfloor_rt/simulation/radio_synthesis.hpp>
 
 #include <libfloor_rt/sensors/angles.hpp>
-#include <libfloor_rt/simulation/floor_slabs.hpp>
-#include <libfloor_rt/simulation/radio_propagation.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -37,18 +35,14 @@ int channelFrequency(const std::string& bssid) {
 
 }  // namespace
 
-std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& scene, const WifiSynthesisOptions& options,
-                           double endS, SimRandom& random, SensorEventLog& out) {
-    if (scene.accessPoints.empty() || !(options.scanMinIntervalS > 0.0) || !(options.scanMaxIntervalS >= options.scanMinIntervalS)) return 0;
-    const WallObstacles walls(scene, options.wallOffsetSigmaDb, random);
-    const FloorSlabs slabs(scene);
-    std::vector<ShadowingField> shadowing;
+std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& scene, const RadioWorld& world,
+                           const WifiSynthesisOptions& options, double endS, SimRandom& random, SensorEventLog& out) {
+    if (scene.accessPoints.empty() || world.accessPoints.size() != scene.accessPoints.size() || !(options.scanMinIntervalS > 0.0) ||
+        !(options.scanMaxIntervalS >= options.scanMinIntervalS))
+        return 0;
     std::vector<int> frequencies;
-    for (const SimAccessPoint& ap : scene.accessPoints) {
-        shadowing.emplace_back(options.shadowingSigmaDb, random);
+    for (const SimAccessPoint& ap : scene.accessPoints)
         for (const std::string& bssid : ap.bssids) frequencies.push_back(channelFrequency(bssid));
-    }
-    const auto defaults = defaultWallAttenuationDb();
     std::size_t scans = 0;
     double t = random.uniform(options.scanMinIntervalS, options.scanMaxIntervalS);
     while (t <= endS) {
@@ -58,13 +52,8 @@ std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& 
         std::size_t bssidIndex = 0;
         for (std::size_t i = 0; i < scene.accessPoints.size(); ++i) {
             const SimAccessPoint& ap = scene.accessPoints[i];
-            const std::array<double, kSimMaterialCount>& attenuation = ap.wallsModelled ? ap.wallAttenuation : defaults;
-            const double perFloor = ap.floorsModelled ? ap.floorAttenuation : kDefaultFloorAttenuationDb;
-            const double d = std::sqrt((ap.x - r.x) * (ap.x - r.x) + (ap.y - r.y) * (ap.y - r.y) + (ap.z - r.z) * (ap.z - r.z));
-            const double mean = logDistanceDbm(ap.txPower, ap.exponent, d) +
-                                walls.attenuationDb(r.x, r.y, r.z, ap.x, ap.y, ap.z, attenuation) +
-                                perFloor * slabs.crossed(r.x, r.y, r.z, ap.x, ap.y, ap.z) + shadowing[i].at(r.x, r.y, r.z) +
-                                bodyShadow(r, ap.x, ap.y, options.bodyShadowDb);
+            const RadioTransmitter& tx = world.accessPoints[i];
+            const double mean = world.meanRssiDbm(tx, r.x, r.y, r.z) + bodyShadow(r, tx.x, tx.y, options.bodyShadowDb);
             const double fading = options.fastFadingSigmaDb * random.normal();
             for (const std::string& bssid : ap.bssids) {
                 const double rssi = mean + fading + random.uniform(-1.0, 1.0);
@@ -81,18 +70,11 @@ std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& 
     return scans;
 }
 
-std::size_t synthesizeBle(const Trajectory& trajectory, const SimulationScene& scene, const BleSynthesisOptions& options,
-                          double endS, SimRandom& random, SensorEventLog& out) {
-    if (scene.beacons.empty() || !(options.advertisingIntervalS > 0.0)) return 0;
-    const WallObstacles walls(scene, options.wallOffsetSigmaDb, random);
-    const FloorSlabs slabs(scene);
-    std::vector<ShadowingField> shadowing;
+std::size_t synthesizeBle(const Trajectory& trajectory, const SimulationScene& scene, const RadioWorld& world,
+                          const BleSynthesisOptions& options, double endS, SimRandom& random, SensorEventLog& out) {
+    if (scene.beacons.empty() || world.beacons.size() != scene.beacons.size() || !(options.advertisingIntervalS > 0.0)) return 0;
     std::vector<double> nextAdvertisement;
-    for (std::size_t i = 0; i < scene.beacons.size(); ++i) {
-        shadowing.emplace_back(options.shadowingSigmaDb, random);
-        nextAdvertisement.push_back(random.uniform(0.0, options.advertisingIntervalS));
-    }
-    const auto attenuation = defaultWallAttenuationDb();
+    for (std::size_t i = 0; i < scene.beacons.size(); ++i) nextAdvertisement.push_back(random.uniform(0.0, options.advertisingIntervalS));
     std::size_t heard = 0;
     // Advertisements in time order: the beacons' clocks are independent.
     while (true) {
@@ -104,11 +86,9 @@ std::size_t synthesizeBle(const Trajectory& trajectory, const SimulationScene& s
         // Advertising jitter as BLE specifies it: 0-10 ms on top of the interval.
         *next += options.advertisingIntervalS + random.uniform(0.0, 0.01);
         const Receiver r = receiverAt(trajectory, t, options.phoneHeightM);
-        const double d = std::sqrt((b.x - r.x) * (b.x - r.x) + (b.y - r.y) * (b.y - r.y) + (b.z - r.z) * (b.z - r.z));
-        const double rssi = logDistanceDbm(b.txPower, b.exponent, d) +
-                            walls.attenuationDb(r.x, r.y, r.z, b.x, b.y, b.z, attenuation) +
-                            kDefaultFloorAttenuationDb * slabs.crossed(r.x, r.y, r.z, b.x, b.y, b.z) + shadowing[i].at(r.x, r.y, r.z) +
-                            bodyShadow(r, b.x, b.y, options.bodyShadowDb) + options.fastFadingSigmaDb * random.normal();
+        const RadioTransmitter& tx = world.beacons[i];
+        const double rssi = world.meanRssiDbm(tx, r.x, r.y, r.z) + bodyShadow(r, tx.x, tx.y, options.bodyShadowDb) +
+                            options.fastFadingSigmaDb * random.normal();
         const bool received = random.chance(options.receptionProbability);
         if (!received || rssi < options.sensitivityDbm) continue;
         BleBeaconEvent e;

@@ -23,11 +23,6 @@ int SimulationScene::floorAt(double z) const noexcept {
     return best;
 }
 
-std::array<double, kSimMaterialCount> defaultWallAttenuationDb() noexcept {
-    // concrete, brick, drywall, wood, glass, metallized glass, metal, unknown
-    return {-8.0, -6.0, -1.0, -3.0, -4.0, -12.0, -15.0, -3.0};
-}
-
 SimulationScene sceneFromBundle(const MapBundle& bundle) {
     SimulationScene scene;
     const BundleMetadata& meta = bundle.metadata();
@@ -56,15 +51,7 @@ SimulationScene sceneFromBundle(const MapBundle& bundle) {
         s.y = ap.y;
         s.z = ap.z;
         s.floor = ap.floor;
-        s.txPower = std::isfinite(ap.txPower) ? ap.txPower : -40.0;
-        s.exponent = std::isfinite(ap.exponent) && ap.exponent > 0.5 ? ap.exponent : 2.5;
-        s.floorAttenuation = std::isfinite(ap.floorAttenuation) ? std::min(ap.floorAttenuation, 0.0) : 0.0;
-        for (std::size_t m = 0; m < kSimMaterialCount; ++m) {
-            const double v = ap.wallAttenuation[m];
-            s.wallAttenuation[m] = std::isfinite(v) ? std::min(v, 0.0) : 0.0;
-        }
-        s.wallsModelled = ap.model == "ldcw" || ap.model == "eld-empiric";
-        s.floorsModelled = !ap.model.empty() && ap.model != "ld";
+        s.positionEstimated = ap.positionEstimated;
         scene.accessPoints.push_back(std::move(s));
     }
     for (const BundleBeacon& b : bundle.beacons()) {
@@ -79,7 +66,6 @@ SimulationScene sceneFromBundle(const MapBundle& bundle) {
         s.z = b.z;
         s.floor = b.floor;
         s.txPower = std::isfinite(b.txPower) ? b.txPower : -59.0;
-        s.exponent = std::isfinite(b.exponent) && b.exponent > 0.5 ? b.exponent : 2.0;
         scene.beacons.push_back(std::move(s));
     }
     return scene;

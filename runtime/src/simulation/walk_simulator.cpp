@@ -33,13 +33,15 @@ SimulatedWalk simulateWalk(const SimulationScene& scene, const WalkPlan& plan, c
         SimRandom baroRandom(options.seed, "barometer");
         synthesizeBarometer(trajectory, scene.groundAltitudeM, options.barometer, endS, baroRandom, walk.log);
     }
+    if (options.withWifi || options.withBle)
+        walk.radioWorld = drawRadioWorld(scene, options.radioWorld, options.radioWorld.seed.value_or(options.seed));
     if (options.withWifi) {
         SimRandom wifiRandom(options.seed, "wifi");
-        walk.wifiScans = synthesizeWifi(trajectory, scene, options.wifi, endS, wifiRandom, walk.log);
+        walk.wifiScans = synthesizeWifi(trajectory, scene, walk.radioWorld, options.wifi, endS, wifiRandom, walk.log);
     }
     if (options.withBle) {
         SimRandom bleRandom(options.seed, "ble");
-        walk.bleAdvertisements = synthesizeBle(trajectory, scene, options.ble, endS, bleRandom, walk.log);
+        walk.bleAdvertisements = synthesizeBle(trajectory, scene, walk.radioWorld, options.ble, endS, bleRandom, walk.log);
     }
     const double interval = options.truthIntervalS >= 0.01 ? options.truthIntervalS : 0.5;
     for (std::int64_t i = 0;; ++i) {
@@ -78,6 +80,10 @@ std::string simulatedLogText(const SimulatedWalk& walk, std::span<const std::str
 
 BundleSimulation simulateWalk(const MapBundle& bundle, const SimulationOptions& options, std::span<const SimWaypoint> stops) {
     BundleSimulation result;
+    if (std::string why = checkRadioWorldOptions(options.radioWorld); !why.empty()) {
+        result.error = why;
+        return result;
+    }
     const bool chosen = !stops.empty();
     std::vector<SimWaypoint> list = chosen ? std::vector<SimWaypoint>(stops.begin(), stops.end()) : defaultWalkStops(bundle, options.seed);
     if (list.size() < 2) {

@@ -12,10 +12,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 
@@ -31,11 +33,31 @@ struct SimulateOptions {
     std::string waypoints;
     std::string output;
     std::uint64_t seed = 1;
+    std::optional<std::uint64_t> worldSeed;
+    std::vector<double> worldP0, worldExponent, worldSlab, worldShadowing;  // MEAN,SD or SD,LENGTH
     double durationLimitS = 0.0;
     std::string pose = "portrait";
     bool noWifi = false;
     bool noBle = false;
 };
+
+// A --world-* option's two values into `a` and `b`: MEAN,SD (a finite, b ≥ 0) or, with
+// `sdAndLength`, SD,LENGTH (a ≥ 0, b > 0). False, with a message naming the option, when not.
+bool readPair(const std::vector<double>& values, const char* option, bool sdAndLength, double& a, double& b) {
+    if (values.empty()) return true;
+    const auto fail = [&](const char* why) {
+        std::fprintf(stderr, "floor-localize simulate: %s: %s\n", option, why);
+        return false;
+    };
+    if (values.size() != 2) return fail(sdAndLength ? "expected SD,LENGTH" : "expected MEAN,SD");
+    if (!std::isfinite(values[0]) || !std::isfinite(values[1])) return fail("the values must be finite numbers");
+    if (sdAndLength && values[0] < 0.0) return fail("the sd must be >= 0");
+    if (sdAndLength && values[1] <= 0.0) return fail("the correlation length must be > 0 m");
+    if (!sdAndLength && values[1] < 0.0) return fail("the sd must be >= 0");
+    a = values[0];
+    b = values[1];
+    return true;
+}
 
 const char* floorChangeName(FloorChange via) {
     return via == FloorChange::Stairs ? "stairs" : via == FloorChange::Elevator ? "elevator" : "any";
@@ -77,6 +99,13 @@ int runSimulateCommand(const SimulateOptions& options) {
     if (sim.pose.kind == PhonePoseKind::Flat) sim.pose.tiltDeg = 0.0;
     sim.withWifi = !options.noWifi;
     sim.withBle = !options.noBle;
+    RadioWorldOptions& world = sim.radioWorld;
+    world.seed = options.worldSeed.value_or(options.seed);
+    if (!readPair(options.worldP0, "--world-p0", false, world.txPowerDbm.mean, world.txPowerDbm.sd) ||
+        !readPair(options.worldExponent, "--world-exponent", false, world.exponent.mean, world.exponent.sd) ||
+        !readPair(options.worldSlab, "--world-slab", false, world.slabLossDb.mean, world.slabLossDb.sd) ||
+        !readPair(options.worldShadowing, "--world-shadowing", true, world.shadowingSdDb, world.shadowingCorrelationM))
+        return 1;
 
     const BundleSimulation result = simulateWalk(bundle, sim, stops);
     if (!result.ok) {
@@ -90,11 +119,20 @@ int runSimulateCommand(const SimulateOptions& options) {
         return 1;
     }
     const SimulatedWalk& walk = result.walk;
-    const std::vector<std::string> comments = {
+    std::vector<std::string> comments = {
         "simulated walk: floor-localize simulate, seed " + std::to_string(options.seed) + ", pose " + options.pose,
         "bundle building: " + bundle.metadata().buildingId,
         "TRUTH floor = the bundle's floor index; true steps " + std::to_string(walk.steps.size()) + ", walked " +
             std::to_string(walk.walkedLengthM) + " m"};
+    if (sim.withWifi || sim.withBle) {
+        for (std::string& line : describeRadioWorld(walk.radioWorld, sim.radioWorld)) comments.push_back(std::move(line));
+        char perReading[160];
+        std::snprintf(perReading, sizeof perReading,
+                      "per reading: fast fading sd %.1f dB (Wi-Fi), %.1f dB (BLE); body %.1f dB behind the walker; "
+                      "Wi-Fi below %.0f dBm unreported",
+                      sim.wifi.fastFadingSigmaDb, sim.ble.fastFadingSigmaDb, sim.wifi.bodyShadowDb, sim.wifi.sensitivityDbm);
+        comments.emplace_back(perReading);
+    }
     std::string error;
     if (!saveAtomically(options.output, simulatedLogText(walk, comments), error)) {
         std::fprintf(stderr, "floor-localize simulate: %s\n", error.c_str());
@@ -120,6 +158,10 @@ int runSimulateCommand(const SimulateOptions& options) {
     std::printf("elevator rides:      %zu\n", rides);
     std::printf("wifi scans:          %zu, ble advertisements %zu, magnetic disturbance spots %zu\n", walk.wifiScans,
                 walk.bleAdvertisements, walk.magneticSpots);
+    if (sim.withWifi || sim.withBle)
+        std::printf("radio world:         seed %llu, %zu APs (%zu at estimated positions, moved), %zu beacons\n",
+                    static_cast<unsigned long long>(walk.radioWorld.seed), walk.radioWorld.accessPoints.size(),
+                    walk.radioWorld.movedAccessPoints, walk.radioWorld.beacons.size());
     std::printf("events:              %zu -> %s\n", walk.log.events.size(), options.output.c_str());
     return 0;
 }
@@ -132,7 +174,17 @@ void addSimulateCommand(CLI::App& app) {
     cmd->add_option("--bundle", options->bundle, "Map bundle (.floorbundle)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--waypoints", options->waypoints, "Waypoint file: 'x y floor [dwell_s] [any|stairs|elevator]' per line")
         ->check(CLI::ExistingFile);
-    cmd->add_option("--seed", options->seed, "Random seed (same seed, same log)");
+    cmd->add_option("--seed", options->seed, "Random seed of the walk (same seed, same log)");
+    cmd->add_option("--world-seed", options->worldSeed, "Random seed of the radio world (default: --seed)");
+    cmd->add_option("--world-p0", options->worldP0, "Access points' P0 ~ N(MEAN, SD^2) dBm (default -40,5)")->delimiter(',')->expected(2);
+    cmd->add_option("--world-exponent", options->worldExponent, "Path-loss exponent ~ N(MEAN, SD^2) (default 2.5,0.4)")
+        ->delimiter(',')
+        ->expected(2);
+    cmd->add_option("--world-slab", options->worldSlab, "Loss per slab ~ N(MEAN, SD^2) dB (default -15,4)")->delimiter(',')->expected(2);
+    cmd->add_option("--world-shadowing", options->worldShadowing,
+                    "Wi-Fi shadowing field: SD dB, exponential correlation LENGTH m (default 4,3)")
+        ->delimiter(',')
+        ->expected(2);
     cmd->add_option("--duration-limit", options->durationLimitS, "Stop recording after this many seconds")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--pose", options->pose, "How the phone is held: portrait (45 deg), landscape (45 deg) or flat")

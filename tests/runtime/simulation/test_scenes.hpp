@@ -32,8 +32,6 @@ inline SimulationScene twoFloorScene() {
     a.y = 3;
     a.z = 2.5;
     a.floor = 0;
-    a.txPower = -40;
-    a.exponent = 2.2;
     scene.accessPoints.push_back(a);
     SimAccessPoint b = a;
     b.id = "ap-b";

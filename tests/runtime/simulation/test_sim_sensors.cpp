@@ -179,7 +179,14 @@ TEST(SimulatedRadio, WallsAndFloorsAttenuateAndASceneWithoutTransmittersIsFine) 
     plan.dwell(60.0);
     SimulationOptions options;
     options.walker.standAtStartS = options.walker.standAtEndS = 0.0;
-    options.wifi.shadowingSigmaDb = 0.0;  // this test is about walls and floors
+    // This test is about walls and floors: a world without spread (P0 −40 dBm, γ 2.2, slabs
+    // −15 dB, the wall materials' means) and without shadowing.
+    options.radioWorld.txPowerDbm = {-40.0, 0.0};
+    options.radioWorld.exponent = {2.2, 0.0};
+    options.radioWorld.slabLossDb.sd = 0.0;
+    for (NormalPrior& m : options.radioWorld.wallLossDb) m.sd = 0.0;
+    options.radioWorld.wallOffsetSdDb = 0.0;
+    options.radioWorld.shadowingSdDb = 0.0;
     const auto meanRssi = [&](const WalkPlan& p) {
         const SimulatedWalk w = simulateWalk(scene, p, options);
         double sum = 0.0;

@@ -14,6 +14,7 @@ namespace libfloor::rt {
 
 class FloorSlabs {
 public:
+    FloorSlabs() = default;  // no slabs
     explicit FloorSlabs(const SimulationScene& scene);
 
     // Slabs whose plane the segment crosses at a point inside the slab's floor outline (a

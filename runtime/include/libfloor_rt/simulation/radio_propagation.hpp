@@ -1,21 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// The simulator's own radio propagation, deliberately not the localizer's model: the
-// localizer's predictions come from the bundle's fitted model, while the "real" signal here
-// is that model's parameters plus what a fitted model never captures:
-//  - every wall attenuates by its material's value plus a fixed random offset of its own
-//    (walls of one material are never alike);
-//  - log-normal shadowing that varies smoothly in space (a sum of random plane waves with
-//    wavelengths of metres), fixed for the walk, plus fast fading per reading;
-//  - the walker's body: a transmitter behind them is weaker (thesis L3114-3115);
-//  - the receiver's sensitivity: weaker signals are not reported at all.
-// Path loss is log-distance (2.87) with the distance clamped to ≥ 1 m.
+// The pieces of the simulator's own radio propagation (radio_world.hpp puts them together):
+//  - walls that attenuate by their material's loss plus a fixed random offset of their own
+//    (walls of one material are never alike), counted within their storey's height band;
+//  - log-normal shadowing correlated in space: a Gaussian random field with the exponential
+//    (Gudmundson) correlation exp(−d / L);
+//  - log-distance path loss (2.87) with the distance clamped to ≥ 1 m.
 
 #include <libfloor_rt/simulation/sim_random.hpp>
 #include <libfloor_rt/simulation/simulation_scene.hpp>
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace libfloor::rt {
@@ -23,6 +20,7 @@ namespace libfloor::rt {
 // The walls, each with its own attenuation offset and the height band of its storey.
 class WallObstacles {
 public:
+    WallObstacles() = default;
     WallObstacles(const SimulationScene& scene, double offsetSigmaDb, SimRandom& random);
 
     // Sum over the walls the straight segment (x0, y0, z0) → (x1, y1, z1) passes through (at a
@@ -42,11 +40,16 @@ private:
     std::vector<Wall> m_walls;
 };
 
-// A smooth random field with standard deviation sigmaDb (random plane waves).
+// A stationary Gaussian random field with standard deviation sigmaDb and the correlation
+// exp(−|Δ| / correlationLengthM) between two points of 3D distance |Δ|, as a sum of random
+// Fourier features: f(p) = σ √(2/M) Σ cos(k_m · p + φ_m) with φ_m uniform and k_m drawn from
+// the exponential kernel's spectral density, a multivariate Cauchy distribution
+// (k = g / (L |g0|), g ~ N(0, I₃), g0 ~ N(0, 1)), so that E[f(p) f(p + Δ)] = σ² exp(−|Δ| / L).
+// Deterministic for a random stream, O(M) per point, no grid and no bounds.
 class ShadowingField {
 public:
     ShadowingField() = default;
-    ShadowingField(double sigmaDb, SimRandom& random);
+    ShadowingField(double sigmaDb, double correlationLengthM, std::size_t features, SimRandom& random);
     double at(double x, double y, double z) const noexcept;
 
 private:
@@ -54,7 +57,7 @@ private:
         double kx = 0.0, ky = 0.0, kz = 0.0, phase = 0.0;
     };
     double m_scale = 0.0;
-    std::array<Wave, 8> m_waves{};
+    std::vector<Wave> m_waves;
 };
 
 // Log-distance path loss with the distance clamped to ≥ 1 m.

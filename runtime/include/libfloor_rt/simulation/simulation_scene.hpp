@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// What the walk simulator needs to know about a building, as plain tables: floors, north,
-// the walls (for radio attenuation and magnetic disturbances), the access points with their
-// propagation parameters, and the BLE beacons. sceneFromBundle() fills it from a map bundle;
-// tests build it by hand.
+// What the walk simulator needs to know about a building as built, as plain tables: floors,
+// north, the walls (for radio attenuation and magnetic disturbances), the access points' and
+// BLE beacons' positions and names. sceneFromBundle() fills it from a map bundle; tests build
+// it by hand.
 
 #include <array>
 #include <cstdint>
@@ -36,19 +36,14 @@ struct SimWall {
     std::uint8_t material = 7;  // concrete, brick, drywall, wood, glass, metallized glass, metal, unknown
 };
 
+// An access point as built: where it is and what it calls itself. What it sends is the radio
+// world's (radio_world.hpp), never the bundle's fitted parameters.
 struct SimAccessPoint {
     std::string id;
     std::vector<std::string> bssids;  // lower case; one reading per BSSID (virtual APs)
     double x = 0.0, y = 0.0, z = 0.0;  // absolute
     int floor = 0;
-    double txPower = -40.0;            // P0, dBm at 1 m
-    double exponent = 2.5;
-    double floorAttenuation = 0.0;     // dB per floor crossed (≤ 0)
-    std::array<double, kSimMaterialCount> wallAttenuation{};  // dB per wall (≤ 0)
-    // Whether the AP's model has these terms (ldcw, eld-empiric: walls; all but ld: floors). A
-    // term the model lacks is simulated with the defaults below: real walls always attenuate.
-    bool floorsModelled = false;
-    bool wallsModelled = false;
+    bool positionEstimated = false;    // the position is a fit's estimate: the building gave none
 };
 
 struct SimBeacon {
@@ -57,8 +52,7 @@ struct SimBeacon {
     std::string mac;
     double x = 0.0, y = 0.0, z = 0.0;
     int floor = 0;
-    double txPower = -59.0;  // dBm at 1 m
-    double exponent = 2.0;
+    double txPower = -59.0;  // the calibrated RSSI at 1 m the beacon advertises, dBm
 };
 
 struct SimulationScene {
@@ -74,13 +68,9 @@ struct SimulationScene {
     int floorAt(double z) const noexcept;
 };
 
-// The thesis's example attenuations (Fig. 2.23: drywall −1, door −3, window −4, concrete −8 dB),
-// extended to the other materials: the simulator's stand-in where the bundle has no value.
-std::array<double, kSimMaterialCount> defaultWallAttenuationDb() noexcept;
-inline constexpr double kDefaultFloorAttenuationDb = -15.0;
-
 // Floors, north angle, ground altitude, display walls, access points with a position and at
-// least one BSSID, and beacons, from a decoded bundle.
+// least one BSSID (the position marked when the bundle's fit estimated it), and beacons, from a
+// decoded bundle. None of the bundle's fitted propagation parameters.
 SimulationScene sceneFromBundle(const MapBundle& bundle);
 
 }  // namespace libfloor::rt

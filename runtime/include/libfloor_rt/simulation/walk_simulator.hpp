@@ -11,7 +11,9 @@
 //   simulateWalk(bundle, options, stops)   routes between the stops on the bundle's navigation
 //                                          mesh (walkRouteFromBundle); no stops: defaultWalkStops
 //
-// A scene without access points or beacons simply has no WIFI / BLE lines.
+// A scene without access points or beacons simply has no WIFI / BLE lines. The radio world
+// (radio_world.hpp) is drawn from options.radioWorld with its own seed (default: the walk's), so
+// one walk can be heard in several worlds and one world walked in several ways.
 
 #include <libfloor_rt/sensors/sensor_events.hpp>
 #include <libfloor_rt/simulation/barometer_synthesis.hpp>
@@ -19,6 +21,7 @@
 #include <libfloor_rt/simulation/magnetometer_synthesis.hpp>
 #include <libfloor_rt/simulation/phone_pose.hpp>
 #include <libfloor_rt/simulation/radio_synthesis.hpp>
+#include <libfloor_rt/simulation/radio_world.hpp>
 #include <libfloor_rt/simulation/simulation_scene.hpp>
 #include <libfloor_rt/simulation/trajectory.hpp>
 #include <libfloor_rt/simulation/walk_plan.hpp>
@@ -41,6 +44,7 @@ struct SimulationOptions {
     ImuOptions imu;
     MagnetometerOptions magnetometer;
     BarometerOptions barometer;
+    RadioWorldOptions radioWorld;  // what the transmitters send; its own seed, or the walk's
     WifiSynthesisOptions wifi;
     BleSynthesisOptions ble;
     bool withMagnetometer = true;
@@ -70,6 +74,7 @@ struct SimulatedWalk {
     std::size_t wifiScans = 0;
     std::size_t bleAdvertisements = 0;
     std::size_t magneticSpots = 0;
+    RadioWorld radioWorld;            // the one the scans and advertisements were heard in (when any)
     WalkPlan plan;
 };
 
@@ -85,7 +90,8 @@ struct BundleSimulation {
     std::vector<SimWaypoint> stops;
 };
 
-// Everything the walk needs is copied into it: the bundle may be closed afterwards.
+// Everything the walk needs is copied into it: the bundle may be closed afterwards. Options the
+// radio world cannot use (checkRadioWorldOptions) are an error.
 BundleSimulation simulateWalk(const MapBundle& bundle, const SimulationOptions& options, std::span<const SimWaypoint> stops = {});
 
 }  // namespace libfloor::rt
