@@ -176,8 +176,9 @@ TEST(MapBuildEmpiric, TheAccessPointsOwnEmpiricParametersAreUsed) {
 }
 
 // The office with one more AP drawn where no reference hears it: 8 fitted ldcw + 1 eld-empiric.
-// The walk simulator hears it (from the table's parameters), the localizer reads the mixed
-// predictions, and the track stays as good as on the office alone (docs/localizer.md: ~1.2 m).
+// The walk simulator hears it (at its known position, in the simulator's own radio world), the
+// localizer reads the mixed predictions, and the track is no worse than the office's pooled
+// figures of docs/localizer.md "Measured" (median 2.44 m, 93.9 % on the right floor).
 TEST(MapBuildEmpiric, MixedKindsBundleCarriesTheLocalizer) {
     Building building = testing::officeBuilding();
     AccessPoint drawn;
@@ -228,8 +229,8 @@ TEST(MapBuildEmpiric, MixedKindsBundleCarriesTheLocalizer) {
                 track.size(), evaluation.points.size(), evaluation.medianM, evaluation.p90M, 100.0 * evaluation.floorHitRate,
                 heard);
     EXPECT_GT(evaluation.points.size(), 100u);
-    EXPECT_LE(evaluation.medianM, 2.5);
-    EXPECT_GE(evaluation.floorHitRate, 0.9);
+    EXPECT_LE(evaluation.medianM, 2.44);
+    EXPECT_GE(evaluation.floorHitRate, 0.939);
 }
 
 }  // namespace
