@@ -26,7 +26,7 @@ ParticleFilter::ParticleFilter(const LocalizerMap& map, const LocalizerConfig& c
     : m_map(map), m_config(config), m_locator(map.mesh), m_sampler(map.mesh), m_elevators(buildElevatorIndex(map.mesh)),
       m_cluster(map, config.clusterCellM, config.clusterRadiusM), m_runner(config.threads), m_random(config.seed),
       m_smoother(config.smoothingLag),
-      m_wifiModel{config.wifiSigmaDb, config.wifiOutlierCap, config.wifiEffectiveAps, config.wifiUnheardDbm} {
+      m_wifiModel(wifiLikelihoodModelOf(config)) {
     if (m_config.particleCount == 0) m_config.particleCount = 1;
     if (m_config.transition == TransitionModel::GridRandomWalk && (!map.hasGrid || map.grid.vertices.empty()))
         m_config.transition = TransitionModel::Mesh;  // checkLocalizerMap reports it; never walk a missing grid

@@ -33,17 +33,20 @@ std::optional<WifiFix> bestWifiFix(const LocalizerMap& map, const WifiObservatio
     if (wifiQuality(observation, config.wifiQualityMinDbm, config.wifiQualityMaxDbm) < config.wifiQualityCutoff) return std::nullopt;
 
     WifiResiduals residuals;
-    double bestSquared = std::numeric_limits<double>::infinity();
+    const WifiLikelihoodModel model = wifiLikelihoodModelOf(config);
+    double bestLog = -std::numeric_limits<double>::infinity(), bestSquared = 0.0;
     std::uint32_t best = 0;
     for (std::uint32_t first = 0; first < view.pointCount; first += kPointsPerBlock) {
-        residuals.begin(view, observation);
+        residuals.begin(view, observation, model);
         if (residuals.apCount() < config.wifiMinAps) return std::nullopt;
         const std::uint32_t end = std::min(view.pointCount, first + kPointsPerBlock);
         for (std::uint32_t p = first; p < end; ++p) residuals.markPoint(p);
         for (std::size_t i = 0; i < residuals.markedCount(); ++i) residuals.fillRow(i);
         for (std::uint32_t p = first; p < end; ++p) {
-            const double squared = residuals.squaredResidual(p);
-            if (squared < bestSquared) {
+            double squared = 0.0;
+            const double logLikelihood = residuals.logLikelihood(p, model, squared);
+            if (logLikelihood > bestLog) {
+                bestLog = logLikelihood;
                 bestSquared = squared;
                 best = p;
             }

@@ -24,8 +24,8 @@ struct MeasuredFigures {
     double floorPercent;
     std::size_t followed, changes;
 };
-constexpr MeasuredFigures kOffice{2.44, 5.90, 10.17, 93.9, 6, 6};
-constexpr MeasuredFigures kMuseum{7.05, 9.83, 12.04, 77.7, 9, 12};
+constexpr MeasuredFigures kOffice{3.54, 6.77, 10.00, 91.4, 6, 6};
+constexpr MeasuredFigures kMuseum{8.29, 10.47, 13.61, 74.9, 8, 12};
 
 struct SimulatedRun {
     test::ReplayRun run;

@@ -114,9 +114,17 @@ TEST(LogIpin, ReadsTheFixtureAndCountsEveryDamagedLine) {
     const LogReadResult r = readIpinLogFile(kLogs + "ipin_damaged.txt");
     ASSERT_TRUE(r.ok()) << r.error;
     EXPECT_EQ(r.stats.commentLines, 3u);
-    EXPECT_EQ(r.stats.events, 12u);
-    EXPECT_EQ(r.stats.ignoredRecords, 2u);
-    EXPECT_EQ(r.stats.ignoredByType.at("AHRS"), 1u);
+    EXPECT_EQ(r.stats.events, 13u);  // the AHRS line is a rotation vector
+    EXPECT_EQ(r.stats.ignoredRecords, 1u);
+    EXPECT_EQ(r.stats.ignoredByType.count("AHRS"), 0u);
+    std::size_t rotations = 0;
+    for (const SensorEvent& e : r.log.events) {
+        if (const auto* rot = std::get_if<RotationVectorEvent>(&e)) {
+            ++rotations;
+            EXPECT_LE(rot->value[0] * rot->value[0] + rot->value[1] * rot->value[1] + rot->value[2] * rot->value[2], 1.0);
+        }
+    }
+    EXPECT_EQ(rotations, 1u);
     EXPECT_EQ(r.stats.outOfOrder, 2u);  // the second POSI block starts at 0 s, the late ACCE
     EXPECT_EQ(r.stats.skippedLines, 9u);
     EXPECT_EQ(r.stats.skipped(LogSkipReason::TooFewFields), 2u);
@@ -186,7 +194,7 @@ TEST(LogFormats, DetectionAndFloorNames) {
     EXPECT_EQ(detectLogFormat("% header\n"), LogFormat::Ipin);
     EXPECT_EQ(detectLogFormat("ACCE;0.1;0.1;1;2;3;3\n"), LogFormat::Ipin);
     EXPECT_FALSE(detectLogFormat("hello\n"));
-    EXPECT_EQ(readSensorLogFile(kLogs + "ipin_damaged.txt").stats.events, 12u);
+    EXPECT_EQ(readSensorLogFile(kLogs + "ipin_damaged.txt").stats.events, 13u);
     EXPECT_EQ(floorFromName("F1"), 0);
     EXPECT_EQ(floorFromName("F4"), 3);
     EXPECT_EQ(floorFromName("B1"), -1);

@@ -53,6 +53,7 @@ TEST(SensorPdrRealWalks, PathLengthAgainstWaypointsOnMsilcSite1) {
     PdrConfig fixedConfig;
     PdrConfig dynamicConfig;
     dynamicConfig.stepLength = dynamicStepLengthDefaults();
+    std::vector<double> gyroHeadingDeg;
     for (const char* floor : {"F1", "F2"}) {
         std::vector<std::filesystem::path> files;
         for (const auto& entry : std::filesystem::directory_iterator(kSite1 + "/" + floor + "/path_data_files")) {
@@ -70,6 +71,9 @@ TEST(SensorPdrRealWalks, PathLengthAgainstWaypointsOnMsilcSite1) {
             errors.dynamic.push_back(dynamic.pathLengthErrorPercent);
             if (std::string(floor) == "F2") errors.dynamicHeldOut.push_back(dynamic.pathLengthErrorPercent);
             errors.headingDeg.push_back(dynamic.medianAbsHeadingErrorRad * 180.0 / 3.14159265358979);
+            PdrConfig gyroOnly = dynamicConfig;
+            gyroOnly.useRotationVector = false;
+            gyroHeadingDeg.push_back(evaluatePdr(runPdr(r.log, gyroOnly), truth).medianAbsHeadingErrorRad * 180.0 / 3.14159265358979);
             errors.finalErrorM.push_back(dynamic.finalPositionErrorM);
         }
     }
@@ -77,13 +81,15 @@ TEST(SensorPdrRealWalks, PathLengthAgainstWaypointsOnMsilcSite1) {
     report("fixed 70 cm", errors.fixed);
     report("dynamic (all)", errors.dynamic);
     report("dynamic (F2 held out)", errors.dynamicHeldOut);
-    std::printf("[ real walks ] median per-walk heading error %.1f deg, median final position error %.1f m\n",
-                percentile(errors.headingDeg, 50), percentile(errors.finalErrorM, 50));
+    std::printf("[ real walks ] median per-walk heading error %.1f deg (gyroscope alone %.1f deg), median final position "
+                "error %.1f m\n",
+                percentile(errors.headingDeg, 50), percentile(gyroHeadingDeg, 50), percentile(errors.finalErrorM, 50));
     // Measured (see the final report / docs/floor-localize.md); the bar sits a little below.
     EXPECT_GE(shareWithin(errors.dynamic, 10.0), 0.60);
     EXPECT_GE(shareWithin(errors.dynamicHeldOut, 10.0), 0.55);
     EXPECT_LT(std::abs(percentile(errors.dynamic, 50)), 5.0);
-    EXPECT_LT(percentile(errors.headingDeg, 50), 20.0);
+    // The accuracy issue's target for dead reckoning alone: median heading error ≤ 15°.
+    EXPECT_LE(percentile(errors.headingDeg, 50), 15.0);
 }
 
 }  // namespace

@@ -6,9 +6,9 @@
 // of maximal Wi-Fi likelihood (2.111). The likelihood is the filter's: the same observation
 // (BSSIDs merged per access point, cached readings dropped), the same gates (at least
 // wifiMinAps access points, quality (5.2) at least wifiQualityCutoff) and the same residuals
-// (WifiResiduals: measured − predicted, the prediction threshold where nothing is stored), so
-// with one σ for every AP the best point is the one of least Σ squared residual. No motion, no
-// history: what the radio map alone says at each scan.
+// (WifiResiduals: measured − predicted, the prediction threshold where nothing is stored) and the
+// same likelihood (wifiLikelihoodModelOf). No motion, no history: what the radio map alone says
+// at each scan.
 
 #include <libfloor_rt/localizer/localizer_config.hpp>
 #include <libfloor_rt/localizer/localizer_map.hpp>

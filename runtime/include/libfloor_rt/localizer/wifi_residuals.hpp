@@ -16,6 +16,7 @@
 // errors of one scan's APs are correlated (the same body, the same model errors nearby), so 60
 // APs do not carry 60 independent pieces of evidence.
 
+#include <libfloor_rt/localizer/localizer_config.hpp>
 #include <libfloor_rt/map_bundle.hpp>
 #include <libfloor_rt/sensors/wifi_observation.hpp>
 
@@ -34,6 +35,10 @@ struct WifiLikelihoodModel {
     // Off when unheardDbm is not above the predictions' threshold.
     double unheardDbm = -200.0;
 };
+
+inline WifiLikelihoodModel wifiLikelihoodModelOf(const LocalizerConfig& config) noexcept {
+    return {config.wifiSigmaDb, config.wifiOutlierCap, config.wifiEffectiveAps, config.wifiUnheardDbm};
+}
 
 class WifiResiduals {
 public:
