@@ -6,11 +6,58 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 namespace libfloor {
 
 namespace {
+
+std::vector<WifiScan> scansAsListed(const rt::IlcWalk& walk) {
+    std::vector<WifiScan> scans;
+    scans.reserve(walk.wifiScans.size());
+    for (const rt::IlcWifiScan& scan : walk.wifiScans) {
+        WifiScan wifiScan;
+        wifiScan.timeMs = scan.tMs;
+        wifiScan.readings.reserve(scan.readings.size());
+        for (const rt::IlcWifiReading& r : scan.readings) wifiScan.readings.push_back({r.bssid, static_cast<double>(r.rssi), r.frequency});
+        scans.push_back(std::move(wifiScan));
+    }
+    return scans;
+}
+
+// Each reading at its last-seen time (a missing one, 0, or one after its scan: the scan's time),
+// binned; a (BSSID, last seen) pair is taken once, from the first scan that lists it.
+std::vector<WifiScan> scansByLastSeen(const rt::IlcWalk& walk, std::int64_t binMs) {
+    binMs = std::max<std::int64_t>(1, binMs);
+    std::map<std::int64_t, WifiScan> byTime;
+    std::set<std::pair<std::string, std::int64_t>> taken;
+    for (const rt::IlcWifiScan& scan : walk.wifiScans) {
+        for (const rt::IlcWifiReading& r : scan.readings) {
+            const bool known = r.lastSeenMs > 0 && r.lastSeenMs <= scan.tMs;
+            const std::int64_t heard = known ? r.lastSeenMs : scan.tMs;
+            if (known && !taken.emplace(r.bssid, r.lastSeenMs).second) continue;
+            // Bins end at the scan's time, so fresh readings keep it exactly.
+            const std::int64_t t = scan.tMs - ((scan.tMs - heard) / binMs) * binMs;
+            WifiScan& out = byTime[t];
+            out.timeMs = t;
+            out.readings.push_back({r.bssid, static_cast<double>(r.rssi), r.frequency});
+        }
+    }
+    std::vector<WifiScan> scans;
+    scans.reserve(byTime.size());
+    for (auto& [t, scan] : byTime) {
+        // One reading per BSSID and bin: the strongest (two scans can list the same bin).
+        std::stable_sort(scan.readings.begin(), scan.readings.end(), [](const WifiReading& a, const WifiReading& b) {
+            return a.bssid != b.bssid ? a.bssid < b.bssid : a.rssi > b.rssi;
+        });
+        scan.readings.erase(std::unique(scan.readings.begin(), scan.readings.end(),
+                                        [](const WifiReading& a, const WifiReading& b) { return a.bssid == b.bssid; }),
+                            scan.readings.end());
+        scans.push_back(std::move(scan));
+    }
+    return scans;
+}
 
 Diagnostic walkDiagnostic(Severity severity, std::string code, std::string elementId, const std::string& fileName,
                           const std::string& message, std::string hint = {}) {
@@ -119,16 +166,7 @@ ImportResult importIlcWalks(Building building, const std::vector<std::string>& w
             diagnostics.push_back(walkDiagnostic(Severity::Warning, "ilc-walk-unsorted", walkId, fileName,
                                                  "waypoints were not in time order and have been sorted"));
         }
-        reference.scans.reserve(walk.wifiScans.size());
-        for (const rt::IlcWifiScan& scan : walk.wifiScans) {
-            WifiScan wifiScan;
-            wifiScan.timeMs = scan.tMs;
-            wifiScan.readings.reserve(scan.readings.size());
-            for (const rt::IlcWifiReading& r : scan.readings) {
-                wifiScan.readings.push_back({r.bssid, static_cast<double>(r.rssi), r.frequency});
-            }
-            reference.scans.push_back(std::move(wifiScan));
-        }
+        reference.scans = options.readingsAtLastSeen ? scansByLastSeen(walk, options.readingBinMs) : scansAsListed(walk);
         usedIds.insert(walkId);
         building.walks.push_back(std::move(reference));
     }

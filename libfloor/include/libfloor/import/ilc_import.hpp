@@ -27,6 +27,13 @@ struct IlcLayoutOptions {
 struct IlcWalkOptions {
     double phoneHeight = 1.2;
     bool keepWalksWithoutWifi = false;
+    // A scan's line lists every BSSID the phone still caches, each with the time it was last
+    // heard; more than half of them were heard seconds earlier, several metres back along the
+    // walk. So each reading is placed at its own last-seen time (binned to readingBinMs, which
+    // at walking pace is a few decimetres) and a cached copy already taken from an earlier scan
+    // of the walk is dropped. false: every reading at its scan's time, as the file lists it.
+    bool readingsAtLastSeen = true;
+    std::int64_t readingBinMs = 500;
 };
 
 struct ImportResult {
@@ -60,7 +67,7 @@ struct ImportResult {
 ImportResult importIlcLayout(const std::vector<std::string>& floorDirectories, const IlcLayoutOptions& options = {});
 
 // Adds each walk file as a ReferenceWalk on the floor named in its header (FloorName), with its
-// waypoints and Wi-Fi scans. Damaged lines (e.g. two records run together) are skipped and
+// waypoints and Wi-Fi scans (regrouped by when each reading was heard, see IlcWalkOptions). Damaged lines (e.g. two records run together) are skipped and
 // counted in a warning. Returns the building with the walks added.
 // Each walk becomes "walk-<file stem>" with the floor's frame translation (its background
 // position, (0,0) when the floor has no background) added to its waypoints, which are sorted by
