@@ -16,6 +16,8 @@ floor_component(wifi
         reference_split.cpp
         fit_report.cpp
         precomputed_predictions.cpp
+        survey_residuals.cpp
+        residual_kriging.cpp
         interpolation_error.cpp
         heatmap_svg.cpp
     DEPENDS libfloor::model
