@@ -62,6 +62,11 @@ public:
         app->add_flag("--no-empiric-fallback", m_noEmpiricFallback,
                       "Leave access points without the model unpredicted, even at known positions (default: the empiric "
                       "model eld-empiric)");
+        app->add_option("--survey-correction", m_surveyCorrection,
+                        "Krig the models' residuals at the references and walks into the predictions and store their "
+                        "sigma per point (on when the building has any)")
+            ->check(CLI::IsMember({"on", "off"}))
+            ->capture_default_str();
         app->add_flag("--with-glb", m_options.embedGlb, "Embed the 3D building as binary glTF");
         app->add_flag("--no-timings", m_noTimings, "Leave the per-stage times out of the summary");
         app->add_flag("--json", m_json, "Print the summary as one JSON object");
@@ -71,6 +76,7 @@ public:
     void setup() override {
         m_options.includeGrid = !m_noGrid;
         m_options.empiricFallback = !m_noEmpiricFallback;
+        m_options.surveyCorrection = m_surveyCorrection == "on";
         if (!wifiModelKindFromString(m_options.wifiModel)) {
             std::string names;
             for (WifiModelKind kind : allWifiModelKinds()) names += (names.empty() ? "" : ", ") + std::string(toString(kind));
@@ -136,6 +142,7 @@ private:
         out << "wifi: model " << m_options.wifiModel << (c.fitted ? " (fitted)" : " (given)") << ", " << c.modelledAccessPoints << " of "
             << c.accessPoints << " access points modelled";
         if (c.empiricAccessPoints > 0) out << " (" << c.empiricAccessPoints << " empiric)";
+        if (c.surveyCorrected) out << ", survey-corrected from " << c.surveyPlaces << " places";
         out << ", " << c.meshPredictions << " mesh values";
         if (m_options.includeGrid) out << ", " << c.gridPredictions << " grid values";
         out << '\n';
@@ -171,6 +178,8 @@ private:
                             {"modelledAccessPoints", c.modelledAccessPoints},
                             {"empiricAccessPoints", c.empiricAccessPoints},
                             {"wifiFitted", c.fitted},
+                            {"surveyCorrected", c.surveyCorrected},
+                            {"surveyPlaces", c.surveyPlaces},
                             {"meshPredictions", c.meshPredictions},
                             {"gridPredictions", c.gridPredictions},
                             {"beacons", c.beacons},
@@ -193,6 +202,7 @@ private:
     MapBuildOptions m_options;
     bool m_noGrid = false;
     bool m_noEmpiricFallback = false;
+    std::string m_surveyCorrection = "on";
     bool m_noTimings = false;
     bool m_json = false;
 };

@@ -140,6 +140,9 @@ public:
         app->add_flag("--source-offsets", m_request.removeSourceOffsets,
                       "Fit twice, taking each training reference's or walk's mean residual out of its readings "
                       "(phones or ways of holding them that read high or low)");
+        app->add_flag("--survey-correction", m_request.surveyCorrection,
+                      "Also learn the survey correction (kriging of the residuals) from the training readings and "
+                      "report the corrected map's held-out RMSE (what `build` stores)");
         app->add_option("-o,--output", m_output, "The *.floorplan.json to write with the fitted models (may be FILE)")
             ->required();
         app->add_option("--report", m_report, "Also write the report as JSON (per model and access point)");

@@ -64,6 +64,8 @@ std::uint64_t touch(const MapBundle& bundle) {
     for (const WifiPredictionView* wp : {&bundle.meshPredictions(), &bundle.gridPredictions()})
         for (std::uint32_t p = 0; p < wp->pointCount; ++p)
             for (std::uint32_t ap = 0; ap < wp->accessPointCount; ++ap) sum += static_cast<std::uint64_t>(wp->at(p, ap) + 200);
+    for (const WifiPredictionView* wp : {&bundle.meshPredictions(), &bundle.gridPredictions()})
+        for (std::uint32_t p = 0; p < wp->pointCount; ++p) sum += static_cast<std::uint64_t>(wp->sigmaAt(p));
     for (const BundleAccessPoint& ap : bundle.accessPoints()) sum += bundle.metadata().floors[ap.floor].name.size();
     for (const BundlePlace& place : bundle.places()) sum += place.outline.size();
     sum += bundle.display().polygons.size() + bundle.beacons().size() + bundle.model3d().size();

@@ -4,13 +4,15 @@
 #include "map_bundle/chunk_decoders.hpp"
 
 #include <cstring>
+#include <tuple>
 
 namespace libfloor::rt {
 
 namespace {
 
-constexpr std::uint32_t kKnownChunks[] = {kChunkMetadata, kChunkDisplay,  kChunkNavMesh, kChunkNavGrid, kChunkAccessPoints,
-                                          kChunkWifiMesh, kChunkWifiGrid, kChunkBeacons, kChunkPlaces,  kChunkModel3d};
+constexpr std::uint32_t kKnownChunks[] = {kChunkMetadata,      kChunkDisplay,       kChunkNavMesh, kChunkNavGrid,
+                                          kChunkAccessPoints,  kChunkWifiMesh,      kChunkWifiGrid, kChunkWifiSigmaMesh,
+                                          kChunkWifiSigmaGrid, kChunkBeacons,       kChunkPlaces,  kChunkModel3d};
 
 std::string chunkName(std::uint32_t id) { return "chunk " + std::string(fourccText(id).view()); }
 
@@ -84,6 +86,17 @@ Status MapBundle::open(std::span<const std::byte> bytes) noexcept {
             if (Status s = decoded(kChunkWifiGrid, detail::decodePredictions(c->payload, points, apCount, result.m_gridPredictions));
                 s != Status::Ok)
                 return s;
+        }
+        // σ belongs to the predictions it describes.
+        for (const auto& [sigmaId, predictionsId, predictions] :
+             {std::tuple{kChunkWifiSigmaMesh, kChunkWifiMesh, &result.m_meshPredictions},
+              std::tuple{kChunkWifiSigmaGrid, kChunkWifiGrid, &result.m_gridPredictions}}) {
+            const ChunkView* c = reader.find(sigmaId);
+            if (c == nullptr) continue;
+            if (reader.find(predictionsId) == nullptr)
+                return fail(Status::MissingChunk, chunkName(sigmaId) + ": prediction sigma without a " +
+                                                      std::string(fourccText(predictionsId).view()) + " chunk");
+            if (Status s = decoded(sigmaId, detail::decodePredictionSigma(c->payload, *predictions)); s != Status::Ok) return s;
         }
         if (const ChunkView* c = reader.find(kChunkBeacons))
             if (Status s = decoded(kChunkBeacons, detail::decodeBeacons(c->payload, floors, result.m_beacons)); s != Status::Ok) return s;

@@ -6,6 +6,7 @@ floor_component(bundle
         chunk_display.cpp
         chunk_metadata.cpp
         chunk_nav_mesh.cpp
+        chunk_wifi_sigma.cpp
         map_build.cpp
         model_3d_chunk.cpp
         sectioned_payload_writer.cpp

@@ -8,6 +8,7 @@
 #include <libfloor/model/building.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
 #include <libfloor/wifi/precomputed_predictions.hpp>
+#include <libfloor/wifi/residual_kriging.hpp>
 
 #include <libfloor_rt/map_bundle.hpp>
 
@@ -27,6 +28,8 @@ std::vector<std::byte> navMeshChunk(const NavMesh& mesh, const std::vector<rt::N
 
 std::vector<std::byte> accessPointsChunk(const std::vector<rt::BundleAccessPoint>& accessPoints);
 std::vector<std::byte> predictionsChunk(const QuantizedPredictions& predictions, double height);
+// WSMV/WSGV: the survey correction's σ per point, quantized.
+std::vector<std::byte> predictionSigmaChunk(const std::vector<double>& sigmaDb, const KrigingHyperparameters& parameters);
 std::vector<std::byte> beaconsChunk(const Building& building);
 std::vector<std::byte> placesChunk(const Building& building);
 

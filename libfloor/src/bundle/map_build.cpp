@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #ifndef FLOOR_VERSION
 #define FLOOR_VERSION "0.0.0"
@@ -69,7 +70,7 @@ std::vector<Diagnostic> checkOptions(const MapBuildOptions& o) {
 }
 
 // Sorted by key, as META stores them.
-std::vector<std::pair<std::string, std::string>> buildParameters(const MapBuildOptions& o, bool fitted) {
+std::vector<std::pair<std::string, std::string>> buildParameters(const MapBuildOptions& o, bool fitted, bool corrected) {
     std::vector<std::pair<std::string, std::string>> p{
         {"clearance", number(o.clearance)},
         {"grid", o.includeGrid ? "yes" : "no"},
@@ -80,6 +81,7 @@ std::vector<std::pair<std::string, std::string>> buildParameters(const MapBuildO
         {"prediction-height", number(o.predictionHeight)},
         {"prediction-threshold", std::to_string(o.predictionThreshold)},
         {"producer", std::string(bundleProducer())},
+        {"survey-correction", corrected ? "yes" : "no"},
         {"wifi-fit", fitted ? "fitted" : "given"},
         {"wifi-model", o.wifiModel},
     };
@@ -165,7 +167,8 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     MapBuildResult result;
     if (take(result.diagnostics, checkOptions(options))) return result;
     const WifiModelKind kind = *wifiModelKindFromString(options.wifiModel);
-    const int stageCount = 6 + (options.includeGrid ? 1 : 0) + (options.embedGlb ? 1 : 0);
+    const bool correcting = options.surveyCorrection && (!building.references.empty() || !building.walks.empty());
+    const int stageCount = 6 + (options.includeGrid ? 1 : 0) + (options.embedGlb ? 1 : 0) + (correcting ? 1 : 0);
     StageClock clock(result, progress, stageCount, std::move(stop));
 
     clock.start("validate");
@@ -213,19 +216,31 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     clock.stop();
     if (take(result.diagnostics, models.diagnostics)) return result;
 
+    std::optional<SurveyCorrection> correction;
+    if (correcting) {
+        clock.start("survey-correction");
+        correction = prepareSurveyCorrection(building, environment, models, result.diagnostics, clock.work());
+        clock.stop();
+    }
+    const ResidualKriging* kriging = correction ? &correction->kriging : nullptr;
+
     clock.start("wifi-predict");
     QuantizedPredictions meshPredictions;
     QuantizedPredictions gridPredictions;
+    std::vector<double> meshSigma;
+    std::vector<double> gridSigma;
     {
         // The two point sets share the stage by their sizes.
         const WorkProgress predictProgress = clock.work();
         const double meshCount = static_cast<double>(mesh.vertices.size());
         const double meshShare = meshCount / (meshCount + static_cast<double>(options.includeGrid ? grid.vertices.size() : 0));
         meshPredictions = predictAtVertices(environment, models, meshPoints(mesh, options.predictionHeight),
-                                            options.predictionThreshold, predictProgress.part(0.0, meshShare));
+                                            options.predictionThreshold, predictProgress.part(0.0, meshShare), kriging,
+                                            &meshSigma);
         if (options.includeGrid)
             gridPredictions = predictAtVertices(environment, models, gridPoints(grid, options.predictionHeight),
-                                                options.predictionThreshold, predictProgress.part(meshShare, 1.0));
+                                                options.predictionThreshold, predictProgress.part(meshShare, 1.0), kriging,
+                                                &gridSigma);
     }
     clock.stop();
 
@@ -240,8 +255,9 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
 
     clock.start("write");
     const WorkProgress writeProgress = clock.work();
-    const int chunkCount = 7 + (options.includeGrid ? 2 : 0) + (options.embedGlb ? 1 : 0);
-    result.parameters = buildParameters(options, models.fitted);
+    const int chunkCount = 7 + (options.includeGrid ? 2 : 0) + (options.embedGlb ? 1 : 0) +
+                           (correction ? (options.includeGrid ? 2 : 1) : 0);
+    result.parameters = buildParameters(options, models.fitted, correction.has_value());
     BundleWriter writer;
     auto add = [&](std::uint32_t id, std::uint32_t version, std::vector<std::byte> payload) {
         result.chunks.push_back({std::string(rt::fourccText(id).view()), payload.size()});
@@ -257,6 +273,11 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     add(rt::kChunkWifiMesh, rt::kChunkLayoutVersion, predictionsChunk(meshPredictions, options.predictionHeight));
     if (options.includeGrid)
         add(rt::kChunkWifiGrid, rt::kChunkLayoutVersion, predictionsChunk(gridPredictions, options.predictionHeight));
+    if (correction) {
+        add(rt::kChunkWifiSigmaMesh, rt::kChunkLayoutVersion, predictionSigmaChunk(meshSigma, correction->kriging.parameters));
+        if (options.includeGrid)
+            add(rt::kChunkWifiSigmaGrid, rt::kChunkLayoutVersion, predictionSigmaChunk(gridSigma, correction->kriging.parameters));
+    }
     add(rt::kChunkBeacons, rt::kChunkLayoutVersion, beaconsChunk(building));
     add(rt::kChunkPlaces, rt::kChunkLayoutVersion, placesChunk(building));
     if (options.embedGlb) add(rt::kChunkModel3d, rt::kChunkLayoutVersion, std::move(model3d));
@@ -274,6 +295,8 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     c.modelledAccessPoints = models.models.size();
     c.empiricAccessPoints = models.empiricFallbacks;
     c.fitted = models.fitted;
+    c.surveyCorrected = correction.has_value();
+    c.surveyPlaces = correction ? static_cast<std::size_t>(correction->places) : 0;
     c.meshPredictions = meshPredictions.rssi.size();
     c.gridPredictions = gridPredictions.rssi.size();
     c.beacons = building.beacons.size();

@@ -2,7 +2,9 @@
 #include "wifi_stage.hpp"
 
 #include <libfloor/model/ids.hpp>
+#include <libfloor/model/references.hpp>
 #include <libfloor/wifi/fit_report.hpp>
+#include <libfloor/wifi/observations.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -174,8 +176,46 @@ WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& en
     return result;
 }
 
+std::optional<SurveyCorrection> prepareSurveyCorrection(const Building& building, const WifiEnvironment& environment,
+                                                        const WifiModels& models, std::vector<Diagnostic>& diagnostics,
+                                                        const WorkProgress& progress) {
+    auto note = [&](const std::string& code, const std::string& message) {
+        Diagnostic d;
+        d.severity = Severity::Info;
+        d.code = code;
+        d.elementId = building.id;
+        d.message = message;
+        diagnostics.push_back(std::move(d));
+    };
+    if (models.models.empty()) return std::nullopt;
+    // Problems with the references were reported by the fit or the validation already.
+    std::vector<Diagnostic> ignored;
+    const ObservationSet observations = collectObservations(environment, building, collectReferenceSamples(building), ignored);
+    std::vector<std::size_t> readingsOf(models.accessPointOf.begin(), models.accessPointOf.end());
+    std::optional<SurveyCorrection> correction =
+        fitSurveyCorrection(environment, models.models, readingsOf, observations, {}, progress);
+    if (!correction) {
+        note("wifi-survey-correction-skipped",
+             "no survey correction: on every floor the survey places come from one reference or walk (or none reads a "
+             "modelled access point), so nothing can be held out to choose its parameters; the models' predictions are "
+             "stored as they are");
+        return std::nullopt;
+    }
+    const KrigingHyperparameters& p = correction->kriging.parameters;
+    note("wifi-survey-correction",
+         "survey correction from " + std::to_string(correction->places) + " survey places (" +
+             std::to_string(correction->detected) + " readings, " + std::to_string(correction->censored) +
+             " non-detections above " + decibels(ResidualKrigingOptions{}.detectionLevel) + " dBm): length scale " +
+             decibels(p.lengthScale) + " m, sigma " + decibels(std::sqrt(p.noiseVariance)) + " dB at a survey place, " +
+             decibels(correction->kriging.priorSigma()) + " dB far from it; each reference or walk left out and predicted from " +
+             "the others: " + decibels(correction->selection.crossValidatedRmse) + " dB RMS with the correction, " +
+             decibels(correction->selection.uncorrectedRmse) + " dB with the model alone");
+    return correction;
+}
+
 QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const WifiModels& models,
-                                       const std::vector<PredictionPoint>& points, int threshold, const WorkProgress& progress) {
+                                       const std::vector<PredictionPoint>& points, int threshold, const WorkProgress& progress,
+                                       const ResidualKriging* correction, std::vector<double>* sigma) {
     constexpr std::size_t kBlock = 1 << 15;
     const std::size_t apCount = models.accessPoints.size();
     QuantizedPredictions result;
@@ -187,8 +227,12 @@ QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const
         const std::size_t count = std::min(kBlock, points.size() - first);
         const std::vector<PredictionPoint> block(points.begin() + static_cast<std::ptrdiff_t>(first),
                                                  points.begin() + static_cast<std::ptrdiff_t>(first + count));
-        const std::vector<double> values =
+        std::vector<double> values =
             models.models.empty() ? std::vector<double>{} : predictAtPoints(environment, models.models, block, progress);
+        if (correction != nullptr && !models.models.empty()) {
+            const std::vector<double> blockSigma = applyResidualKriging(*correction, block, values, progress);
+            if (sigma != nullptr) sigma->insert(sigma->end(), blockSigma.begin(), blockSigma.end());
+        }
         const QuantizedPredictions q = quantizePredictions(values, models.models.empty() ? 0 : count, models.models.size(), threshold);
         const auto base = static_cast<std::uint32_t>(result.rssi.size());
         for (std::size_t p = 0; p < count; ++p) {

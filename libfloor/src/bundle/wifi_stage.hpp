@@ -2,19 +2,22 @@
 #pragma once
 
 // The Wi-Fi stages of the build: the model parameters per access point (fitted to the
-// references when the building has none of the chosen kind), then quantized predictions at the
-// navigation model's vertices.
+// references when the building has none of the chosen kind), the survey correction (kriging of
+// the models' residuals at the survey places), then quantized predictions at the navigation
+// model's vertices.
 
 #include <libfloor/diagnostics.hpp>
 #include <libfloor/model/building.hpp>
 #include <libfloor/wifi/model_kind.hpp>
 #include <libfloor/wifi/precomputed_predictions.hpp>
 #include <libfloor/wifi/propagation_model.hpp>
+#include <libfloor/wifi/residual_kriging.hpp>
 #include <libfloor/wifi/wifi_environment.hpp>
 
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace libfloor {
@@ -43,11 +46,21 @@ struct WifiStageOptions {
 WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& environment, const WifiStageOptions& options,
                              const WorkProgress& progress = {});
 
+// The survey correction of `models` from the building's references and walks (all of them: the
+// build has no held-out part). nullopt when there is nothing to learn from, with an info saying
+// why; an info with the chosen hyperparameters and the cross-validated figures when it is made.
+std::optional<SurveyCorrection> prepareSurveyCorrection(const Building& building, const WifiEnvironment& environment,
+                                                        const WifiModels& models, std::vector<Diagnostic>& diagnostics,
+                                                        const WorkProgress& progress = {});
+
 // Predictions of every model at `points` (absolute positions), indexed by access point, with
-// values below `threshold` left out. Works in blocks of points to bound the memory used;
-// `progress` gets a checkpoint per block, and a stop also ends the block's parallel workers.
+// values below `threshold` left out; with `correction`, the survey correction is added before
+// quantizing and `sigma` (when given) receives each point's σ in dB. Works in blocks of points
+// to bound the memory used; `progress` gets a checkpoint per block, and a stop also ends the
+// block's parallel workers.
 QuantizedPredictions predictAtVertices(const WifiEnvironment& environment, const WifiModels& models,
                                        const std::vector<PredictionPoint>& points, int threshold,
-                                       const WorkProgress& progress = {});
+                                       const WorkProgress& progress = {}, const ResidualKriging* correction = nullptr,
+                                       std::vector<double>* sigma = nullptr);
 
 }  // namespace libfloor

@@ -60,6 +60,32 @@ ObservationSet withoutSourceOffsets(const WifiEnvironment& environment, const Ob
     return corrected;
 }
 
+std::optional<SurveyCorrectionReport> correctionReport(const WifiEnvironment& environment, const WifiModelFit& fit,
+                                                      const ObservationSet& training, const ObservationSet& test,
+                                                      const ResidualKrigingOptions& options) {
+    std::vector<AccessPointModel> models;
+    std::vector<std::size_t> readingsOf;
+    for (std::size_t i = 0; i < fit.accessPoints.size(); ++i) {
+        if (!fit.accessPoints[i].hasModel()) continue;
+        models.push_back(fit.accessPoints[i].model);
+        readingsOf.push_back(i);
+    }
+    const std::optional<SurveyCorrection> correction = fitSurveyCorrection(environment, models, readingsOf, training, options);
+    if (!correction) return std::nullopt;
+    SurveyCorrectionReport report;
+    report.selection = correction->selection;
+    report.places = correction->places;
+    const CorrectedScore corrected =
+        scorePredictions(environment, models, readingsOf, test, &correction->kriging, options.detectionLevel);
+    const CorrectedScore alone = scorePredictions(environment, models, readingsOf, test, nullptr, options.detectionLevel);
+    report.testObservations = corrected.detected.count;
+    report.testRmse = rmseOf(corrected.detected);
+    report.testNonDetections = corrected.withNonDetections.count - corrected.detected.count;
+    report.testRmseWithNonDetections = rmseOf(corrected.withNonDetections);
+    report.modelTestRmseWithNonDetections = rmseOf(alone.withNonDetections);
+    return report;
+}
+
 }  // namespace
 
 WifiFitReport fitWifiModels(Building& building, const WifiFitRequest& request, const WorkProgress& progress) {
@@ -134,6 +160,7 @@ WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, con
         model.testObservations = testAll.count;
         model.trainRmse = rmseOf(trainAll);
         model.testRmse = rmseOf(testAll);
+        if (request.surveyCorrection) model.surveyCorrection = correctionReport(environment, fit, fittedTo, test, request.correction);
         report.models.push_back(std::move(model));
         if (request.writeBack) fitted.push_back({std::move(fit), fittedTo});
     }
@@ -170,6 +197,21 @@ std::string wifiFitReportToJson(const WifiFitReport& report) {
             aps.push_back(std::move(ja));
         }
         jm["accessPoints"] = std::move(aps);
+        if (const auto& c = m.surveyCorrection) {
+            nlohmann::ordered_json jc;
+            jc["lengthScale"] = rounded(c->selection.parameters.lengthScale);
+            jc["signalSigma"] = rounded(std::sqrt(c->selection.parameters.signalVariance));
+            jc["noiseSigma"] = rounded(std::sqrt(c->selection.parameters.noiseVariance));
+            jc["places"] = c->places;
+            jc["crossValidatedRmse"] = rounded(c->selection.crossValidatedRmse);
+            jc["crossValidatedModelRmse"] = rounded(c->selection.uncorrectedRmse);
+            jc["testObservations"] = c->testObservations;
+            jc["testRmse"] = rounded(c->testRmse);
+            jc["testNonDetections"] = c->testNonDetections;
+            jc["modelTestRmseWithNonDetections"] = rounded(c->modelTestRmseWithNonDetections);
+            jc["testRmseWithNonDetections"] = rounded(c->testRmseWithNonDetections);
+            jm["surveyCorrection"] = std::move(jc);
+        }
         models.push_back(std::move(jm));
     }
     root["models"] = std::move(models);
@@ -198,6 +240,28 @@ std::string formatRmseTable(const WifiFitReport& report) {
         std::snprintf(line, sizeof line, "%-21s %4d %8d  %s  %10d  %s  %10d\n", std::string(toString(m.kind)).c_str(),
                       m.modelledAccessPoints, m.skippedAccessPoints, figure(m.trainRmse).c_str(), m.trainObservations,
                       figure(m.testRmse).c_str(), m.testObservations);
+        out += line;
+    }
+    bool corrected = false;
+    for (const ModelReport& m : report.models) corrected = corrected || m.surveyCorrection.has_value();
+    if (!corrected) return out;
+    // One column per figure, right-aligned under its name; "+nd" adds the held-out non-detections.
+    out += "survey correction        length     sigma-n   sigma-far    CV model     CV corr   test RMSE  (readings)"
+           "   +nd model    +nd corr  (non-detections)\n";
+    for (const ModelReport& m : report.models) {
+        char line[320];
+        if (!m.surveyCorrection) {
+            std::snprintf(line, sizeof line, "%-21s (nothing to learn from)\n", std::string(toString(m.kind)).c_str());
+        } else {
+            const SurveyCorrectionReport& c = *m.surveyCorrection;
+            const KrigingHyperparameters& p = c.selection.parameters;
+            std::snprintf(line, sizeof line, "%-21s %7.2f m  %s  %s  %s  %s  %s  %10d  %s  %s  %16d\n",
+                          std::string(toString(m.kind)).c_str(), p.lengthScale, figure(std::sqrt(p.noiseVariance)).c_str(),
+                          figure(std::sqrt(p.noiseVariance + p.signalVariance)).c_str(),
+                          figure(c.selection.uncorrectedRmse).c_str(), figure(c.selection.crossValidatedRmse).c_str(),
+                          figure(c.testRmse).c_str(), c.testObservations, figure(c.modelTestRmseWithNonDetections).c_str(),
+                          figure(c.testRmseWithNonDetections).c_str(), c.testNonDetections);
+        }
         out += line;
     }
     return out;

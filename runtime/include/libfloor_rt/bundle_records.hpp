@@ -162,6 +162,21 @@ struct PredictionHeaderRecord {
 };
 static_assert(sizeof(PredictionHeaderRecord) == 16);
 
+// ---------------------------------------------------------------- WSMV, WSGV
+// The predictions' standard deviation per point (the survey correction's σ: measurement noise
+// plus the map's own uncertainty), one code per point of WPMV (WSMV) or WPGV (WSGV).
+// Sections: 0 header (1 record), 1 σ code (uint8, pointCount, in place), 2 strings.
+// σ = code × stepDb; codes are 1..255 (0 would be a σ of 0 dB).
+struct WifiSigmaHeaderRecord {
+    std::uint32_t pointCount;  // must equal the predictions' point count
+    float stepDb;              // dB per code, > 0
+    float noiseSigmaDb;        // informative: σ_n, the σ at a survey place
+    float priorSigmaDb;        // informative: sqrt(σ_n² + σ_f²), the σ far from the survey
+    float lengthScaleM;        // informative: the kernel's length scale ℓ
+    std::uint32_t reserved[3];
+};
+static_assert(sizeof(WifiSigmaHeaderRecord) == 32);
+
 // ---------------------------------------------------------------- BCNS
 // Sections: 0 beacons, 1 strings.
 struct BeaconRecord {

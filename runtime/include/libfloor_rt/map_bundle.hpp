@@ -31,6 +31,8 @@ inline constexpr std::uint32_t kChunkNavGrid = fourcc("NGRD");      // navigatio
 inline constexpr std::uint32_t kChunkAccessPoints = fourcc("APTB"); // access points, BSSIDs, model parameters
 inline constexpr std::uint32_t kChunkWifiMesh = fourcc("WPMV");     // predictions at navigation-mesh vertices
 inline constexpr std::uint32_t kChunkWifiGrid = fourcc("WPGV");     // predictions at navigation-grid vertices
+inline constexpr std::uint32_t kChunkWifiSigmaMesh = fourcc("WSMV");  // optional: σ of the predictions at mesh vertices
+inline constexpr std::uint32_t kChunkWifiSigmaGrid = fourcc("WSGV");  // optional: σ of the predictions at grid vertices
 inline constexpr std::uint32_t kChunkBeacons = fourcc("BCNS");      // BLE beacons
 inline constexpr std::uint32_t kChunkPlaces = fourcc("PLCS");       // rooms and points of interest
 inline constexpr std::uint32_t kChunkModel3d = fourcc("GLB3");      // optional: the 3D model as binary glTF
@@ -143,9 +145,17 @@ struct WifiPredictionView {
     std::span<const std::uint16_t> accessPoint; // AP index per stored value
     std::span<const std::int8_t> rssi;
     float height = 0.0f;  // metres above the walking surface (vertex z) the model was evaluated at
+    // The standard deviation of a reading around the stored value, per point, shared by the
+    // access points (WSMV/WSGV, written when the build krigged survey data into the map: small
+    // near the survey, larger away from it). Codes in steps of `sigmaStep` dB; empty when the
+    // bundle has none.
+    std::span<const std::uint8_t> sigma;
+    float sigmaStep = 0.0f;
 
     // dBm of AP `ap` at point `p` (threshold when not stored). O(log k) in the APs stored at p.
     double at(std::uint32_t p, std::uint32_t ap) const noexcept;
+    // σ in dB at point `p`; 0 when the bundle has none (or p is out of range).
+    double sigmaAt(std::uint32_t p) const noexcept;
 };
 
 struct BundleBeacon {

@@ -16,6 +16,7 @@ LocalizerMap localizerMapOf(const MapBundle& bundle) {
         map.floorNames.push_back(f.name.empty() ? f.id : f.name);
     }
     map.northAngleRad = bundle.metadata().northAngleDeg * kDegToRad;
+    // The views carry the per-point sigma along (empty when the bundle has no WSMV/WSGV).
     map.meshPredictions = bundle.meshPredictions();
     for (const BundleAccessPoint& ap : bundle.accessPoints()) map.accessPointBssids.push_back(ap.bssids);
     map.hasGrid = bundle.hasNavGrid();
@@ -81,6 +82,10 @@ std::string checkPredictions(const WifiPredictionView& view, std::size_t points,
         if (view.pointStart[p] > view.pointStart[p + 1]) return name + ": the point index descends at point " + std::to_string(p);
     for (const std::uint16_t ap : view.accessPoint)
         if (ap >= view.accessPointCount) return name + " name access point " + std::to_string(ap) + " beyond the table";
+    if (!view.sigma.empty() && view.sigma.size() != view.pointCount)
+        return name + " carry a sigma for " + std::to_string(view.sigma.size()) + " points, expected " +
+               std::to_string(view.pointCount);
+    if (!view.sigma.empty() && !(view.sigmaStep > 0.0f)) return name + ": the sigma step is not positive";
     return {};
 }
 

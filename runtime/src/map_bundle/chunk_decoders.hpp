@@ -24,6 +24,8 @@ DecodeResult decodeAccessPoints(std::span<const std::byte> payload, std::size_t 
 // `pointCount`: the mesh's or grid's vertex count the predictions must match.
 DecodeResult decodePredictions(std::span<const std::byte> payload, std::uint32_t pointCount, std::uint32_t accessPointCount,
                                WifiPredictionView& out);
+// Adds the σ codes of a WSMV/WSGV payload to already decoded predictions.
+DecodeResult decodePredictionSigma(std::span<const std::byte> payload, WifiPredictionView& predictions);
 DecodeResult decodeBeacons(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundleBeacon>& out);
 DecodeResult decodePlaces(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundlePlace>& out);
 

@@ -14,6 +14,11 @@ double WifiPredictionView::at(std::uint32_t p, std::uint32_t ap) const noexcept 
     return rssi[static_cast<std::size_t>(found - accessPoint.begin())];
 }
 
+double WifiPredictionView::sigmaAt(std::uint32_t p) const noexcept {
+    if (p >= sigma.size()) return 0.0;
+    return static_cast<double>(sigma[p]) * sigmaStep;
+}
+
 namespace detail {
 
 DecodeResult decodePredictions(std::span<const std::byte> payload, std::uint32_t pointCount, std::uint32_t accessPointCount,
@@ -64,6 +69,29 @@ DecodeResult decodePredictions(std::span<const std::byte> payload, std::uint32_t
         }
     }
     out = view;
+    return {};
+}
+
+DecodeResult decodePredictionSigma(std::span<const std::byte> payload, WifiPredictionView& predictions) {
+    auto bad = [](const std::string& what) { return decodeFailure(Status::InconsistentIndices, what); };
+    SectionedPayload p;
+    if (auto r = p.open(payload, 2); !r.ok()) return r;
+    std::vector<WifiSigmaHeaderRecord> header;
+    std::span<const std::uint8_t> codes;
+    if (auto r = p.records(0, "sigma header", header); !r.ok()) return r;
+    if (auto r = p.inPlace(1, "sigma codes", codes); !r.ok()) return r;
+    if (header.size() != 1) return bad(std::to_string(header.size()) + " sigma header records, expected 1");
+    const WifiSigmaHeaderRecord& h = header.front();
+    if (!(std::isfinite(h.stepDb) && h.stepDb > 0.0f)) return bad("sigma step is not a positive number of dB");
+    if (h.pointCount != predictions.pointCount)
+        return bad("sigma for " + std::to_string(h.pointCount) + " points, the predictions have " +
+                   std::to_string(predictions.pointCount));
+    if (codes.size() != h.pointCount)
+        return bad(std::to_string(codes.size()) + " sigma codes for " + std::to_string(h.pointCount) + " points");
+    for (std::size_t i = 0; i < codes.size(); ++i)
+        if (codes[i] == 0) return bad("point " + std::to_string(i) + ": sigma code 0 (a sigma of 0 dB)");
+    predictions.sigma = codes;
+    predictions.sigmaStep = h.stepDb;
     return {};
 }
 

@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 
 namespace libfloor {
 namespace {
@@ -129,9 +131,11 @@ TEST(MapBuild, TablesCarryTheBuildingsElements) {
 
 // The localizer reads the model at mesh vertex v from WPMV: within the quantization's half dB
 // of the model itself, for every stored value; weaker ones read as the threshold.
+// Without the survey correction the stored values are the model's (with it, see below).
 TEST(MapBuild, MeshPredictionsReproduceTheModelWithinHalfADecibel) {
-    const MapBuildResult& result = officeBundle();
+    const MapBuildResult result = buildMapBundle(officeBuilding(), MapBuildOptions{.surveyCorrection = false});
     ASSERT_TRUE(result.ok) << errorsOf(result);
+    EXPECT_FALSE(result.counts.surveyCorrected);
     AlignedBytes bytes(result.bundle);
     rt::MapBundle bundle;
     ASSERT_EQ(bundle.open(bytes.span()), rt::Status::Ok) << bundle.detail();
@@ -171,6 +175,96 @@ TEST(MapBuild, MeshPredictionsReproduceTheModelWithinHalfADecibel) {
     EXPECT_GT(compared, 100u);
     EXPECT_LE(worst, 0.5 + 1e-4);
     EXPECT_EQ(predictions.at(predictions.pointCount, 0), predictions.threshold);  // out of range reads as the threshold
+    EXPECT_TRUE(predictions.sigma.empty());  // no WSMV without the correction
+    EXPECT_EQ(predictions.sigmaAt(0), 0.0);
+    EXPECT_EQ(bundle.container().find(rt::kChunkWifiSigmaMesh), nullptr);
+    const auto& params = bundle.metadata().buildParameters;
+    EXPECT_NE(std::find(params.begin(), params.end(), std::pair<std::string, std::string>{"survey-correction", "no"}),
+              params.end());
+}
+
+// The office's 40 references (3 scans each) correct the fitted ldcw map: at the references the
+// corrected map lies closer to their mean readings than the model, and the σ per vertex is
+// stored for the mesh and the grid. The references are the survey model plus independent 3 dB
+// noise (samples/README.md), so the cross-validation finds almost nothing spatial to correct:
+// σ hardly varies (it is the noise everywhere).
+TEST(MapBuild, TheSurveyCorrectionFollowsTheReferencesAndStoresSigma) {
+    const MapBuildResult& result = officeBundle();
+    ASSERT_TRUE(result.ok) << errorsOf(result);
+    ASSERT_TRUE(result.counts.surveyCorrected);
+    EXPECT_EQ(result.counts.surveyPlaces, officeBuilding().references.size());
+    const MapBuildResult plain = buildMapBundle(officeBuilding(), MapBuildOptions{.surveyCorrection = false});
+    ASSERT_TRUE(plain.ok) << errorsOf(plain);
+    AlignedBytes bytes(result.bundle);
+    AlignedBytes plainBytes(plain.bundle);
+    rt::MapBundle bundle;
+    rt::MapBundle model;
+    ASSERT_EQ(bundle.open(bytes.span()), rt::Status::Ok) << bundle.detail();
+    ASSERT_EQ(model.open(plainBytes.span()), rt::Status::Ok) << model.detail();
+    const auto& params = bundle.metadata().buildParameters;
+    EXPECT_NE(std::find(params.begin(), params.end(), std::pair<std::string, std::string>{"survey-correction", "yes"}),
+              params.end());
+    const Diagnostic* note = nullptr;
+    for (const Diagnostic& d : result.diagnostics)
+        if (d.code == "wifi-survey-correction") note = &d;
+    ASSERT_NE(note, nullptr);
+    EXPECT_EQ(note->severity, Severity::Info);
+    std::printf("%s\n", note->message.c_str());
+
+    for (const rt::WifiPredictionView* view : {&bundle.meshPredictions(), &bundle.gridPredictions()}) {
+        ASSERT_EQ(view->sigma.size(), view->pointCount);
+        EXPECT_FLOAT_EQ(view->sigmaStep, 0.25f);
+    }
+    // Mean reading per (reference, AP) against the map at the nearest mesh vertex.
+    const rt::NavMeshView& mesh = bundle.navMesh();
+    const Building& building = officeBuilding();
+    std::map<std::string, std::uint32_t> apOfBssid;
+    for (std::uint32_t a = 0; a < bundle.accessPoints().size(); ++a)
+        for (const std::string& b : bundle.accessPoints()[a].bssids) apOfBssid[b] = a;
+    double correctedSquared = 0.0, modelSquared = 0.0, sigmaNear = 0.0;
+    int count = 0, places = 0;
+    for (const ReferenceMeasurement& ref : building.references) {
+        const double z = building.floors[bundle.floorIndex(ref.floor)].elevation;
+        std::uint32_t nearest = 0;
+        double best = 1e9;
+        for (std::uint32_t v = 0; v < mesh.vertices.size(); ++v) {
+            const double d = std::hypot(mesh.vertices[v].x - ref.position.x, mesh.vertices[v].y - ref.position.y) +
+                             std::abs(mesh.vertices[v].z - z);
+            if (d < best) best = d, nearest = v;
+        }
+        std::map<std::uint32_t, std::pair<double, int>> readings;
+        for (const WifiScan& scan : ref.scans)
+            for (const WifiReading& r : scan.readings) {
+                auto& [sum, n] = readings[apOfBssid.at(r.bssid)];
+                sum += r.rssi;
+                ++n;
+            }
+        for (const auto& [ap, sumCount] : readings) {
+            const double mean = sumCount.first / sumCount.second;
+            correctedSquared += std::pow(mean - bundle.meshPredictions().at(nearest, ap), 2);
+            modelSquared += std::pow(mean - model.meshPredictions().at(nearest, ap), 2);
+            ++count;
+        }
+        sigmaNear += bundle.meshPredictions().sigmaAt(nearest);
+        ++places;
+    }
+    const double correctedRmse = std::sqrt(correctedSquared / count);
+    const double modelRmse = std::sqrt(modelSquared / count);
+    double sigmaMax = 0.0, sigmaMin = 1e9;
+    for (std::uint32_t v = 0; v < mesh.vertices.size(); ++v) {
+        sigmaMax = std::max(sigmaMax, bundle.meshPredictions().sigmaAt(v));
+        sigmaMin = std::min(sigmaMin, bundle.meshPredictions().sigmaAt(v));
+    }
+    std::printf("at the references: map %.2f dB RMS from their mean readings, model %.2f dB; sigma %.2f dB there on "
+                "average, %.2f to %.2f dB over the mesh\n",
+                correctedRmse, modelRmse, sigmaNear / places, sigmaMin, sigmaMax);
+    EXPECT_LT(correctedRmse, modelRmse);
+    EXPECT_LE(sigmaNear / places, sigmaMax);
+    EXPECT_GE(sigmaMin, 0.25);
+    // The grid's σ has the same range as the mesh's: both come from one correction.
+    double gridMax = 0.0;
+    for (std::uint32_t v = 0; v < bundle.gridPredictions().pointCount; ++v) gridMax = std::max(gridMax, bundle.gridPredictions().sigmaAt(v));
+    EXPECT_NEAR(gridMax, sigmaMax, 0.5);
 }
 
 TEST(MapBuild, TwoBuildsAreByteIdentical) {

@@ -72,7 +72,10 @@ TEST(MapBuildEmpiric, AnAccessPointAtAKnownPositionWithoutDataGetsTheEmpiricMode
     const Building building = surveyedAndDrawn();
     AlignedBytes bytes({});
     rt::MapBundle bundle;
-    const MapBuildResult result = buildOpen(building, {}, bytes, bundle);
+    // Without the survey correction, which would pull ap-02 down where the references did not
+    // hear it (checked below): here the stored values are the empiric model's.
+    const MapBuildOptions modelOnly{.surveyCorrection = false};
+    const MapBuildResult result = buildOpen(building, modelOnly, bytes, bundle);
     ASSERT_TRUE(result.ok);
     EXPECT_TRUE(result.counts.fitted);
     EXPECT_EQ(result.counts.accessPoints, 3u);
@@ -135,8 +138,27 @@ TEST(MapBuildEmpiric, AnAccessPointAtAKnownPositionWithoutDataGetsTheEmpiricMode
     EXPECT_EQ(fittedStored, grid.pointCount);
     EXPECT_GT(bundle.meshPredictions().rssi.size(), 0u);
 
-    const MapBuildResult again = buildMapBundle(building);
+    const MapBuildResult again = buildMapBundle(building, modelOnly);
     EXPECT_TRUE(again.bundle == result.bundle);
+
+    // With it (the default), the 40 references that never heard ap-02 pull its map down
+    // towards the detection level (-95 dBm) where the empiric model says -40 to -75 dBm. By
+    // little: the hyperparameters come from ap-01's readings, which are its model plus noise,
+    // so the cross-validation finds a weak spatial signal (σ_f small against σ_n).
+    AlignedBytes correctedBytes({});
+    rt::MapBundle corrected;
+    const MapBuildResult withCorrection = buildOpen(building, {}, correctedBytes, corrected);
+    ASSERT_TRUE(withCorrection.counts.surveyCorrected);
+    const rt::WifiPredictionView& model = bundle.meshPredictions();
+    const rt::WifiPredictionView& map = corrected.meshPredictions();
+    ASSERT_EQ(map.pointCount, model.pointCount);
+    double pulled = 0.0;
+    for (std::uint32_t v = 0; v < map.pointCount; ++v) {
+        EXPECT_LE(map.at(v, 1), model.at(v, 1) + 0.5) << "vertex " << v;
+        pulled += model.at(v, 1) - map.at(v, 1);
+    }
+    std::printf("ap-02 pulled down by %.1f dB on average over the mesh\n", pulled / map.pointCount);
+    EXPECT_GT(pulled / map.pointCount, 0.5);
 }
 
 TEST(MapBuildEmpiric, OptionOffLeavesTheAccessPointWithoutPredictions) {

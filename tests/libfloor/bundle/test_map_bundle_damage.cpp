@@ -104,6 +104,75 @@ TEST(MapBundleDamage, TheUndamagedBundleOpens) {
     std::string detail;
     EXPECT_EQ(openBytes(smallBundle(), &detail), Status::Ok) << detail;
     EXPECT_EQ(afterEdit([](std::vector<Chunk>&) {}), Status::Ok);
+    // The office has references: its bundle carries the survey correction's sigma.
+    AlignedBytes aligned(smallBundle());
+    MapBundle bundle;
+    ASSERT_EQ(bundle.open(aligned.span()), Status::Ok);
+    EXPECT_EQ(bundle.meshPredictions().sigma.size(), bundle.meshPredictions().pointCount);
+    // A bundle without it (older, or built without survey data) opens with an empty view.
+    EXPECT_EQ(afterEdit([](auto& chunks) { std::erase_if(chunks, [](const Chunk& c) { return c.id == rt::kChunkWifiSigmaMesh; }); }),
+              Status::Ok);
+}
+
+TEST(MapBundleDamage, BadSigmaChunksNameWhatIsWrong) {
+    std::string detail;
+    // Sigma without the predictions it belongs to.
+    EXPECT_EQ(afterEdit([](auto& chunks) { std::erase_if(chunks, [](const Chunk& c) { return c.id == rt::kChunkWifiMesh; }); }, &detail),
+              Status::MissingChunk);
+    EXPECT_NE(detail.find("WSMV: prediction sigma without a WPMV chunk"), std::string::npos) << detail;
+    EXPECT_EQ(afterEdit([](auto& chunks) {
+                  Chunk copy = chunk(chunks, "WSMV");
+                  copy.id = rt::kChunkWifiSigmaGrid;
+                  chunks.push_back(copy);
+              }, &detail),
+              Status::MissingChunk);
+    EXPECT_NE(detail.find("WSGV"), std::string::npos) << detail;
+    // The header's point count.
+    EXPECT_EQ(afterEdit([](auto& chunks) {
+                  Chunk& c = chunk(chunks, "WSMV");
+                  poke(c, section(c, 0).offset, std::uint32_t{7});
+              }, &detail),
+              Status::InconsistentIndices);
+    EXPECT_NE(detail.find("sigma for 7 points, the predictions have"), std::string::npos) << detail;
+    // Fewer codes than points.
+    EXPECT_EQ(afterEdit([](auto& chunks) {
+                  Chunk& c = chunk(chunks, "WSMV");
+                  poke(c, 8 + 1 * sizeof(rt::SectionEntry) + 4, section(c, 1).count - 1);
+              }, &detail),
+              Status::InconsistentIndices);
+    EXPECT_NE(detail.find("sigma codes for"), std::string::npos) << detail;
+    // Codes of the wrong record size (half as many records, so that they still fit).
+    EXPECT_EQ(afterEdit([](auto& chunks) {
+                  Chunk& c = chunk(chunks, "WSMV");
+                  poke(c, 8 + 1 * sizeof(rt::SectionEntry) + 4, section(c, 1).count / 2);
+                  poke(c, 8 + 1 * sizeof(rt::SectionEntry) + 8, std::uint32_t{2});
+              }, &detail),
+              Status::InconsistentIndices);
+    EXPECT_NE(detail.find("sigma codes: records of 2 bytes, expected 1"), std::string::npos) << detail;
+    // A zero, negative or non-finite step; a code 0.
+    for (const float step : {0.0f, -0.25f, std::numeric_limits<float>::quiet_NaN()}) {
+        EXPECT_EQ(afterEdit([step](auto& chunks) {
+                      Chunk& c = chunk(chunks, "WSMV");
+                      poke(c, section(c, 0).offset + 4, step);
+                  }, &detail),
+                  Status::InconsistentIndices);
+        EXPECT_NE(detail.find("sigma step"), std::string::npos) << detail;
+    }
+    EXPECT_EQ(afterEdit([](auto& chunks) {
+                  Chunk& c = chunk(chunks, "WSMV");
+                  poke(c, section(c, 1).offset + 3, std::uint8_t{0});
+              }, &detail),
+              Status::InconsistentIndices);
+    EXPECT_NE(detail.find("point 3: sigma code 0"), std::string::npos) << detail;
+    // Two header records; a newer layout version.
+    EXPECT_EQ(afterEdit([](auto& chunks) {
+                  Chunk& c = chunk(chunks, "WSMV");
+                  poke(c, 8 + 4, std::uint32_t{2});
+              }),
+              Status::InconsistentIndices);
+    EXPECT_EQ(afterEdit([](auto& chunks) { chunk(chunks, "WSMV").version = rt::kChunkLayoutVersion + 1; }, &detail),
+              Status::VersionTooNew);
+    EXPECT_NE(detail.find("WSMV"), std::string::npos) << detail;
 }
 
 TEST(MapBundleDamage, ContainerStatuses) {
@@ -319,6 +388,8 @@ TEST(MapBundleDamage, RandomFlipsInsideChunksNeverBreakTheInvariants) {
         const rt::WifiPredictionView& wp = bundle.meshPredictions();
         for (std::uint32_t p = 0; p < wp.pointCount; ++p)
             for (std::uint32_t ap = 0; ap < wp.accessPointCount; ++ap) ASSERT_GE(wp.at(p, ap), wp.threshold);
+        ASSERT_TRUE(wp.sigma.empty() || wp.sigma.size() == wp.pointCount);
+        for (std::uint32_t p = 0; p < wp.sigma.size(); ++p) ASSERT_GT(wp.sigmaAt(p), 0.0);
     }
     EXPECT_GT(refused, 0);
     EXPECT_GT(accepted, 0);  // some flips only change a coordinate or a name

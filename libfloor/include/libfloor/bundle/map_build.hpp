@@ -5,7 +5,8 @@
 //
 //   validate → walkable surface → navigation mesh → navigation grid → Wi-Fi (fit when there are
 //   references and no parameters; the empiric model for APs at known positions left without
-//   one; predict at mesh and grid vertices; quantize) → 3D model (optional) → chunks → container
+//   one; the survey correction when there are references or walks; predict at mesh and grid
+//   vertices; quantize) → 3D model (optional) → chunks → container
 //
 // An error in any stage stops the build: `ok` is false, `bundle` is empty and the diagnostics
 // name the element at fault. The bundle depends only on the building and the options (no time
@@ -34,6 +35,10 @@ struct MapBuildOptions {
     std::string wifiModel = "ldcw";     // a model kind name (wifi/model_kind.hpp)
     bool fitWhenMissing = true;         // fit the model when references exist and no AP has its parameters
     bool empiricFallback = true;        // an AP left without the model but at a known position gets eld-empiric
+    // Krig the models' residuals at the survey places into the predictions and store their σ
+    // per point (WSMV/WSGV; libfloor/wifi/residual_kriging.hpp), when the building has
+    // references or walks.
+    bool surveyCorrection = true;
     int predictionThreshold = -100;     // dBm; weaker predictions are not stored
     double predictionHeight = 1.2;      // metres above the walking surface (a phone in the hand)
     bool embedGlb = false;              // GLB3 chunk: the 3D building as binary glTF
@@ -41,7 +46,8 @@ struct MapBuildOptions {
 
 // What one stage took, for the summary; not part of the bundle.
 struct MapBuildStageTime {
-    std::string stage;  // "validate", "walkable-surface", "nav-mesh", "nav-grid", "wifi-fit", "wifi-predict", "model-3d", "write"
+    std::string stage;  // "validate", "walkable-surface", "nav-mesh", "nav-grid", "wifi-fit", "survey-correction",
+                        // "wifi-predict", "model-3d", "write"
     double seconds = 0.0;
 };
 
@@ -61,6 +67,8 @@ struct MapBuildCounts {
     std::size_t modelledAccessPoints = 0;  // with a model (predictions stored): the chosen kind or the empiric fallback
     std::size_t empiricAccessPoints = 0;   // of those, predicted with the empiric fallback (eld-empiric)
     bool fitted = false;                   // the parameters were fitted during this build
+    bool surveyCorrected = false;          // the survey correction is in the predictions (and WSMV/WSGV written)
+    std::size_t surveyPlaces = 0;          // survey places the correction learnt from
     std::size_t meshPredictions = 0;       // stored values (above the threshold)
     std::size_t gridPredictions = 0;
     std::size_t beacons = 0;

@@ -10,6 +10,7 @@
 #include <libfloor/wifi/model_fitting.hpp>
 #include <libfloor/wifi/model_kind.hpp>
 #include <libfloor/wifi/reference_split.hpp>
+#include <libfloor/wifi/residual_kriging.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -36,6 +37,24 @@ struct WifiFitRequest {
     // a few dB high or low on one walk does not bend the access points' parameters. Held-out
     // readings are scored as they are. Doubles the fitting time.
     bool removeSourceOffsets = false;
+    // Also learn the survey correction (residual_kriging.hpp) from the training readings of each
+    // fitted kind and score the corrected map on the held-out ones.
+    bool surveyCorrection = false;
+    ResidualKrigingOptions correction;
+};
+
+// The survey correction learnt from the training readings, and the corrected map's scores.
+struct SurveyCorrectionReport {
+    KrigingSelection selection;  // hyperparameters and the leave-one-source-out RMSE on the training side
+    int places = 0;              // training survey places
+    int testObservations = 0;    // held-out readings scored (those of modelled access points)
+    std::optional<double> testRmse;  // model + correction on the held-out readings
+    // With the held-out non-detections added (error: prediction − detection level wherever a
+    // modelled access point was not heard but is predicted above the level), without and with
+    // the correction.
+    int testNonDetections = 0;
+    std::optional<double> modelTestRmseWithNonDetections;
+    std::optional<double> testRmseWithNonDetections;
 };
 
 struct AccessPointReport {
@@ -56,6 +75,7 @@ struct ModelReport {
     std::optional<double> trainRmse;  // over all modelled access points' readings
     std::optional<double> testRmse;
     std::vector<AccessPointReport> accessPoints;  // building order
+    std::optional<SurveyCorrectionReport> surveyCorrection;  // when requested and learnable
 };
 
 struct WifiFitReport {
@@ -76,7 +96,8 @@ WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, con
 
 // Deterministic JSON (fixed key order, RMSE rounded to 0.001 dB, null where there is no figure).
 std::string wifiFitReportToJson(const WifiFitReport& report);
-// A plain-text table: one line per model with the train and test RMSE and counts.
+// A plain-text table: one line per model with the train and test RMSE and counts; a second
+// table with the survey correction's figures when the report has them.
 std::string formatRmseTable(const WifiFitReport& report);
 
 }  // namespace libfloor
