@@ -11,3 +11,8 @@ floor_add_benchmark(bench_wifi_fit_real
 floor_add_benchmark(bench_wifi_interpolation
     SOURCES bench_wifi_interpolation.cpp
     LIBS libfloor::wifi libfloor::io libfloor::nav)
+
+# The survey correction on the real mall data (skips when ../shared/data is absent).
+floor_add_benchmark(bench_wifi_kriging_real
+    SOURCES bench_wifi_kriging_real.cpp
+    LIBS libfloor::wifi libfloor::import libfloor::io libfloor::bundle)

@@ -160,7 +160,8 @@ WifiFitReport fitWifiModels(Building& building, const ReferenceSplit& split, con
         model.testObservations = testAll.count;
         model.trainRmse = rmseOf(trainAll);
         model.testRmse = rmseOf(testAll);
-        if (request.surveyCorrection) model.surveyCorrection = correctionReport(environment, fit, fittedTo, test, request.correction);
+        // From the readings as they are, as the build krigs them (also with removeSourceOffsets).
+        if (request.surveyCorrection) model.surveyCorrection = correctionReport(environment, fit, training, test, request.correction);
         report.models.push_back(std::move(model));
         if (request.writeBack) fitted.push_back({std::move(fit), fittedTo});
     }

@@ -158,11 +158,11 @@ CorrectedScore scorePredictions(const WifiEnvironment& environment, const std::v
         }
         for (std::size_t p = 0; p < observations.places.size(); ++p) {
             const double prediction = predicted[p * modelCount + m];
-            if (heard[p] == 0 && prediction > detectionLevel) {
-                const double e = prediction - detectionLevel;
-                nonDetections.sumSquared += e * e;
-                ++nonDetections.count;
-            }
+            if (heard[p] != 0 || std::isnan(prediction)) continue;
+            // One-sided: not hearing an access point predicted at or below the level is right.
+            const double e = std::max(0.0, prediction - detectionLevel);
+            nonDetections.sumSquared += e * e;
+            ++nonDetections.count;
         }
         for (const ApReading& r : readings) heard[r.place] = 0;
     }

@@ -11,8 +11,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 namespace libfloor {
 namespace {
@@ -93,6 +95,70 @@ TEST(WifiRealData, HeldOutWalksOfSite1) {
     EXPECT_LT(ldc, ld);                // the slab between F1 and F2 explains something
     EXPECT_LT(ldWithoutOffsets, ld);   // so do the walks' offsets
     EXPECT_LT(ldWithoutOffsets, 8.3);
+}
+
+// The survey correction (residual_kriging.hpp) on the same site. Training: every second walk of F1
+// and F2 sorted by file name (indices 0, 2, 4, ..., as test_localizer_real_ilc), the other walks
+// are held out; access points are the BSSIDs with at least 30 training readings. The model is
+// oLDCPFi (ldc-per-floor-inside) with the prior of 10 dB² and the training walks' offsets removed,
+// the best row of docs/wifi-models.md "Real data"; the correction is learnt from the training
+// walks' readings as they are (as the build does). Measured: held-out RMSE 7.75 dB for the model
+// alone, 7.54 dB corrected (detected readings); with the held-out non-detections (error
+// max(0, prediction + 95 dB)) 12.88 and 11.38 dB. The target of the task was <= 6.0 dB on the
+// detected readings: not reached. Near the training walks the correction gains 0.4 dB (0-2 m:
+// 6.69 -> 6.33 dB), but 42 % of the held-out readings lie more than 5 m from every training
+// place, where it cannot help (docs/wifi-models.md "Survey correction").
+TEST(WifiRealData, SurveyCorrectionOnHeldOutWalksOfSite1) {
+    const fs::path site = fs::path(FLOOR_SHARED_DIR) / "data" / "msilc-site1";
+    if (!fs::exists(site)) GTEST_SKIP() << "the real data " << site.string() << " is not there";
+    std::optional<Building> building = importSite(site);
+    ASSERT_TRUE(building.has_value());
+    std::set<std::string> held;
+    for (const char* name : {"F1", "F2"}) {
+        std::vector<std::string> files;
+        for (const auto& entry : fs::directory_iterator(site / name / "path_data_files"))
+            if (entry.path().extension() == ".txt") files.push_back(entry.path().stem().string());
+        std::sort(files.begin(), files.end());
+        for (std::size_t i = 1; i < files.size(); i += 2) held.insert("walk-" + files[i]);
+    }
+    ASSERT_EQ(held.size(), 40u);
+    ReferenceSplit split;
+    for (ReferenceSample& s : collectReferenceSamples(*building))
+        (held.contains(s.sourceId) ? split.test : split.training).push_back(std::move(s));
+    split.testSources.assign(held.begin(), held.end());
+    WifiFitRequest request;
+    request.kinds = {WifiModelKind::LdcPerFloorInside};
+    request.fit.minObservations = 30;
+    request.fit.ridge = 10.0;
+    request.fit.candidatesPerFloor = 120;
+    request.fit.maxEvaluations = 120;
+    request.fit.refinedStarts = 3;
+    request.removeSourceOffsets = true;
+    request.writeBack = false;
+    request.surveyCorrection = true;
+    EXPECT_GT(addAccessPointsForUnknownBssids(*building, split.training, request.fit.minObservations), 1000);
+    const WifiFitReport report = fitWifiModels(*building, split, request);
+    std::cout << formatRmseTable(report);
+    const ModelReport& model = reportOf(report, WifiModelKind::LdcPerFloorInside);
+    ASSERT_TRUE(model.testRmse.has_value());
+    ASSERT_TRUE(model.surveyCorrection.has_value());
+    const SurveyCorrectionReport& c = *model.surveyCorrection;
+    ASSERT_TRUE(c.testRmse && c.testRmseWithNonDetections && c.modelTestRmseWithNonDetections);
+    EXPECT_EQ(c.places, 576);
+    EXPECT_EQ(c.testObservations, model.testObservations);  // the same readings as the model's figure
+    EXPECT_GT(c.testObservations, 190000);
+    EXPECT_EQ(c.testNonDetections, 716604);
+    // The chosen hyperparameters lie inside the bounds (1-32 m), not at them.
+    EXPECT_GT(c.selection.parameters.lengthScale, 1.5);
+    EXPECT_LT(c.selection.parameters.lengthScale, 20.0);
+    EXPECT_LT(c.selection.crossValidatedRmse, c.selection.uncorrectedRmse);
+    // Measured 7.75 -> 7.54 dB and 12.88 -> 11.38 dB (target 6.0 dB, see above).
+    EXPECT_LE(*model.testRmse, 7.76);
+    EXPECT_LE(*c.testRmse, 7.55);
+    EXPECT_LE(*c.testRmseWithNonDetections, 11.39);
+    EXPECT_LE(*c.modelTestRmseWithNonDetections, 12.89);
+    EXPECT_LT(*c.testRmse, *model.testRmse - 0.2);
+    EXPECT_LT(*c.testRmseWithNonDetections, *c.modelTestRmseWithNonDetections - 1.4);
 }
 
 }  // namespace

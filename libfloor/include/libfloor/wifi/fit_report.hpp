@@ -38,7 +38,8 @@ struct WifiFitRequest {
     // readings are scored as they are. Doubles the fitting time.
     bool removeSourceOffsets = false;
     // Also learn the survey correction (residual_kriging.hpp) from the training readings of each
-    // fitted kind and score the corrected map on the held-out ones.
+    // fitted kind (as they are, also with removeSourceOffsets: what the build krigs) and score
+    // the corrected map on the held-out ones.
     bool surveyCorrection = false;
     ResidualKrigingOptions correction;
 };
@@ -49,9 +50,8 @@ struct SurveyCorrectionReport {
     int places = 0;              // training survey places
     int testObservations = 0;    // held-out readings scored (those of modelled access points)
     std::optional<double> testRmse;  // model + correction on the held-out readings
-    // With the held-out non-detections added (error: prediction − detection level wherever a
-    // modelled access point was not heard but is predicted above the level), without and with
-    // the correction.
+    // With the held-out non-detections added (every place where a modelled access point was not
+    // heard, error max(0, prediction − detection level)), without and with the correction.
     int testNonDetections = 0;
     std::optional<double> modelTestRmseWithNonDetections;
     std::optional<double> testRmseWithNonDetections;

@@ -175,8 +175,9 @@ std::optional<SurveyCorrection> fitSurveyCorrection(const WifiEnvironment& envir
 
 // Scores models (optionally corrected) on held-out observations: `detected` over every reading
 // of a modelled access point where its model predicts (as evaluateAccessPointModel does);
-// `withNonDetections` adds, for every place where a modelled access point was not heard but is
-// predicted above `detectionLevel`, the error prediction − detectionLevel.
+// `withNonDetections` adds every place where a modelled access point was not heard, with the
+// error max(0, prediction − detectionLevel) (so the same entries count with and without the
+// correction).
 struct CorrectedScore {
     ResidualStats detected;
     ResidualStats withNonDetections;
