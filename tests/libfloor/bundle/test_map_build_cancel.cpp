@@ -84,7 +84,8 @@ TEST_P(StopInsideStage, EndsTheBuildBeforeTheStageIsDone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MapBuildCancel, StopInsideStage,
-                         ::testing::Values("walkable-surface", "nav-mesh", "nav-grid", "wifi-fit", "wifi-predict", "write"),
+                         ::testing::Values("walkable-surface", "nav-mesh", "nav-grid", "wifi-fit", "survey-correction",
+                                           "wifi-predict", "write"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
                              std::string name = info.param;
                              std::replace(name.begin(), name.end(), '-', '_');
@@ -96,6 +97,7 @@ TEST(MapBuildCancel, EveryStageReportsRisingFractionsBetweenItsStartAndEnd) {
     const MapBuildResult result = buildMapBundle(surveyedBuilding(), {}, [&](const MapBuildProgress& p) { recorder.add(p); });
     ASSERT_TRUE(result.ok);
     EXPECT_TRUE(result.counts.fitted);
+    EXPECT_TRUE(result.counts.surveyCorrected);
     std::map<std::string, std::vector<double>> fractions;
     for (const Report& r : recorder.reports) {
         if (!r.intermediate) {
@@ -106,7 +108,7 @@ TEST(MapBuildCancel, EveryStageReportsRisingFractionsBetweenItsStartAndEnd) {
         EXPECT_LE(r.fraction, 1.0) << r.stage;
         fractions[r.stage].push_back(r.fraction);
     }
-    for (const char* stage : {"walkable-surface", "nav-mesh", "nav-grid", "wifi-fit", "wifi-predict", "write"}) {
+    for (const char* stage : {"walkable-surface", "nav-mesh", "nav-grid", "wifi-fit", "survey-correction", "wifi-predict", "write"}) {
         const std::vector<double>& values = fractions[stage];
         EXPECT_FALSE(values.empty()) << stage << " reports no steps";
         EXPECT_TRUE(std::is_sorted(values.begin(), values.end())) << stage;

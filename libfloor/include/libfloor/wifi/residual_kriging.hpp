@@ -73,7 +73,8 @@ struct ResidualKrigingOptions {
 
 enum class SurveyResidualKind : std::uint8_t { Detected, Censored, BelowLevel };
 
-// One floor's places and every modelled access point's residual there.
+// One floor's places and every modelled access point's residual there. The places are grouped
+// by source: the cross-validation holds out each run of consecutive places of one source.
 struct FloorSurveyResiduals {
     std::size_t floor = 0;               // environment floor index
     std::vector<Vec2> positions;         // per place, absolute x/y
