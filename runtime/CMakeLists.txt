@@ -6,6 +6,7 @@ add_library(floor_runtime STATIC
     src/crc32.cpp
     src/ilc_walk_reader.cpp
     src/c_api/floor_localizer.cpp
+    src/localizer/backward_smoother.cpp
     src/localizer/estimators.cpp
     src/localizer/fixed_lag_smoother.cpp
     src/localizer/localizer.cpp
@@ -15,6 +16,7 @@ add_library(floor_runtime STATIC
     src/localizer/parallel_runner.cpp
     src/localizer/particle_filter.cpp
     src/localizer/resampling.cpp
+    src/localizer/smoothing_transition.cpp
     src/localizer/track_evaluation.cpp
     src/localizer/track_plot.cpp
     src/localizer/wifi_residuals.cpp

@@ -25,6 +25,9 @@ struct floor_localizer {
     std::unique_ptr<Localizer> localizer;
     std::unique_ptr<Router> router;  // made at the first destination
     std::string error;
+    std::vector<floor_estimate> smoothed;  // the last smoothed track, and after how many updates
+    std::uint64_t smoothedAfterUpdates = 0;
+    bool smoothedValid = false;
 };
 
 namespace {
@@ -55,6 +58,21 @@ int pushEvent(floor_localizer* h, const SensorEvent& event) { return h->localize
 
 bool finite3(double x, double y, double z) { return std::isfinite(x) && std::isfinite(y) && std::isfinite(z); }
 
+floor_estimate toC(const PositionEstimate& e) {
+    floor_estimate out{};
+    out.valid = e.valid ? 1 : 0;
+    out.t_ms = e.tMs;
+    out.x = e.x;
+    out.y = e.y;
+    out.z = e.z;
+    out.floor = e.floor;
+    out.heading_rad = e.heading;
+    out.sigma_m = e.sigmaM;
+    out.floor_probability = e.floorProbability;
+    out.lost = e.lost ? 1 : 0;
+    return out;
+}
+
 }  // namespace
 
 extern "C" {
@@ -65,6 +83,7 @@ void floor_localizer_default_options(floor_localizer_options* options) {
     options->particle_count = 5000;
     options->seed = 1;
     options->threads = 1;
+    options->smoothing_particles = 1000;
 }
 
 int floor_localizer_create(const uint8_t* bundle, size_t size, const floor_localizer_options* options, floor_localizer** out) {
@@ -87,6 +106,10 @@ int floor_localizer_create(const uint8_t* bundle, size_t size, const floor_local
         config.threads = o.threads;
         config.estimator = o.estimator == 1 ? EstimatorKind::WeightedMean : EstimatorKind::BestCluster;
         config.transition = o.transition == 1 ? TransitionModel::GridRandomWalk : TransitionModel::Mesh;
+        config.recordForSmoothing = o.record_for_smoothing != 0;
+        if (o.smoothing_particles != 0) config.smoothingParticles = o.smoothing_particles;
+        // Options the localizer rejects whatever the bundle (smoothing needs the mesh transition).
+        if (config.recordForSmoothing && config.transition != TransitionModel::Mesh) return FLOOR_ERROR_INVALID_ARGUMENT;
         h->localizer = std::make_unique<Localizer>(h->map, config);
         if (h->localizer->status() != Status::Ok) return FLOOR_ERROR_BAD_BUNDLE;
         *out = h.release();
@@ -190,18 +213,7 @@ int floor_localizer_push_gps(floor_localizer* h, int64_t tMs, double latitudeDeg
 
 int floor_localizer_get_estimate(const floor_localizer* h, floor_estimate* out) {
     if (!h || !out) return FLOOR_ERROR_INVALID_ARGUMENT;
-    const PositionEstimate& e = h->localizer->estimate();
-    *out = {};
-    out->valid = e.valid ? 1 : 0;
-    out->t_ms = e.tMs;
-    out->x = e.x;
-    out->y = e.y;
-    out->z = e.z;
-    out->floor = e.floor;
-    out->heading_rad = e.heading;
-    out->sigma_m = e.sigmaM;
-    out->floor_probability = e.floorProbability;
-    out->lost = e.lost ? 1 : 0;
+    *out = toC(h->localizer->estimate());
     return FLOOR_OK;
 }
 
@@ -216,6 +228,31 @@ size_t floor_localizer_get_particles(const floor_localizer* h, floor_particle* o
         out[i] = {p.x, p.y, p.z, p.heading, p.weight, p.floor};
     }
     return n;
+}
+
+int floor_localizer_smooth_track(floor_localizer* h, floor_estimate* out, size_t capacity, size_t* count) {
+    const int r = guarded(h, [&] {
+        if (!count || (!out && capacity > 0)) {
+            h->error = "smooth track: count must not be NULL, nor out when capacity > 0";
+            return -FLOOR_ERROR_INVALID_ARGUMENT;
+        }
+        *count = 0;
+        if (!h->localizer->config().recordForSmoothing) {
+            h->error = "smooth track: the localizer was created without record_for_smoothing";
+            return -FLOOR_ERROR_INVALID_ARGUMENT;
+        }
+        if (!h->smoothedValid || h->smoothedAfterUpdates != h->localizer->updateCount()) {
+            const SmoothedTrack track = h->localizer->smoothTrack();
+            h->smoothed.clear();
+            for (const SmoothedEstimate& s : track.estimates) h->smoothed.push_back(toC(s.estimate));
+            h->smoothedAfterUpdates = h->localizer->updateCount();
+            h->smoothedValid = true;
+        }
+        *count = h->smoothed.size();
+        std::copy_n(h->smoothed.begin(), std::min(capacity, h->smoothed.size()), out);
+        return 0;
+    });
+    return r < 0 ? -r : r;
 }
 
 int floor_localizer_set_destination_field(floor_localizer* h, const float* distance, size_t count) {

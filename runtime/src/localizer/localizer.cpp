@@ -36,6 +36,16 @@ Localizer::Localizer(const LocalizerMap& map, LocalizerConfig config)
         m_status = Status::InvalidArgument;
         return;
     }
+    if (m_config.recordForSmoothing && m_config.transition != TransitionModel::Mesh) {
+        m_status = Status::InvalidArgument;
+        m_detail = "off-line smoothing (recordForSmoothing) needs the mesh transition: its transition density is the mesh motion model's";
+        return;
+    }
+    if (m_config.recordForSmoothing && m_config.smoothingParticles == 0) {
+        m_status = Status::InvalidArgument;
+        m_detail = "off-line smoothing (recordForSmoothing) needs smoothingParticles of at least 1";
+        return;
+    }
     if (m_config.transition == TransitionModel::GridRandomWalk && (!map.hasGrid || map.grid.vertices.empty())) {
         m_status = Status::InvalidArgument;
         m_detail = "the grid random-walk transition needs a navigation grid, and this map has none";
@@ -188,6 +198,11 @@ std::optional<FixedLagSmoother::Smoothed> Localizer::smoothedEstimate() const {
 std::vector<FixedLagSmoother::Smoothed> Localizer::flushSmoothed() const {
     if (!m_filter) return {};
     return m_filter->smoother().flush(m_filter->particles(), m_map.floorElevations.size());
+}
+
+SmoothedTrack Localizer::smoothTrack() const {
+    if (!m_filter) return {};
+    return m_filter->trackRecorder().smooth(m_map, m_filter->locator(), m_filter->config(), m_config.threads);
 }
 
 Status Localizer::setDestination(const DestinationField& field) {

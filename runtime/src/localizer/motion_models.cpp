@@ -163,18 +163,24 @@ ElevatorIndex buildElevatorIndex(const NavMeshView& mesh) {
     return index;
 }
 
-bool rideElevator(Particle& particle, double expectedZ, double margin, const ElevatorIndex& elevators,
-                  const LocalizerMap& map, RandomStream& random) noexcept {
-    if (particle.cell >= elevators.stopOfTriangle.size()) return false;
-    const std::int32_t current = elevators.stopOfTriangle[particle.cell];
-    if (current < 0) return false;
+std::int32_t elevatorStopToRideTo(std::uint32_t triangle, double expectedZ, double margin, const ElevatorIndex& elevators) noexcept {
+    if (triangle >= elevators.stopOfTriangle.size()) return -1;
+    const std::int32_t current = elevators.stopOfTriangle[triangle];
+    if (current < 0) return -1;
     const ElevatorIndex::Stop& here = elevators.stops[static_cast<std::size_t>(current)];
     std::size_t best = static_cast<std::size_t>(current);
     for (std::uint32_t k = here.firstStop; k < here.firstStop + here.stopCount; ++k)
         if (std::abs(elevators.stops[k].z - expectedZ) < std::abs(elevators.stops[best].z - expectedZ)) best = k;
-    if (best == static_cast<std::size_t>(current)) return false;
-    if (std::abs(here.z - expectedZ) - std::abs(elevators.stops[best].z - expectedZ) < margin) return false;
-    const NavElevatorStop& stop = map.mesh.elevatorStops[best];
+    if (best == static_cast<std::size_t>(current)) return -1;
+    if (std::abs(here.z - expectedZ) - std::abs(elevators.stops[best].z - expectedZ) < margin) return -1;
+    return static_cast<std::int32_t>(best);
+}
+
+bool rideElevator(Particle& particle, double expectedZ, double margin, const ElevatorIndex& elevators,
+                  const LocalizerMap& map, RandomStream& random) noexcept {
+    const std::int32_t target = elevatorStopToRideTo(particle.cell, expectedZ, margin, elevators);
+    if (target < 0) return false;
+    const NavElevatorStop& stop = map.mesh.elevatorStops[static_cast<std::size_t>(target)];
     if (stop.cabinCount == 0 || static_cast<std::size_t>(stop.firstCabin) + stop.cabinCount > map.mesh.cabinTriangles.size())
         return false;
     const std::uint32_t t =

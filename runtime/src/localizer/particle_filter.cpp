@@ -25,7 +25,8 @@ constexpr std::uint64_t kRecoveryStream = 0x5245534545440000ull;
 ParticleFilter::ParticleFilter(const LocalizerMap& map, const LocalizerConfig& config)
     : m_map(map), m_config(config), m_locator(map.mesh), m_sampler(map.mesh), m_elevators(buildElevatorIndex(map.mesh)),
       m_cluster(map, config.clusterCellM, config.clusterRadiusM), m_runner(config.threads), m_random(config.seed),
-      m_smoother(config.smoothingLag) {
+      m_smoother(config.smoothingLag),
+      m_trackRecorder(config.recordForSmoothing ? config.smoothingParticles : 0, config.smoothingMaxUpdates, config.seed) {
     if (m_config.particleCount == 0) m_config.particleCount = 1;
     if (m_config.transition == TransitionModel::GridRandomWalk && (!map.hasGrid || map.grid.vertices.empty()))
         m_config.transition = TransitionModel::Mesh;  // checkLocalizerMap reports it; never walk a missing grid
@@ -66,6 +67,7 @@ void ParticleFilter::initializeUniform() {
     m_initialized = true;
     m_baroReference.reset();
     m_smoother.clear();
+    m_trackRecorder.markRestart();
     computeEstimate(m_estimate.tMs);
 }
 
@@ -116,6 +118,7 @@ bool ParticleFilter::initializeAt(double x, double y, int floor, std::optional<d
     m_initialized = true;
     m_baroReference.reset();
     m_smoother.clear();
+    m_trackRecorder.markRestart();
     computeEstimate(m_estimate.tMs);
     return true;
 }
@@ -337,6 +340,8 @@ void ParticleFilter::update(const FilterObservations& obs) {
     // ---- estimate (after evaluation, before resampling: L8763)
     computeEstimate(obs.tMs);
     m_smoother.record(obs.tMs, m_update, m_particles);
+    if (m_trackRecorder.recording())
+        m_trackRecorder.record(obs.tMs, m_update, {obs.motion, motionConfig.turnSigmaRad, climb, allBlocked, m_report.lost}, m_particles);
 
     // ---- resampling, only when needed
     m_report.effectiveSampleSize = effectiveSampleSize(m_particles);
@@ -404,7 +409,7 @@ std::size_t ParticleFilter::workingSetBytes() const noexcept {
     const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     return bytes(m_particles) + bytes(m_scratch) + bytes(m_previousZ) + bytes(m_previousDestination) + bytes(m_rode) + bytes(m_logLikelihood) +
            bytes(m_wifiRms) + bytes(m_baroResidual) + bytes(m_blocked) + bytes(m_ancestors) + bytes(m_destination) +
-           m_wifi.workingSetBytes() + m_cluster.workingSetBytes() + m_smoother.workingSetBytes() +
+           m_wifi.workingSetBytes() + m_cluster.workingSetBytes() + m_smoother.workingSetBytes() + m_trackRecorder.workingSetBytes() +
            m_elevators.stopOfTriangle.capacity() * sizeof(std::int32_t);
 }
 

@@ -45,6 +45,8 @@ struct ReplayOptions {
     std::string estimator = "cluster";
     std::string transition = "mesh";
     std::size_t smoothLag = 0;
+    std::string smooth = "off";
+    std::size_t smoothingParticles = 1000;
     std::string truthFloors = "auto";
     std::vector<std::string> disable;
     double wifiSigma = 10.0;
@@ -84,6 +86,14 @@ LogFormat detectedFormat(const std::string& path) {
     in.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(in.gcount()));
     return detectLogFormat(head).value_or(LogFormat::Native);
+}
+
+std::string smoothingJson(const ReplayOptions& o, const SmoothedTrack& smoothed) {
+    if (o.smooth == "full")
+        return "{\"kind\": \"full\", \"particles_per_update\": " + std::to_string(o.smoothingParticles) +
+               ", \"restarts\": " + std::to_string(smoothed.stats.restarts) + "}";
+    if (o.smoothLag > 0) return "{\"kind\": \"fixed-lag\", \"lag\": " + std::to_string(o.smoothLag) + "}";
+    return "null";
 }
 
 std::string csvOf(const std::vector<Row>& rows) {
@@ -129,6 +139,17 @@ int runReplayCommand(const ReplayOptions& o) {
     config.estimator = o.estimator == "mean" ? EstimatorKind::WeightedMean : EstimatorKind::BestCluster;
     config.transition = o.transition == "grid" ? TransitionModel::GridRandomWalk : TransitionModel::Mesh;
     config.smoothingLag = o.smoothLag;
+    const bool smoothFull = o.smooth == "full";
+    if (smoothFull && o.smoothLag > 0) {
+        std::fprintf(stderr, "%s: --smooth full and --smooth-lag %zu both ask for smoothing: choose one\n", me, o.smoothLag);
+        return 1;
+    }
+    if (smoothFull && o.transition != "mesh") {
+        std::fprintf(stderr, "%s: --smooth full needs --transition mesh (its transition density is the mesh motion model's)\n", me);
+        return 1;
+    }
+    config.recordForSmoothing = smoothFull;
+    config.smoothingParticles = o.smoothingParticles;
     config.wifiSigmaDb = o.wifiSigma;
     config.wifiReseedShare = o.wifiReseed;
     for (const std::string& d : o.disable) {
@@ -171,6 +192,14 @@ int runReplayCommand(const ReplayOptions& o) {
     }
     if (o.smoothLag > 0)
         for (const auto& s : localizer.flushSmoothed()) rows[rowOfUpdate[s.update]].estimate = s.estimate;
+    SmoothedTrack smoothed;
+    if (smoothFull) {
+        smoothed = localizer.smoothTrack();
+        for (const SmoothedEstimate& s : smoothed.estimates) {
+            const auto row = rowOfUpdate.find(s.update);
+            if (row != rowOfUpdate.end()) rows[row->second].estimate = s.estimate;
+        }
+    }
     // The smoothed estimate knows nothing of the lost flag: keep the filter's.
     std::string error;
     if (!o.output.empty() && !saveAtomically(o.output, csvOf(rows), error)) {
@@ -234,10 +263,11 @@ int runReplayCommand(const ReplayOptions& o) {
     if (o.json) {
         std::printf("{\n  \"bundle\": %s,\n  \"log\": %s,\n  \"format\": %s,\n  \"events\": %zu,\n  \"particles\": %zu,\n"
                     "  \"seed\": %llu,\n  \"start\": %s,\n  \"updates\": %zu,\n  \"duration_s\": %.1f,\n  \"lost_updates\": %zu,\n"
-                    "  \"reseeds\": %zu,\n  \"particle_elevator_moves\": %zu,\n",
+                    "  \"reseeds\": %zu,\n  \"particle_elevator_moves\": %zu,\n  \"smoothing\": %s,\n",
                     jsonString(o.bundle).c_str(), jsonString(o.log).c_str(), jsonString(toString(usedFormat)).c_str(),
                     read.log.events.size(), config.particleCount, static_cast<unsigned long long>(o.seed),
-                    o.start.empty() ? "\"unknown\"" : "\"given\"", rows.size(), duration, lostUpdates, reseeds, rides);
+                    o.start.empty() ? "\"unknown\"" : "\"given\"", rows.size(), duration, lostUpdates, reseeds, rides,
+                    smoothingJson(o, smoothed).c_str());
         if (ev.points.empty()) {
             std::printf("  \"ground_truth\": null\n}\n");
         } else {
@@ -256,6 +286,11 @@ int runReplayCommand(const ReplayOptions& o) {
                 o.start.empty() ? "unknown (uniform over every floor)" : "given");
     std::printf("updates:             %zu over %.1f s (%zu flagged lost, %zu re-seeds, %zu particle elevator moves)\n", rows.size(), duration,
                 lostUpdates, reseeds, rides);
+    if (smoothFull)
+        std::printf("smoothing:           full track, %zu particles per update, %zu of %zu updates restarted from the filter\n",
+                    config.smoothingParticles, smoothed.stats.restarts, smoothed.estimates.size());
+    else if (o.smoothLag > 0)
+        std::printf("smoothing:           fixed lag of %zu updates\n", o.smoothLag);
     if (ev.points.empty()) {
         std::printf("ground truth:        none\n");
         return 0;
@@ -288,6 +323,10 @@ void addReplayCommand(CLI::App& app) {
     cmd->add_option("--transition", options->transition, "Movement model: mesh or grid (random walks, Algorithm 1)")
         ->check(CLI::IsMember({"mesh", "grid"}));
     cmd->add_option("--smooth-lag", options->smoothLag, "Fixed-lag smoothing over N updates (0: off)")->check(CLI::Range(0, 100));
+    cmd->add_option("--smooth", options->smooth, "full: smooth the whole track off-line after the log (forward filtering, backward smoothing); off")
+        ->check(CLI::IsMember({"off", "full"}));
+    cmd->add_option("--smoothing-particles", options->smoothingParticles, "Particles kept per update for --smooth full")
+        ->check(CLI::Range(1, 100000));
     cmd->add_option("--truth-floors", options->truthFloors,
                     "How the log's ground-truth floors are numbered: index (bundle floor index), named (F1 = 0, B1 = -1), auto")
         ->check(CLI::IsMember({"auto", "index", "named"}));

@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The C ABI (libfloor_rt/c_api/floor_localizer.h) as an app would call it: create from bundle
-// bytes, push events, read the estimate and the particles; bad input gives status codes and a
-// message, never a crash.
+// bytes, push events, read the estimate and the particles, smooth the track; bad input gives
+// status codes and a message, never a crash.
 #include "sample_bundles.hpp"
 
 #include <libfloor_rt/c_api/floor_localizer.h>
+#include <libfloor_rt/localizer/localizer.hpp>
+#include <libfloor_rt/simulation/walk_simulator.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace libfloor::rt {
@@ -67,6 +71,130 @@ TEST(CApi, LocalizesFromBundleBytes) {
     EXPECT_FALSE(std::string(floor_localizer_last_error(h)).empty());
     EXPECT_EQ(floor_localizer_clear_destination(h), FLOOR_OK);
     EXPECT_LT(floor_localizer_push_wifi_scan(h, 3000, nullptr, nullptr, 2), 0);
+    floor_localizer_destroy(h);
+}
+
+int pushThroughCApi(floor_localizer* h, const SensorEvent& event) {
+    return std::visit(
+        [&](const auto& e) -> int {
+            using E = std::decay_t<decltype(e)>;
+            const int64_t ns = e.time.sensorNs.value_or(-1);
+            if constexpr (std::is_same_v<E, AccelerometerEvent>) {
+                return floor_localizer_push_accelerometer(h, e.time.tMs, ns, e.value[0], e.value[1], e.value[2]);
+            } else if constexpr (std::is_same_v<E, GyroscopeEvent>) {
+                return floor_localizer_push_gyroscope(h, e.time.tMs, ns, e.value[0], e.value[1], e.value[2]);
+            } else if constexpr (std::is_same_v<E, MagnetometerEvent>) {
+                return floor_localizer_push_magnetometer(h, e.time.tMs, ns, e.value[0], e.value[1], e.value[2]);
+            } else if constexpr (std::is_same_v<E, BarometerEvent>) {
+                return floor_localizer_push_pressure(h, e.time.tMs, ns, e.pressureHpa);
+            } else if constexpr (std::is_same_v<E, WifiScanEvent>) {
+                std::vector<const char*> bssids;
+                std::vector<int32_t> rssi;
+                for (const WifiReading& r : e.readings) {
+                    bssids.push_back(r.bssid.c_str());
+                    rssi.push_back(r.rssi);
+                }
+                return floor_localizer_push_wifi_scan(h, e.time.tMs, bssids.data(), rssi.data(), bssids.size());
+            } else if constexpr (std::is_same_v<E, BleBeaconEvent>) {
+                return floor_localizer_push_ble(h, e.time.tMs, e.uuid.c_str(), e.major, e.minor, e.mac.c_str(), e.rssi);
+            } else if constexpr (std::is_same_v<E, GpsFixEvent>) {
+                return floor_localizer_push_gps(h, e.time.tMs, e.latitudeDeg, e.longitudeDeg, e.accuracyM);
+            } else {
+                return 0;  // ground truth is not a sensor
+            }
+        },
+        event);
+}
+
+// What the C calls above hand the localizer: no channel, last-seen time, advertised power or altitude.
+SensorEvent asTheCApiPassesIt(SensorEvent event) {
+    if (auto* scan = std::get_if<WifiScanEvent>(&event)) {
+        for (WifiReading& r : scan->readings) r = WifiReading{r.bssid, r.rssi, 0, std::nullopt};
+    } else if (auto* ble = std::get_if<BleBeaconEvent>(&event)) {
+        ble->txPower.reset();
+    } else if (auto* gps = std::get_if<GpsFixEvent>(&event)) {
+        gps->altitudeM.reset();
+    }
+    return event;
+}
+
+TEST(CApi, SmoothsTheWholeTrackAsTheLocalizerDoes) {
+    const test::SampleBundle& sample = test::sampleBundle("office");
+    ASSERT_TRUE(sample.error.empty()) << sample.error;
+    SimulationOptions simulation;
+    simulation.seed = 2;
+    simulation.durationLimitS = 45.0;
+    const BundleSimulation sim = simulateWalk(sample.bundle, simulation);
+    ASSERT_TRUE(sim.ok) << sim.error;
+
+    floor_localizer_options options;
+    floor_localizer_default_options(&options);
+    EXPECT_EQ(options.record_for_smoothing, 0);
+    EXPECT_EQ(options.smoothing_particles, 1000u);
+    options.particle_count = 1500;
+    options.seed = 2;
+    const auto* bytes = reinterpret_cast<const uint8_t*>(sample.bytes.data());
+    floor_localizer* plain = nullptr;
+    ASSERT_EQ(floor_localizer_create(bytes, sample.bytes.size(), &options, &plain), FLOOR_OK);
+    size_t count = 7;
+    EXPECT_EQ(floor_localizer_smooth_track(plain, nullptr, 0, &count), FLOOR_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(count, 0u);
+    EXPECT_NE(std::string(floor_localizer_last_error(plain)).find("record_for_smoothing"), std::string::npos);
+    floor_localizer_destroy(plain);
+
+    options.record_for_smoothing = 1;
+    options.smoothing_particles = 300;
+    options.transition = 1;
+    floor_localizer* grid = reinterpret_cast<floor_localizer*>(0x1);
+    EXPECT_EQ(floor_localizer_create(bytes, sample.bytes.size(), &options, &grid), FLOOR_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(grid, nullptr);
+    options.transition = 0;
+    floor_localizer* h = nullptr;
+    ASSERT_EQ(floor_localizer_create(bytes, sample.bytes.size(), &options, &h), FLOOR_OK);
+    EXPECT_EQ(floor_localizer_smooth_track(h, nullptr, 0, &count), FLOOR_OK);  // nothing recorded yet
+    EXPECT_EQ(count, 0u);
+    size_t updates = 0;
+    for (const SensorEvent& e : sim.walk.log.events) {
+        const int r = pushThroughCApi(h, e);
+        ASSERT_GE(r, 0) << floor_localizer_last_error(h);
+        updates += static_cast<size_t>(r);
+    }
+    ASSERT_GT(updates, 20u);
+
+    // The count first, then the track; the same figures as Localizer::smoothTrack on the same options.
+    ASSERT_EQ(floor_localizer_smooth_track(h, nullptr, 0, &count), FLOOR_OK);
+    EXPECT_EQ(count, updates);
+    std::vector<floor_estimate> track(count + 3);
+    size_t filled = 0;
+    ASSERT_EQ(floor_localizer_smooth_track(h, track.data(), track.size(), &filled), FLOOR_OK);
+    EXPECT_EQ(filled, count);
+    std::vector<floor_estimate> head(5);
+    ASSERT_EQ(floor_localizer_smooth_track(h, head.data(), head.size(), &filled), FLOOR_OK);
+    EXPECT_EQ(filled, count);
+    EXPECT_EQ(std::memcmp(head.data(), track.data(), 5 * sizeof(floor_estimate)), 0);
+
+    LocalizerConfig config;
+    config.particleCount = 1500;
+    config.seed = 2;
+    config.recordForSmoothing = true;
+    config.smoothingParticles = 300;
+    Localizer reference(sample.map, config);
+    for (const SensorEvent& e : sim.walk.log.events) reference.push(asTheCApiPassesIt(e));
+    const SmoothedTrack expected = reference.smoothTrack();
+    ASSERT_EQ(expected.estimates.size(), count);
+    for (size_t k = 0; k < count; ++k) {
+        const PositionEstimate& e = expected.estimates[k].estimate;
+        EXPECT_EQ(track[k].valid, 1);
+        EXPECT_EQ(track[k].t_ms, e.tMs);
+        EXPECT_EQ(track[k].x, e.x);
+        EXPECT_EQ(track[k].y, e.y);
+        EXPECT_EQ(track[k].floor, e.floor);
+        EXPECT_EQ(track[k].floor_probability, e.floorProbability);
+    }
+
+    EXPECT_EQ(floor_localizer_smooth_track(h, nullptr, 2, &count), FLOOR_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(floor_localizer_smooth_track(h, track.data(), track.size(), nullptr), FLOOR_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(floor_localizer_smooth_track(nullptr, track.data(), track.size(), &count), FLOOR_ERROR_INVALID_ARGUMENT);
     floor_localizer_destroy(h);
 }
 

@@ -31,6 +31,9 @@ typedef struct floor_localizer_options {
     uint32_t threads;        /* 0: one per core, 1: the calling thread only */
     int32_t estimator;       /* 0 best cluster (default), 1 weighted mean */
     int32_t transition;      /* 0 navigation mesh (default), 1 random walks on the grid */
+    int32_t record_for_smoothing; /* 1: keep every update's particles for floor_localizer_smooth_track
+                                   * (32 bytes per kept particle per update); 0 (default): off */
+    uint32_t smoothing_particles; /* particles kept per update for smoothing; 0: 1000 */
 } floor_localizer_options;
 
 typedef struct floor_estimate {
@@ -84,6 +87,14 @@ int floor_localizer_get_estimate(const floor_localizer* localizer, floor_estimat
 size_t floor_localizer_particle_count(const floor_localizer* localizer);
 /* Copies up to `capacity` particles; returns how many were copied. */
 size_t floor_localizer_get_particles(const floor_localizer* localizer, floor_particle* out, size_t capacity);
+
+/* The whole track so far smoothed off-line (forward filtering, backward smoothing over every
+ * update; docs/localizer.md "Off-line smoothing"): one estimate per update, oldest first. *count
+ * is set to the number of updates; min(capacity, *count) are copied to `out` (which may be NULL
+ * when capacity is 0, to ask for the count). The pass costs O(updates * smoothing_particles^2)
+ * and runs once per number of updates: asking again before the next update copies its result.
+ * INVALID_ARGUMENT when the handle was created without record_for_smoothing. */
+int floor_localizer_smooth_track(floor_localizer* localizer, floor_estimate* out, size_t capacity, size_t* count);
 
 /* Navigation prior: the distance to the destination at every vertex of the navigation mesh
  * (count must equal the mesh's vertex count), e.g. from the router's distance field; NULL/0 clears. */

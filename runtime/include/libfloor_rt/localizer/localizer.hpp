@@ -66,6 +66,10 @@ public:
     // With smoothingLag > 0: the smoothed estimate of the update `lag` updates back.
     std::optional<FixedLagSmoother::Smoothed> smoothedEstimate() const;
     std::vector<FixedLagSmoother::Smoothed> flushSmoothed() const;
+    // With recordForSmoothing: the whole track so far smoothed off-line (forward filtering,
+    // backward smoothing; docs/localizer.md "Off-line smoothing"), one estimate per recorded
+    // update; empty without recording. Costs O(updates · smoothingParticles²) on config.threads.
+    SmoothedTrack smoothTrack() const;
 
     // Navigation prior (3.43): distance to the destination at every vertex of the spatial model
     // (see ParticleFilter::setDestinationField); empty clears it.

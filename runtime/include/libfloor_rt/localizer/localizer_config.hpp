@@ -98,6 +98,15 @@ struct LocalizerConfig {
     double clusterCellM = 1.0;
     double clusterRadiusM = 3.0;
     std::size_t smoothingLag = 0;    // fixed-lag smoothing over this many updates; 0 = off
+
+    // Off-line smoothing of the whole track (ours, docs/localizer.md "Off-line smoothing"): keep
+    // up to smoothingParticles particles of every update (32 bytes each) for
+    // Localizer::smoothTrack(). Off: real-time apps must not pay for it. Beyond
+    // smoothingMaxUpdates updates (about 45 min of walking; 110 MiB at 1000 particles) the
+    // oldest are dropped; 0 = no limit.
+    bool recordForSmoothing = false;
+    std::size_t smoothingParticles = 1000;
+    std::size_t smoothingMaxUpdates = 3600;
 };
 
 }  // namespace libfloor::rt

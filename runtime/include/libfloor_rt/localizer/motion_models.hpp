@@ -62,8 +62,13 @@ struct ElevatorIndex {
 };
 ElevatorIndex buildElevatorIndex(const NavMeshView& mesh);
 
-// Moves a cabin particle to the stop of its elevator nearest in height to `expectedZ` when that
-// stop fits at least `margin` metres better than the current one. Returns true when it moved.
+// The stop (index into ElevatorIndex::stops) a particle on `triangle` rides to: that of its
+// elevator nearest in height to `expectedZ`, when it fits at least `margin` metres better than
+// the current one; −1 when it stays (or is not in a cabin). The off-line smoother reads it too.
+std::int32_t elevatorStopToRideTo(std::uint32_t triangle, double expectedZ, double margin, const ElevatorIndex& elevators) noexcept;
+
+// Moves a cabin particle to the stop elevatorStopToRideTo names, uniformly over its cabin.
+// Returns true when it moved.
 bool rideElevator(Particle& particle, double expectedZ, double margin, const ElevatorIndex& elevators,
                   const LocalizerMap& map, RandomStream& random) noexcept;
 

@@ -13,6 +13,7 @@
 // std::mt19937_64 seeded once, no iteration over unordered containers; the same seed gives the
 // same particles for any thread count.
 
+#include <libfloor_rt/localizer/backward_smoother.hpp>
 #include <libfloor_rt/localizer/estimators.hpp>
 #include <libfloor_rt/localizer/fixed_lag_smoother.hpp>
 #include <libfloor_rt/localizer/localizer_config.hpp>
@@ -104,11 +105,13 @@ public:
     std::optional<FixedLagSmoother::Smoothed> smoothedEstimate() const {
         return m_smoother.smoothed(m_particles, m_map.floorElevations.size());
     }
+    // With recordForSmoothing: every update's particles and control, for the off-line smoother.
+    const BackwardSmoother& trackRecorder() const noexcept { return m_trackRecorder; }
     const LocalizerConfig& config() const noexcept { return m_config; }
     const NavMeshLocator& locator() const noexcept { return m_locator; }
     unsigned threadCount() const noexcept { return m_runner.threadCount(); }
     // Bytes the filter holds per its own buffers (particles, scratch, per-particle terms, Wi-Fi
-    // residual cache, cluster grid, smoother history); the map is not counted.
+    // residual cache, cluster grid, smoother histories); the map is not counted.
     std::size_t workingSetBytes() const noexcept;
 
 private:
@@ -130,6 +133,7 @@ private:
     WifiResiduals m_wifi;
     std::size_t m_wifiFilled = 0;  // rows of m_wifi computed so far in this scan
     FixedLagSmoother m_smoother;
+    BackwardSmoother m_trackRecorder;
 
     std::vector<Particle> m_particles;
     std::vector<Particle> m_scratch;
