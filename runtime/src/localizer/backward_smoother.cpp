@@ -14,7 +14,7 @@ namespace {
 // The comb's offsets must not repeat the filter's own per-particle streams.
 constexpr std::uint64_t kRecordingStream = 0x534D4F4F54480000ull;
 
-SmoothingParticle recorded(const Particle& p, double weight) noexcept {
+SmoothingParticle recorded(const Particle& p, double weight, const NavMeshView& mesh) noexcept {
     SmoothingParticle s;
     s.x = static_cast<float>(p.x);
     s.y = static_cast<float>(p.y);
@@ -24,6 +24,7 @@ SmoothingParticle recorded(const Particle& p, double weight) noexcept {
     s.weight = static_cast<float>(weight);  // below float's range (1e-38) is no weight
     s.cell = p.cell;
     s.floor = p.floor;
+    s.ground = p.cell < mesh.triangles.size() ? mesh.triangles[p.cell].surfaceClass : 0;
     return s;
 }
 
@@ -39,7 +40,7 @@ std::size_t BackwardSmoother::workingSetBytes() const noexcept {
 }
 
 void BackwardSmoother::record(std::int64_t tMs, std::uint64_t update, const SmoothingControl& control,
-                              std::span<const Particle> particles) {
+                              std::span<const Particle> particles, const NavMeshView& mesh) {
     if (m_particlesPerUpdate == 0 || particles.empty()) return;
     UpdateRecord r;
     if (m_maxUpdates > 0 && m_history.size() >= m_maxUpdates) {  // reuse the oldest buffer
@@ -57,7 +58,7 @@ void BackwardSmoother::record(std::int64_t tMs, std::uint64_t update, const Smoo
     for (const Particle& p : particles) total += p.weight > 0.0 ? p.weight : 0.0;
     if (n <= kept || !(total > 0.0)) {
         r.particles.reserve(n);
-        for (const Particle& p : particles) r.particles.push_back(recorded(p, p.weight));
+        for (const Particle& p : particles) r.particles.push_back(recorded(p, p.weight, mesh));
     } else {
         // A systematic comb of `kept` teeth over the cumulative weights: equally weighted copies.
         r.particles.reserve(kept);
@@ -69,7 +70,7 @@ void BackwardSmoother::record(std::int64_t tMs, std::uint64_t update, const Smoo
             const double point = (offset + static_cast<double>(k)) * spacing;
             while ((point > cumulative || !(particles[i].weight > 0.0)) && i + 1 < n)
                 cumulative += std::max(0.0, particles[++i].weight);
-            r.particles.push_back(recorded(particles[i], 1.0 / static_cast<double>(kept)));
+            r.particles.push_back(recorded(particles[i], 1.0 / static_cast<double>(kept), mesh));
         }
     }
     m_history.push_back(std::move(r));
@@ -89,9 +90,10 @@ SmoothedTrack BackwardSmoother::smooth(const LocalizerMap& map, const NavMeshLoc
     const auto stepAt = [&](std::size_t t) {
         return FilteredStep<SmoothingParticle>{std::span<const SmoothingParticle>(m_history[t].particles), m_history[t].followsPrevious};
     };
-    const auto logDensity = [&](std::size_t t, const SmoothingParticle& from, const SmoothingParticle& to) {
-        return meshTransitionLogDensity(from, to, m_history[t + 1].control, config, context);
-    };
+    std::vector<MeshTransitionDensity> densities;  // densities[t]: the move from update t − 1 to update t
+    densities.reserve(m_history.size());
+    for (const UpdateRecord& r : m_history) densities.emplace_back(config, r.control, context);
+    const auto densityTowards = [&](std::size_t t, const SmoothingParticle& to) { return densities[t + 1].towards(to); };
     const auto onSmoothed = [&](std::size_t t, std::span<const double> weights, bool fromFilter) {
         const UpdateRecord& r = m_history[t];
         weighted.resize(r.particles.size());
@@ -114,7 +116,7 @@ SmoothedTrack BackwardSmoother::smooth(const LocalizerMap& map, const NavMeshLoc
         e.effectiveSampleSize = effectiveSampleSize(weighted);
         track.estimates[t] = {r.update, e, fromFilter};
     };
-    track.stats = smoothMarginalsBackward<SmoothingParticle>(m_history.size(), stepAt, logDensity, onSmoothed, runner);
+    track.stats = smoothMarginalsBackward<SmoothingParticle>(m_history.size(), stepAt, densityTowards, onSmoothed, runner);
     return track;
 }
 

@@ -341,7 +341,8 @@ void ParticleFilter::update(const FilterObservations& obs) {
     computeEstimate(obs.tMs);
     m_smoother.record(obs.tMs, m_update, m_particles);
     if (m_trackRecorder.recording())
-        m_trackRecorder.record(obs.tMs, m_update, {obs.motion, motionConfig.turnSigmaRad, climb, allBlocked, m_report.lost}, m_particles);
+        m_trackRecorder.record(obs.tMs, m_update, {obs.motion, motionConfig.turnSigmaRad, climb, allBlocked, m_report.lost}, m_particles,
+                               m_map.mesh);
 
     // ---- resampling, only when needed
     m_report.effectiveSampleSize = effectiveSampleSize(m_particles);

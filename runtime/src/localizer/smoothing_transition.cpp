@@ -15,12 +15,14 @@ constexpr double kHalfLogTwoPi = 0.91893853320467274;
 // ways differs by rounding only.
 constexpr double kSameSurfaceM = 0.5;
 
-// log N(r; 0, σ), cut off beyond kTransitionCutoffSigma.
-double cutGaussianLog(double r, double sigma) noexcept {
-    if (!(sigma > 0.0)) return r == 0.0 ? 0.0 : kMinusInfinity;
+// log of the normalizer of N(·; 0, σ).
+double gaussianLogNorm(double sigma) noexcept { return -std::log(sigma) - kHalfLogTwoPi; }
+
+// log N(r; 0, σ) with the normalizer given, cut off beyond kTransitionCutoffSigma.
+double cutGaussianLog(double r, double sigma, double logNorm) noexcept {
     const double z = r / sigma;
     if (!(std::abs(z) <= kTransitionCutoffSigma)) return kMinusInfinity;
-    return -0.5 * z * z - std::log(sigma) - kHalfLogTwoPi;
+    return logNorm - 0.5 * z * z;
 }
 
 // log(a · e^la + b · e^lb) for weights a, b ≥ 0.
@@ -30,11 +32,6 @@ double logMixture(double a, double la, double b, double lb) noexcept {
     return top + std::log(a * std::exp(la - top) + b * std::exp(lb - top));
 }
 
-double headingLogDensity(double change, double sigma, bool retried, double retrySigma) noexcept {
-    if (!retried) return cutGaussianLog(change, sigma);
-    return logMixture(0.5, cutGaussianLog(change, sigma), 0.5, cutGaussianLog(change, retrySigma));
-}
-
 // The straight line from `from` to `to` stays on the mesh and arrives on to's surface.
 bool reachable(const SmoothingParticle& from, const SmoothingParticle& to, const NavMeshLocator& locator) noexcept {
     if (from.cell == to.cell) return true;  // a triangle is convex
@@ -42,13 +39,18 @@ bool reachable(const SmoothingParticle& from, const SmoothingParticle& to, const
     return move.outcome == MoveOutcome::Reached && std::abs(move.location.position.z - to.z) <= kSameSurfaceM;
 }
 
-// Both position factors of a straight move of N(mean, sigma) along `heading`, the same σ across.
-double moveLogDensity(double dx, double dy, double cosHeading, double sinHeading, double mean, double sigma) noexcept {
-    const double along = dx * cosHeading + dy * sinHeading;
-    const double across = -dx * sinHeading + dy * cosHeading;
-    const double la = cutGaussianLog(along - mean, sigma);
-    if (la == kMinusInfinity) return kMinusInfinity;
-    return la + cutGaussianLog(across, sigma);
+double positiveOr(double sigma, double fallback) noexcept { return sigma > 0.0 ? sigma : fallback; }
+
+// An angle brought into [−π, π): headings are in [−π, π) and the turn is wrapped once per update,
+// so two corrections suffice in all but degenerate cases (this runs for every pair).
+double headingDifference(double a) noexcept {
+    constexpr double kPi = 3.141592653589793, kTwoPi = 2.0 * kPi;
+    if (!(std::abs(a) < 3.0 * kPi)) return wrapHeading(a);
+    if (a >= kPi) a -= kTwoPi;
+    if (a >= kPi) a -= kTwoPi;
+    if (a < -kPi) a += kTwoPi;
+    if (a < -kPi) a += kTwoPi;
+    return a;
 }
 
 }  // namespace
@@ -67,57 +69,109 @@ MeshTransitionContext::MeshTransitionContext(const LocalizerMap& map_, const Nav
     }
 }
 
-double meshTransitionLogDensity(const SmoothingParticle& from, const SmoothingParticle& to, const SmoothingControl& control,
-                                const LocalizerConfig& config, const MeshTransitionContext& context) noexcept {
-    const NavMeshView& mesh = context.map.mesh;
+MeshTransitionDensity::MeshTransitionDensity(const LocalizerConfig& config, const SmoothingControl& control,
+                                             const MeshTransitionContext& context)
+    : m_config(config), m_control(control), m_context(context) {
+    // σ = 0 in a config would make the density a point mass; a micrometre keeps it finite.
+    constexpr double kTiny = 1e-6;
+    m_control.turnSigmaRad = positiveOr(control.turnSigmaRad, kTiny);
+    m_control.motion.headingChange = wrapHeading(control.motion.headingChange);
+    const double retrySigma = positiveOr(config.retryTurnSigmaRad, kTiny), restSigma = positiveOr(config.restSigmaM, kTiny);
+    m_turnLogNorm = gaussianLogNorm(m_control.turnSigmaRad);
+    m_retrySigma = retrySigma;
+    m_retryLogNorm = gaussianLogNorm(retrySigma);
+    m_restLogNorm = 2.0 * gaussianLogNorm(restSigma);
+    m_headingCut = kTransitionCutoffSigma * m_control.turnSigmaRad;
+    m_retriedHeadingCut = kTransitionCutoffSigma * std::max(m_control.turnSigmaRad, retrySigma);
+    m_rides = control.climb.has_value() && !context.elevators.stops.empty();
+    const bool mayRest = config.probabilisticSteps && control.motion.step && control.motion.strength < 1.0;
+    for (int g = 0; g < kNavSurfaceClassCount; ++g) {
+        const auto ground = static_cast<NavSurfaceClass>(g);
+        Move& m = m_moves[g];
+        stepLengthFor(control.motion, ground, config, m.mean, m.sigma);
+        m.sigma = positiveOr(m.sigma, kTiny);
+        m.logNorm = 2.0 * gaussianLogNorm(m.sigma);
+        m.retried = config.blockedRetries > 0 && (ground == NavSurfaceClass::Stair || ground == NavSurfaceClass::Landing);
+        double reach = std::abs(m.mean) + kTransitionCutoffSigma * m.sigma, across = kTransitionCutoffSigma * m.sigma;
+        if (mayRest) {
+            MotionInput rest = control.motion;
+            rest.step = false;
+            double restMean = 0.0;
+            stepLengthFor(rest, ground, config, restMean, m.restSigma);
+            m.restSigma = positiveOr(m.restSigma, kTiny);
+            m.restLogNorm = 2.0 * gaussianLogNorm(m.restSigma);
+            m.restShare = 1.0 - std::clamp(control.motion.strength, 0.0, 1.0);
+            reach = std::max(reach, kTransitionCutoffSigma * m.restSigma);
+            across = std::max(across, kTransitionCutoffSigma * m.restSigma);
+        }
+        m.reachSquared = reach * reach + across * across;
+    }
+}
+
+
+double MeshTransitionDensity::headingLogDensity(double change, bool retried) const noexcept {
+    const double first = cutGaussianLog(change, m_control.turnSigmaRad, m_turnLogNorm);
+    if (!retried) return first;
+    // Which of the two draws a reached move used is not known: an even mixture.
+    return logMixture(0.5, first, 0.5, cutGaussianLog(change, m_retrySigma, m_retryLogNorm));
+}
+
+double MeshTransitionDensity::moveLogDensity(const Move& move, double dx, double dy, double cosHeading, double sinHeading) const noexcept {
+    const double along = dx * cosHeading + dy * sinHeading;
+    const double across = -dx * sinHeading + dy * cosHeading;
+    const auto straight = [&](double mean, double sigma, double logNorm) {
+        const double za = (along - mean) / sigma, zc = across / sigma;
+        if (!(std::abs(za) <= kTransitionCutoffSigma) || !(std::abs(zc) <= kTransitionCutoffSigma)) return kMinusInfinity;
+        return logNorm - 0.5 * (za * za + zc * zc);
+    };
+    const double step = straight(move.mean, move.sigma, move.logNorm);
+    if (move.restShare <= 0.0) return step;
+    return logMixture(1.0 - move.restShare, step, move.restShare, straight(0.0, move.restSigma, move.restLogNorm));
+}
+
+MeshTransitionDensity::Towards MeshTransitionDensity::towards(const SmoothingParticle& to) const noexcept {
+    Towards t;
+    t.m_density = this;
+    t.m_to = &to;
+    t.m_cosHeading = std::cos(static_cast<double>(to.heading));
+    t.m_sinHeading = std::sin(static_cast<double>(to.heading));
+    return t;
+}
+
+double MeshTransitionDensity::logDensity(const SmoothingParticle& from, const SmoothingParticle& to, double cosHeading,
+                                         double sinHeading) const noexcept {
+    const NavMeshView& mesh = m_context.map.mesh;
     if (from.cell >= mesh.triangles.size() || to.cell >= mesh.triangles.size()) return kMinusInfinity;
     const double dx = static_cast<double>(to.x) - from.x, dy = static_cast<double>(to.y) - from.y;
 
-    if (control.allBlocked) {  // nobody moved: the resting kernel around the earlier particle
-        const double lh = cutGaussianLog(wrapHeading(static_cast<double>(to.heading) - from.heading), control.turnSigmaRad);
-        if (lh == kMinusInfinity) return kMinusInfinity;
-        const double lp = cutGaussianLog(dx, config.restSigmaM) + cutGaussianLog(dy, config.restSigmaM);
-        if (lp == kMinusInfinity || !reachable(from, to, context.locator)) return kMinusInfinity;
-        return lh + lp;
+    if (m_control.allBlocked) {  // nobody moved: the resting kernel around the earlier particle
+        const double rest = positiveOr(m_config.restSigmaM, 1e-6), cut = kTransitionCutoffSigma * rest;
+        if (std::abs(dx) > cut || std::abs(dy) > cut) return kMinusInfinity;
+        const double lh = cutGaussianLog(headingDifference(static_cast<double>(to.heading) - from.heading), m_control.turnSigmaRad, m_turnLogNorm);
+        if (lh == kMinusInfinity || !reachable(from, to, m_context.locator)) return kMinusInfinity;
+        return lh + m_restLogNorm - 0.5 * (dx * dx + dy * dy) / (rest * rest);
     }
 
-    const auto ground = static_cast<NavSurfaceClass>(mesh.triangles[from.cell].surfaceClass);
-    const bool retried = config.blockedRetries > 0 && (ground == NavSurfaceClass::Stair || ground == NavSurfaceClass::Landing);
-    const double change = wrapHeading(static_cast<double>(to.heading) - from.heading - control.motion.headingChange);
-    const double lh = headingLogDensity(change, control.turnSigmaRad, retried, config.retryTurnSigmaRad);
-    if (lh == kMinusInfinity) return kMinusInfinity;
+    const Move& move = m_moves[from.ground < kNavSurfaceClassCount ? from.ground : 0];
+    const double change = headingDifference(static_cast<double>(to.heading) - from.heading - m_control.motion.headingChange);
+    if (std::abs(change) > (move.retried ? m_retriedHeadingCut : m_headingCut)) return kMinusInfinity;
 
-    if (control.climb && !context.elevators.stops.empty()) {
-        const std::int32_t target =
-            elevatorStopToRideTo(from.cell, static_cast<double>(from.zAnchor) + *control.climb, config.elevatorMarginM, context.elevators);
-        if (target >= 0 && context.cabinArea[static_cast<std::size_t>(target)] > 0.0) {
-            if (context.elevators.stopOfTriangle[to.cell] != target) return kMinusInfinity;
-            return lh - std::log(context.cabinArea[static_cast<std::size_t>(target)]);
+    // A cabin particle the barometer sends to another stop rides there, uniformly over its cabin.
+    if (m_rides && from.ground == static_cast<std::uint8_t>(NavSurfaceClass::Elevator)) {
+        const std::int32_t target = elevatorStopToRideTo(from.cell, static_cast<double>(from.zAnchor) + *m_control.climb,
+                                                         m_config.elevatorMarginM, m_context.elevators);
+        if (target >= 0 && m_context.cabinArea[static_cast<std::size_t>(target)] > 0.0) {
+            if (m_context.elevators.stopOfTriangle[to.cell] != target) return kMinusInfinity;
+            const double lh = headingLogDensity(change, move.retried);
+            return lh - std::log(m_context.cabinArea[static_cast<std::size_t>(target)]);
         }
     }
 
-    double mean = 0.0, sigma = 0.0;
-    stepLengthFor(control.motion, ground, config, mean, sigma);
-    const bool mayRest = config.probabilisticSteps && control.motion.step && control.motion.strength < 1.0;
-    double restMean = 0.0, restSigma = 0.0;
-    if (mayRest) {
-        MotionInput rest = control.motion;
-        rest.step = false;
-        stepLengthFor(rest, ground, config, restMean, restSigma);
-    }
-    // Farther than any factor reaches: no trigonometry needed.
-    const double reach = std::max(std::abs(mean) + kTransitionCutoffSigma * sigma,
-                                  mayRest ? std::abs(restMean) + kTransitionCutoffSigma * restSigma : 0.0);
-    const double across = kTransitionCutoffSigma * std::max(sigma, mayRest ? restSigma : 0.0);
-    if (dx * dx + dy * dy > reach * reach + across * across) return kMinusInfinity;
-
-    const double c = std::cos(static_cast<double>(to.heading)), s = std::sin(static_cast<double>(to.heading));
-    double lp = moveLogDensity(dx, dy, c, s, mean, sigma);
-    if (mayRest) {
-        const double strength = std::clamp(control.motion.strength, 0.0, 1.0);
-        lp = logMixture(strength, lp, 1.0 - strength, moveLogDensity(dx, dy, c, s, restMean, restSigma));
-    }
-    if (lp == kMinusInfinity || !reachable(from, to, context.locator)) return kMinusInfinity;
+    if (dx * dx + dy * dy > move.reachSquared) return kMinusInfinity;
+    const double lh = headingLogDensity(change, move.retried);
+    if (lh == kMinusInfinity) return kMinusInfinity;
+    const double lp = moveLogDensity(move, dx, dy, cosHeading, sinHeading);
+    if (lp == kMinusInfinity || !reachable(from, to, m_context.locator)) return kMinusInfinity;
     return lh + lp;
 }
 

@@ -125,10 +125,12 @@ Smoothed smoothToy(const std::vector<std::vector<ToyState>>& steps, unsigned thr
     ParallelRunner runner(threads);
     out.stats = smoothMarginalsBackward<ToyState>(
         n, [&](std::size_t t) { return FilteredStep<ToyState>{std::span<const ToyState>(steps[t]), static_cast<bool>(follows[t])}; },
-        [&](std::size_t, const ToyState& from, const ToyState& to) {
-            const double d = to.x - from.x;
-            if (std::abs(d) > cutoff) return -std::numeric_limits<double>::infinity();
-            return gaussianLogDensity(d, kProcessVariance);
+        [&](std::size_t, const ToyState& to) {
+            return [&to, cutoff](const ToyState& from) {
+                const double d = to.x - from.x;
+                if (std::abs(d) > cutoff) return -std::numeric_limits<double>::infinity();
+                return gaussianLogDensity(d, kProcessVariance);
+            };
         },
         [&](std::size_t t, std::span<const double> w, bool fromFilter) {
             double m = 0.0, v = 0.0;

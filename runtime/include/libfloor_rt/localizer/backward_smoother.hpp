@@ -53,8 +53,10 @@ public:
     // The recorded particles and control of every kept update.
     std::size_t workingSetBytes() const noexcept;
 
-    // After an update's evaluation, before resampling (the weights the filter's estimate used).
-    void record(std::int64_t tMs, std::uint64_t update, const SmoothingControl& control, std::span<const Particle> particles);
+    // After an update's evaluation, before resampling (the weights the filter's estimate used);
+    // `mesh` is the one the particles' cells index.
+    void record(std::int64_t tMs, std::uint64_t update, const SmoothingControl& control, std::span<const Particle> particles,
+                const NavMeshView& mesh);
     // The filter was initialized again: the next update does not follow from the last one.
     void markRestart() noexcept { m_restartPending = true; }
     void clear() noexcept { m_history.clear(); }

@@ -73,11 +73,13 @@ void normalizedWeights(std::span<const State> states, std::vector<double>& out) 
 }  // namespace detail
 
 // stepAt(t) -> FilteredStep<State> for t in [0, stepCount); its span must stay valid during the call.
-// logDensity(t, from, to) -> log f(to at step t + 1 | from at step t), −infinity where impossible; called concurrently.
+// densityTowards(t, to) -> a callable d with d(from) = log f(to at step t + 1 | from at step t),
+// −infinity where impossible (so what depends on the later state alone is computed once per
+// later particle, not once per pair); called concurrently.
 // onSmoothed(t, std::span<const double> weights, bool fromFilter), for t = stepCount − 1 down to 0;
 // the weights sum to 1; fromFilter: the filter's own weights (the last step and every restart).
-template <typename State, typename StepAt, typename LogDensity, typename OnSmoothed>
-BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const StepAt& stepAt, const LogDensity& logDensity,
+template <typename State, typename StepAt, typename DensityTowards, typename OnSmoothed>
+BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const StepAt& stepAt, const DensityTowards& densityTowards,
                                                const OnSmoothed& onSmoothed, ParallelRunner& runner) {
     BackwardSmoothingStats stats;
     stats.steps = stepCount;
@@ -89,6 +91,7 @@ BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const Step
     };
     std::vector<std::vector<Link>> links;  // per later particle
     std::vector<double> later, filtered, smoothed;
+    std::vector<std::uint64_t> evaluated;  // densities computed per later particle
 
     FilteredStep<State> next = stepAt(stepCount - 1);
     detail::normalizedWeights(next.states, later);
@@ -100,16 +103,19 @@ BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const Step
         bool restart = !next.followsPrevious || step.states.empty();
         if (!restart) {
             links.resize(next.states.size());
+            evaluated.resize(next.states.size());
             runner.run(next.states.size(), [&](std::size_t begin, std::size_t end) {
                 for (std::size_t j = begin; j < end; ++j) {
                     std::vector<Link>& out = links[j];
                     out.clear();
+                    evaluated[j] = 0;
                     if (!(later[j] > 0.0)) continue;
-                    const State& to = next.states[j];
+                    const auto logDensity = densityTowards(t, next.states[j]);
                     double best = -std::numeric_limits<double>::infinity();
                     for (std::size_t i = 0; i < step.states.size(); ++i) {
                         if (!(filtered[i] > 0.0)) continue;
-                        const double l = logDensity(t, step.states[i], to);
+                        ++evaluated[j];
+                        const double l = logDensity(step.states[i]);
                         if (!(l > -std::numeric_limits<double>::infinity())) continue;
                         out.push_back({static_cast<std::uint32_t>(i), l});
                         if (l > best) best = l;
@@ -128,14 +134,12 @@ BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const Step
                 }
             }, 16);
 
-            std::size_t laterLive = 0, earlierLive = 0, bytes = 0;
-            for (const double w : later) laterLive += w > 0.0;
-            for (const double w : filtered) earlierLive += w > 0.0;
-            stats.pairsEvaluated += static_cast<std::uint64_t>(laterLive) * earlierLive;
+            std::size_t bytes = 0;
             smoothed.assign(step.states.size(), 0.0);
             double linked = 0.0;
             for (std::size_t j = 0; j < links.size(); ++j) {
                 bytes += links[j].capacity() * sizeof(Link);
+                stats.pairsEvaluated += evaluated[j];
                 if (links[j].empty()) {
                     stats.orphanedWeight += later[j];
                     continue;
@@ -144,7 +148,7 @@ BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const Step
                 linked += later[j];
                 for (const Link& link : links[j]) smoothed[link.from] += later[j] * link.share;
             }
-            bytes += links.capacity() * sizeof(std::vector<Link>) +
+            bytes += links.capacity() * sizeof(std::vector<Link>) + evaluated.capacity() * sizeof(std::uint64_t) +
                      (later.capacity() + filtered.capacity() + smoothed.capacity()) * sizeof(double);
             if (bytes > stats.peakBytes) stats.peakBytes = bytes;
             if (linked > 0.0) {

@@ -25,12 +25,15 @@
 //
 // Every Gaussian factor is cut off at kTransitionCutoffSigma (density taken as 0 beyond), so
 // that "no earlier particle explains this one" is exact and most pairs are rejected by a few
-// subtractions before any trigonometry or mesh walk.
+// subtractions before any trigonometry or mesh walk. MeshTransitionDensity computes what
+// depends on the config and the control once per update; the backward pass calls it for
+// millions of pairs.
 
 #include <libfloor_rt/localizer/localizer_config.hpp>
 #include <libfloor_rt/localizer/localizer_map.hpp>
 #include <libfloor_rt/localizer/motion_models.hpp>
 #include <libfloor_rt/nav_mesh_locator.hpp>
+#include <libfloor_rt/nav_surface_class.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -50,7 +53,8 @@ struct SmoothingParticle {
     float weight = 0.0f;       // the filter's weight after the update's observations
     std::uint32_t cell = 0;    // mesh triangle
     std::uint16_t floor = 0;
-    std::uint16_t reserved = 0;
+    std::uint8_t ground = 0;   // NavSurfaceClass of the triangle, so pairs need no look-up in the mesh
+    std::uint8_t reserved = 0;
 };
 static_assert(sizeof(SmoothingParticle) == 32);
 
@@ -72,9 +76,54 @@ struct MeshTransitionContext {
     std::vector<double> cabinArea;  // per elevator stop, m²
 };
 
-// log f(to | from) under `control` (the update `to` was recorded after) and `config` (the filter's
-// own); −infinity where the motion model cannot make the move.
-double meshTransitionLogDensity(const SmoothingParticle& from, const SmoothingParticle& to, const SmoothingControl& control,
-                                const LocalizerConfig& config, const MeshTransitionContext& context) noexcept;
+// log f(to | from) under `control` (of the update `to` was recorded after) and `config` (the
+// filter's own); −infinity where the motion model cannot make the move.
+class MeshTransitionDensity {
+public:
+    // `config` and `context` must outlive the density.
+    MeshTransitionDensity(const LocalizerConfig& config, const SmoothingControl& control, const MeshTransitionContext& context);
+    double logDensity(const SmoothingParticle& from, const SmoothingParticle& to) const noexcept { return towards(to)(from); }
+
+    // The density towards one later particle as a function of the earlier one, with what
+    // depends on the later particle alone computed once.
+    class Towards {
+    public:
+        double operator()(const SmoothingParticle& from) const noexcept {
+            return m_density->logDensity(from, *m_to, m_cosHeading, m_sinHeading);
+        }
+
+    private:
+        friend class MeshTransitionDensity;
+        const MeshTransitionDensity* m_density = nullptr;
+        const SmoothingParticle* m_to = nullptr;
+        double m_cosHeading = 1.0, m_sinHeading = 0.0;
+    };
+    // `to` must outlive the result.
+    Towards towards(const SmoothingParticle& to) const noexcept;
+
+private:
+    struct Move {  // the straight move of one ground class: N(mean, sigma) along, N(0, sigma) across
+        double mean = 0.0, sigma = 1.0, logNorm = 0.0, reachSquared = 0.0;
+        double restSigma = 1.0, restLogNorm = 0.0, restShare = 0.0;  // probabilistic steps: the resting mixture part
+        bool retried = false;  // stairs and landings: blocked moves are tried again with a wider heading
+    };
+    double moveLogDensity(const Move& move, double dx, double dy, double cosHeading, double sinHeading) const noexcept;
+    double headingLogDensity(double change, bool retried) const noexcept;
+    double logDensity(const SmoothingParticle& from, const SmoothingParticle& to, double cosHeading, double sinHeading) const noexcept;
+
+    const LocalizerConfig& m_config;
+    SmoothingControl m_control;
+    const MeshTransitionContext& m_context;
+    Move m_moves[kNavSurfaceClassCount];
+    double m_retrySigma = 1.0;
+    double m_turnLogNorm = 0.0, m_retryLogNorm = 0.0, m_restLogNorm = 0.0;
+    double m_headingCut = 0.0, m_retriedHeadingCut = 0.0;
+    bool m_rides = false;
+};
+
+inline double meshTransitionLogDensity(const SmoothingParticle& from, const SmoothingParticle& to, const SmoothingControl& control,
+                                       const LocalizerConfig& config, const MeshTransitionContext& context) noexcept {
+    return MeshTransitionDensity(config, control, context).logDensity(from, to);
+}
 
 }  // namespace libfloor::rt
