@@ -106,7 +106,8 @@ int pushThroughCApi(floor_localizer* h, const SensorEvent& event) {
         event);
 }
 
-// What the C calls above hand the localizer: no channel, last-seen time, advertised power or altitude.
+// What the C calls above hand the localizer: no channel, last-seen time, advertised power or
+// altitude (ground truth is not pushed at all).
 SensorEvent asTheCApiPassesIt(SensorEvent event) {
     if (auto* scan = std::get_if<WifiScanEvent>(&event)) {
         for (WifiReading& r : scan->readings) r = WifiReading{r.bssid, r.rssi, 0, std::nullopt};
@@ -179,7 +180,8 @@ TEST(CApi, SmoothsTheWholeTrackAsTheLocalizerDoes) {
     config.recordForSmoothing = true;
     config.smoothingParticles = 300;
     Localizer reference(sample.map, config);
-    for (const SensorEvent& e : sim.walk.log.events) reference.push(asTheCApiPassesIt(e));
+    for (const SensorEvent& e : sim.walk.log.events)
+        if (!std::holds_alternative<GroundTruthEvent>(e)) reference.push(asTheCApiPassesIt(e));
     const SmoothedTrack expected = reference.smoothTrack();
     ASSERT_EQ(expected.estimates.size(), count);
     for (size_t k = 0; k < count; ++k) {

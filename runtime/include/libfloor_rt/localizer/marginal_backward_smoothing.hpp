@@ -26,10 +26,13 @@
 
 #include <libfloor_rt/localizer/parallel_runner.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -85,6 +88,7 @@ BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const Step
     stats.steps = stepCount;
     if (stepCount == 0) return stats;
 
+    constexpr std::size_t kBlock = 16;
     struct Link {
         std::uint32_t from = 0;
         double share = 0.0;  // first the log density, then w_t^from · f / ν
@@ -104,35 +108,49 @@ BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const Step
         if (!restart) {
             links.resize(next.states.size());
             evaluated.resize(next.states.size());
-            runner.run(next.states.size(), [&](std::size_t begin, std::size_t end) {
-                for (std::size_t j = begin; j < end; ++j) {
-                    std::vector<Link>& out = links[j];
-                    out.clear();
-                    evaluated[j] = 0;
-                    if (!(later[j] > 0.0)) continue;
-                    const auto logDensity = densityTowards(t, next.states[j]);
-                    double best = -std::numeric_limits<double>::infinity();
-                    for (std::size_t i = 0; i < step.states.size(); ++i) {
-                        if (!(filtered[i] > 0.0)) continue;
-                        ++evaluated[j];
-                        const double l = logDensity(step.states[i]);
-                        if (!(l > -std::numeric_limits<double>::infinity())) continue;
-                        out.push_back({static_cast<std::uint32_t>(i), l});
-                        if (l > best) best = l;
-                    }
-                    // Shifted by the largest log density, so that ν cannot underflow.
-                    double nu = 0.0;
-                    for (Link& link : out) {
-                        link.share = filtered[link.from] * std::exp(link.share - best);
-                        nu += link.share;
-                    }
-                    if (!(nu > 0.0) || !std::isfinite(nu)) {
-                        out.clear();
-                        continue;
-                    }
-                    for (Link& link : out) link.share /= nu;
+            // Later particles in blocks handed out one by one: their costs differ widely (a
+            // particle without smoothed weight costs nothing), so fixed halves would leave a
+            // worker idle. Which worker takes a block does not change what is written.
+            const std::size_t count = next.states.size(), blocks = (count + kBlock - 1) / kBlock;
+            std::atomic<std::size_t> nextBlock{0};
+            std::atomic<bool> outOfMemory{false};
+            const auto linkBack = [&](std::size_t j) {
+                std::vector<Link>& out = links[j];
+                out.clear();
+                evaluated[j] = 0;
+                if (!(later[j] > 0.0)) return;
+                const auto logDensity = densityTowards(t, next.states[j]);
+                double best = -std::numeric_limits<double>::infinity();
+                for (std::size_t i = 0; i < step.states.size(); ++i) {
+                    if (!(filtered[i] > 0.0)) continue;
+                    ++evaluated[j];
+                    const double l = logDensity(step.states[i]);
+                    if (!(l > -std::numeric_limits<double>::infinity())) continue;
+                    out.push_back({static_cast<std::uint32_t>(i), l});
+                    if (l > best) best = l;
                 }
-            }, 16);
+                // Shifted by the largest log density, so that ν cannot underflow.
+                double nu = 0.0;
+                for (Link& link : out) {
+                    link.share = filtered[link.from] * std::exp(link.share - best);
+                    nu += link.share;
+                }
+                if (!(nu > 0.0) || !std::isfinite(nu)) {
+                    out.clear();
+                    return;
+                }
+                for (Link& link : out) link.share /= nu;
+            };
+            runner.run(runner.threadCount(), [&](std::size_t, std::size_t) {
+                try {
+                    for (std::size_t b = nextBlock.fetch_add(1); b < blocks; b = nextBlock.fetch_add(1))
+                        for (std::size_t j = b * kBlock; j < std::min(count, (b + 1) * kBlock); ++j) linkBack(j);
+                } catch (const std::bad_alloc&) {  // the only exception here; raised again on the calling thread
+                    outOfMemory = true;
+                    nextBlock = blocks;
+                }
+            }, 1);
+            if (outOfMemory) throw std::bad_alloc();
 
             std::size_t bytes = 0;
             smoothed.assign(step.states.size(), 0.0);
