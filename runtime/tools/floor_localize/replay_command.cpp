@@ -287,8 +287,9 @@ int runReplayCommand(const ReplayOptions& o) {
     std::printf("updates:             %zu over %.1f s (%zu flagged lost, %zu re-seeds, %zu particle elevator moves)\n", rows.size(), duration,
                 lostUpdates, reseeds, rides);
     if (smoothFull)
-        std::printf("smoothing:           full track, %zu particles per update, %zu of %zu updates restarted from the filter\n",
-                    config.smoothingParticles, smoothed.stats.restarts, smoothed.estimates.size());
+        std::printf("smoothing:           full track, %zu particles per update; backward pass started again from the filter at %zu "
+                    "updates\n",
+                    config.smoothingParticles, smoothed.stats.restarts);
     else if (o.smoothLag > 0)
         std::printf("smoothing:           fixed lag of %zu updates\n", o.smoothLag);
     if (ev.points.empty()) {
