@@ -31,7 +31,7 @@ floor_add_test(test_runtime_localizer
     SOURCES localizer/test_c_api.cpp localizer/test_filter_core.cpp localizer/test_localizer_simulated.cpp
     LIBS libfloor::core libfloor::runtime)
 floor_add_test(test_runtime_localizer_smoothing
-    SOURCES localizer/test_backward_smoothing.cpp localizer/test_track_smoothing.cpp
+    SOURCES localizer/test_backward_smoothing.cpp localizer/test_smoothing_transition.cpp localizer/test_track_smoothing.cpp
     LIBS libfloor::core libfloor::runtime)
 floor_add_test(test_runtime_simulation_bundle
     SOURCES simulation/test_sim_bundle.cpp
