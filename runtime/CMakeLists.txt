@@ -6,6 +6,7 @@ add_library(floor_runtime STATIC
     src/crc32.cpp
     src/ilc_walk_reader.cpp
     src/c_api/floor_localizer.cpp
+    src/localizer/backward_smoother.cpp
     src/localizer/error_cdf_plot.cpp
     src/localizer/estimators.cpp
     src/localizer/fixed_lag_smoother.cpp
@@ -16,6 +17,7 @@ add_library(floor_runtime STATIC
     src/localizer/parallel_runner.cpp
     src/localizer/particle_filter.cpp
     src/localizer/resampling.cpp
+    src/localizer/smoothing_transition.cpp
     src/localizer/track_evaluation.cpp
     src/localizer/track_plot.cpp
     src/localizer/truth_points.cpp

@@ -33,6 +33,9 @@ floor_add_test(test_runtime_localizer
 floor_add_test(test_runtime_evaluation
     SOURCES localizer/test_walk_evaluation.cpp localizer/test_wifi_fix.cpp
     LIBS libfloor::runtime)
+floor_add_test(test_runtime_localizer_smoothing
+    SOURCES localizer/test_backward_smoothing.cpp localizer/test_smoothing_transition.cpp localizer/test_track_smoothing.cpp
+    LIBS libfloor::core libfloor::runtime)
 floor_add_test(test_runtime_simulation_bundle
     SOURCES simulation/test_sim_bundle.cpp
     LIBS libfloor::bundle libfloor::io libfloor::runtime)

@@ -57,9 +57,34 @@ struct CvFloor {
     std::vector<std::pair<Eigen::Index, Eigen::Index>> groups;  // first place, count
 };
 
-std::vector<CvFloor> prepareCrossValidation(const SurveyResiduals& residuals) {
+// Every `stride`-th place of a floor, in survey order.
+FloorSurveyResiduals everyNthPlace(const FloorSurveyResiduals& f, std::size_t stride) {
+    if (stride <= 1) return f;
+    FloorSurveyResiduals out;
+    out.floor = f.floor;
+    out.models = f.models;
+    std::vector<std::size_t> kept;
+    for (std::size_t j = 0; j < f.placeCount(); j += stride) kept.push_back(j);
+    for (const std::size_t j : kept) {
+        out.positions.push_back(f.positions[j]);
+        out.source.push_back(f.source[j]);
+    }
+    out.residual.reserve(kept.size() * f.models.size());
+    out.kind.reserve(kept.size() * f.models.size());
+    for (std::size_t c = 0; c < f.models.size(); ++c) {
+        for (const std::size_t j : kept) {
+            out.residual.push_back(f.residual[c * f.placeCount() + j]);
+            out.kind.push_back(f.kind[c * f.placeCount() + j]);
+        }
+    }
+    return out;
+}
+
+std::vector<CvFloor> prepareCrossValidation(const SurveyResiduals& residuals, std::size_t maxPlaces) {
     std::vector<CvFloor> floors;
-    for (const FloorSurveyResiduals& f : residuals.floors) {
+    for (const FloorSurveyResiduals& whole : residuals.floors) {
+        const std::size_t stride = maxPlaces > 0 ? (whole.placeCount() + maxPlaces - 1) / maxPlaces : 1;
+        const FloorSurveyResiduals f = everyNthPlace(whole, stride);
         const auto n = static_cast<Eigen::Index>(f.placeCount());
         std::vector<std::size_t> scored;
         for (std::size_t c = 0; c < f.models.size(); ++c) {
@@ -175,6 +200,8 @@ void checkOptions(const ResidualKrigingOptions& o) {
         throw std::invalid_argument("survey correction: the noise-ratio bounds must be positive and ordered");
     if (o.lengthScaleSteps < 1 || o.noiseRatioSteps < 1 || o.lengthScaleSteps > 1000 || o.noiseRatioSteps > 1000)
         throw std::invalid_argument("survey correction: the grids need 1 to 1000 steps");
+    if (o.maxCrossValidationPlaces == 1)
+        throw std::invalid_argument("residual kriging: maxCrossValidationPlaces must be 0 (no limit) or at least 2");
     if (!(o.kernelCutoff >= 1.0 && o.kernelCutoff <= 100.0))
         throw std::invalid_argument("survey correction: the kernel cutoff must be 1 to 100 length scales");
     if (!std::isfinite(o.detectionLevel)) throw std::invalid_argument("survey correction: the detection level must be finite");
@@ -188,7 +215,7 @@ std::optional<KrigingSelection> selectKrigingHyperparameters(const SurveyResidua
                                                              const ResidualKrigingOptions& options,
                                                              const WorkProgress& progress) {
     checkOptions(options);
-    const std::vector<CvFloor> floors = prepareCrossValidation(residuals);
+    const std::vector<CvFloor> floors = prepareCrossValidation(residuals, options.maxCrossValidationPlaces);
     bool learnable = false;
     for (const CvFloor& f : floors) learnable = learnable || f.groups.size() > 1;
     if (!learnable) return std::nullopt;

@@ -26,6 +26,7 @@ ParticleFilter::ParticleFilter(const LocalizerMap& map, const LocalizerConfig& c
     : m_map(map), m_config(config), m_locator(map.mesh), m_sampler(map.mesh), m_elevators(buildElevatorIndex(map.mesh)),
       m_cluster(map, config.clusterCellM, config.clusterRadiusM), m_runner(config.threads), m_random(config.seed),
       m_smoother(config.smoothingLag),
+      m_trackRecorder(config.recordForSmoothing ? config.smoothingParticles : 0, config.smoothingMaxUpdates, config.seed),
       m_wifiModel(wifiLikelihoodModelOf(config)) {
     if (m_config.particleCount == 0) m_config.particleCount = 1;
     if (m_config.transition == TransitionModel::GridRandomWalk && (!map.hasGrid || map.grid.vertices.empty()))
@@ -70,6 +71,7 @@ void ParticleFilter::initializeUniform() {
     m_awaitingFirstScan = m_config.wifiInitialization;
     m_baroReference.reset();
     m_smoother.clear();
+    m_trackRecorder.markRestart();
     computeEstimate(m_estimate.tMs);
 }
 
@@ -123,6 +125,7 @@ bool ParticleFilter::initializeAt(double x, double y, int floor, std::optional<d
     m_awaitingFirstScan = false;
     m_baroReference.reset();
     m_smoother.clear();
+    m_trackRecorder.markRestart();
     computeEstimate(m_estimate.tMs);
     return true;
 }
@@ -168,6 +171,16 @@ double ParticleFilter::wifiLogLikelihood(const Particle& p, double& squared) con
     if (m_config.transition == TransitionModel::GridRandomWalk) return m_wifi.logLikelihood(p.cell, m_wifiModel, squared);
     return m_wifi.logLikelihood(m_map.mesh.triangles[p.cell].v, p.barycentric, m_wifiModel, squared);
 }
+
+namespace {
+
+// The σ of the heading a prediction drew (motion_models.cpp), for the smoother's density.
+double headingSigmaOf(const MotionInput& motion, const LocalizerConfig& motionConfig) noexcept {
+    if (!motion.absoluteHeading) return motionConfig.turnSigmaRad;
+    return std::hypot(motionConfig.absoluteHeadingSigmaRad, motionConfig.headingBiasWalkRad);
+}
+
+}  // namespace
 
 void ParticleFilter::update(const FilterObservations& obs) {
     if (!m_initialized) initializeUniform();
@@ -358,6 +371,9 @@ void ParticleFilter::update(const FilterObservations& obs) {
     // ---- estimate (after evaluation, before resampling: L8763)
     computeEstimate(obs.tMs);
     m_smoother.record(obs.tMs, m_update, m_particles);
+    if (m_trackRecorder.recording())
+        m_trackRecorder.record(obs.tMs, m_update, {obs.motion, headingSigmaOf(obs.motion, motionConfig), climb, allBlocked, m_report.lost}, m_particles,
+                               m_map.mesh);
 
     // ---- resampling, only when needed
     m_report.effectiveSampleSize = effectiveSampleSize(m_particles);
@@ -425,7 +441,7 @@ std::size_t ParticleFilter::workingSetBytes() const noexcept {
     const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     return bytes(m_particles) + bytes(m_scratch) + bytes(m_previousZ) + bytes(m_previousDestination) + bytes(m_rode) + bytes(m_logLikelihood) +
            bytes(m_wifiRms) + bytes(m_baroResidual) + bytes(m_blocked) + bytes(m_ancestors) + bytes(m_destination) +
-           m_wifi.workingSetBytes() + m_cluster.workingSetBytes() + m_smoother.workingSetBytes() +
+           m_wifi.workingSetBytes() + m_cluster.workingSetBytes() + m_smoother.workingSetBytes() + m_trackRecorder.workingSetBytes() +
            m_elevators.stopOfTriangle.capacity() * sizeof(std::int32_t);
 }
 

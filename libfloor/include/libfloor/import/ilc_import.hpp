@@ -29,11 +29,11 @@ struct IlcWalkOptions {
     bool keepWalksWithoutWifi = false;
     // A scan's line lists every BSSID the phone still caches, each with the time it was last
     // heard; more than half of them were heard seconds earlier, several metres back along the
-    // walk. So each reading is placed at its own last-seen time (binned to readingBinMs, which
-    // at walking pace is a few decimetres) and a cached copy already taken from an earlier scan
+    // walk. So each reading is placed at its own last-seen time (binned to readingBinMs, at
+    // walking pace about a metre) and a cached copy already taken from an earlier scan
     // of the walk is dropped. false: every reading at its scan's time, as the file lists it.
     bool readingsAtLastSeen = true;
-    std::int64_t readingBinMs = 500;
+    std::int64_t readingBinMs = 1000;
 };
 
 struct ImportResult {

@@ -69,6 +69,10 @@ struct ResidualKrigingOptions {
     double maxNoiseRatio = 16.0;
     int noiseRatioSteps = 9;
     double kernelCutoff = 5.0;  // length scales beyond which k* is taken as 0
+    // The search costs a factorisation of every floor's n × n kernel per candidate: above this
+    // many places a floor is scored on every k-th place (in survey order, so each source keeps
+    // its run), and the chosen kernel then fitted to all of them.
+    std::size_t maxCrossValidationPlaces = 800;
 };
 
 enum class SurveyResidualKind : std::uint8_t { Detected, Censored, BelowLevel };
