@@ -58,8 +58,8 @@ echo "== mapcompiler build --no-grid -> $bundle"
 "$bin/mapcompiler" build "$fitted" --wifi-model ldc-per-floor-inside --prediction-threshold -95 --no-grid --no-timings \
     -o "$bundle" > "$out/build.log" 2>&1 || { cat "$out/build.log" >&2; exit 1; }
 echo
-echo "== floor-localize evaluate on the ${#test[@]} test walks (unknown start, unknown floor; smoothed with a fixed lag)"
-"$bin/floor-localize" evaluate --bundle "$bundle" --smooth fixed-lag --json "$out/evaluate.json" --plots "$out/plots" "$@" \
+echo "== floor-localize evaluate on the ${#test[@]} test walks (unknown start, unknown floor; smoothed over the whole walk)"
+"$bin/floor-localize" evaluate --bundle "$bundle" --smooth full --json "$out/evaluate.json" --plots "$out/plots" "$@" \
     "${test[@]}"
 echo
 echo "written: $bundle, $out/evaluate.json, $out/plots/ (error-cdf.svg, one walk-*.svg per test walk)"

@@ -56,6 +56,8 @@ public:
         app->add_option("-o,--output", m_output, "The *.floorplan.json to write (may be BUILDING)")->required();
         app->add_option("--phone-height", m_options.phoneHeight, "Height of the phone above the floor, metres")
             ->capture_default_str();
+        app->add_flag("--readings-at-last-seen", m_options.readingsAtLastSeen,
+                      "Place every Wi-Fi reading at its own last-seen time and drop cached copies (default: at its scan's time)");
         return app;
     }
 

@@ -49,6 +49,7 @@ std::string_view toString(SmoothingMode mode) noexcept {
     switch (mode) {
         case SmoothingMode::None: return "none";
         case SmoothingMode::FixedLag: return "fixed-lag";
+        case SmoothingMode::Full: return "full";
     }
     return "none";
 }
@@ -56,6 +57,7 @@ std::string_view toString(SmoothingMode mode) noexcept {
 std::optional<SmoothingMode> smoothingModeFromName(std::string_view name) noexcept {
     if (name == "none") return SmoothingMode::None;
     if (name == "fixed-lag") return SmoothingMode::FixedLag;
+    if (name == "full") return SmoothingMode::Full;
     return std::nullopt;
 }
 
@@ -87,6 +89,29 @@ ReplayedTrack smoothedTrackOf(const SmoothingRequest& request, const LocalizerMa
                 if (const auto s = localizer.smoothedEstimate()) place(*s);
             }
             for (const FixedLagSmoother::Smoothed& s : localizer.flushSmoothed()) place(s);
+            return out;
+        }
+        case SmoothingMode::Full: {
+            LocalizerConfig recording = config;
+            recording.recordForSmoothing = true;
+            ReplayedTrack out;
+            Localizer localizer(map, recording);
+            if (!started(localizer, start, out)) return out;
+            std::map<std::uint64_t, std::size_t> pointOfUpdate;
+            for (const SensorEvent& e : log.events) {
+                if (!localizer.push(e)) continue;
+                pointOfUpdate[localizer.updateCount()] = out.track.size();
+                recordUpdate(localizer, out);
+            }
+            // Updates past the recorder's limit keep their real-time estimate.
+            for (const SmoothedEstimate& s : localizer.smoothTrack().estimates) {
+                const auto it = pointOfUpdate.find(s.update);
+                if (it == pointOfUpdate.end()) continue;
+                TrackPoint& p = out.track[it->second];
+                p.x = s.estimate.x;
+                p.y = s.estimate.y;
+                p.floor = s.estimate.floor;
+            }
             return out;
         }
     }

@@ -294,8 +294,9 @@ void addEvaluateCommand(CLI::App& app) {
     cmd->add_option("logs", options->logs, "Sensor log files (ILC walks, IPIN or native logs with ground truth)")->required();
     cmd->add_option("--format", options->format, "Log format: auto, native, ilc or ipin")
         ->check(CLI::IsMember({"auto", "native", "ilc", "ipin"}));
-    cmd->add_option("--smooth", options->smooth, "Smoothed track beside the real-time one: none or fixed-lag")
-        ->check(CLI::IsMember({"none", "fixed-lag"}));
+    cmd->add_option("--smooth", options->smooth,
+                    "Smoothed track beside the real-time one: none, fixed-lag or full (forward-backward over the whole log)")
+        ->check(CLI::IsMember({"none", "fixed-lag", "full"}));
     cmd->add_option("--lag", options->lag, "Fixed-lag smoothing: lag in filter updates")->check(CLI::Range(1, 1000));
     cmd->add_option("--json", options->json, "Write every figure as JSON to this file");
     cmd->add_option("--plots", options->plots, "Write SVG plots into this folder (error CDF, one plot per walk)");

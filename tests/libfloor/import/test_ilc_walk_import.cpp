@@ -123,5 +123,45 @@ TEST(IlcWalkImport, SortsWaypointsThatAreOutOfOrder) {
     EXPECT_EQ(withCode(r.diagnostics, "ilc-walk-unsorted").size(), 1u);
 }
 
+TEST(IlcWalkImport, ReadingsAtLastSeenSitWhenTheyWereHeardAndCachedCopiesAreDropped) {
+    const fs::path dir = fs::path(FLOOR_BINARY_DIR) / "test-scratch" / "import" / "last-seen";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path file = dir / "walk_cached.txt";
+    // Scan 1 at 10 000 ms: AP 1 fresh, AP 2 heard 2.4 s before. Scan 2 at 13 000 ms lists AP 2's
+    // cached reading again (same last-seen) and AP 1 freshly; one AP 3 line has no last-seen.
+    std::ofstream(file) << "#\tFloorName:F1\n"
+                           "1700000000000\tTYPE_WAYPOINT\t1\t1\n1700000020000\tTYPE_WAYPOINT\t21\t1\n"
+                           "1700000010000\tTYPE_WIFI\ta\t01:00:00:00:00:01\t-50\t2412\t1700000010000\n"
+                           "1700000010000\tTYPE_WIFI\tb\t01:00:00:00:00:02\t-70\t2412\t1700000007600\n"
+                           "1700000013000\tTYPE_WIFI\ta\t01:00:00:00:00:01\t-55\t2412\t1700000012900\n"
+                           "1700000013000\tTYPE_WIFI\tb\t01:00:00:00:00:02\t-70\t2412\t1700000007600\n"
+                           "1700000013000\tTYPE_WIFI\tc\t01:00:00:00:00:03\t-80\t2412\t0\n";
+    IlcWalkOptions options;
+    options.readingsAtLastSeen = true;
+    const ImportResult r = importIlcWalks(fixtureLayout(), {file.string()}, options);
+    ASSERT_TRUE(r.building);
+    ASSERT_EQ(r.building->walks.size(), 1u);
+    const std::vector<WifiScan>& scans = r.building->walks[0].scans;
+    // Bins of 1 s ending at the scan's time: AP 2 at 10 000 - 2 000 = 8 000 ms (heard 7 600).
+    ASSERT_EQ(scans.size(), 3u);
+    EXPECT_EQ(scans[0].timeMs, 1700000008000);
+    ASSERT_EQ(scans[0].readings.size(), 1u);
+    EXPECT_EQ(scans[0].readings[0], (WifiReading{"01:00:00:00:00:02", -70.0, 2412}));
+    EXPECT_EQ(scans[1].timeMs, 1700000010000);
+    ASSERT_EQ(scans[1].readings.size(), 1u);
+    EXPECT_EQ(scans[1].readings[0].bssid, "01:00:00:00:00:01");
+    // Scan 2: AP 1 heard 100 ms before (same bin), AP 3 without last-seen at the scan's time, and
+    // AP 2's cached copy gone.
+    EXPECT_EQ(scans[2].timeMs, 1700000013000);
+    ASSERT_EQ(scans[2].readings.size(), 2u);
+    EXPECT_EQ(scans[2].readings[0], (WifiReading{"01:00:00:00:00:01", -55.0, 2412}));
+    EXPECT_EQ(scans[2].readings[1].bssid, "01:00:00:00:00:03");
+    // The default keeps the file's scans as they are.
+    const ImportResult listed = importIlcWalks(fixtureLayout(), {file.string()});
+    ASSERT_EQ(listed.building->walks[0].scans.size(), 2u);
+    EXPECT_EQ(listed.building->walks[0].scans[1].readings.size(), 3u);
+}
+
 }  // namespace
 }  // namespace libfloor

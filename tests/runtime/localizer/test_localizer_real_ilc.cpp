@@ -3,7 +3,7 @@
 // models (oLDCPFi, thesis final system) fitted on every second survey walk of F1 and F2, a
 // bundle built the way `mapcompiler build` does; then the other walks are replayed with an
 // unknown start on an unknown floor (5 floors) and scored at their waypoints. Skips when the
-// data is absent. The bound is what the system reaches (docs/localizer.md has the figures).
+// data is absent. The bounds are what the system reaches (docs/localizer.md has the figures).
 #include "localizer_replay_helpers.hpp"
 
 #include <libfloor/bundle/map_build.hpp>
@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -94,10 +95,15 @@ TEST(LocalizerRealData, IlcSite1HeldOutWalksFromAnUnknownStart) {
     std::printf("ILC site 1, %zu held-out walks, %zu waypoints, unknown start and floor: median %.2f m, p75 %.2f m, p90 %.2f m, "
                 "floor %.1f %%\n",
                 testWalks.size(), errors.size(), median, p75, p90, 100.0 * floorRate);
-    // Far from the thesis's 2-3 m: these walks are 30-120 s long and start anywhere on 5 floors of
-    // a mall, so much of each walk is spent converging (docs/localizer.md).
-    EXPECT_LE(median, 15.0);
-    EXPECT_GE(floorRate, 0.75);
+    // What the system reaches (docs/localizer.md "Real data"), to 0.01 m and 0.1 %. The accuracy
+    // issue's real-time targets are median <= 4.0 m, p75 <= 6.0 m, p90 <= 10 m and >= 97 % on the
+    // right floor: not reached. The Wi-Fi peer (../shared/tools/knn_peer.py, same split) gives
+    // 9.77 / 19.42 / 42.36 m and 91.4 %.
+    const auto centimetres = [](double v) { return std::round(v * 100.0) / 100.0; };
+    EXPECT_LE(centimetres(median), 8.95);
+    EXPECT_LE(centimetres(p75), 17.51);
+    EXPECT_LE(centimetres(p90), 32.96);
+    EXPECT_GE(std::round(floorRate * 1000.0) / 1000.0, 0.824);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct MeasuredFigures {
     double floorPercent;
     std::size_t followed, changes;
 };
-constexpr MeasuredFigures kOffice{3.54, 6.77, 10.00, 91.4, 6, 6};
+constexpr MeasuredFigures kOffice{4.18, 7.27, 10.39, 91.1, 6, 6};
 constexpr MeasuredFigures kMuseum{8.29, 10.47, 13.61, 74.9, 8, 12};
 
 struct SimulatedRun {

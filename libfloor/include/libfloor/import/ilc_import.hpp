@@ -28,11 +28,13 @@ struct IlcWalkOptions {
     double phoneHeight = 1.2;
     bool keepWalksWithoutWifi = false;
     // A scan's line lists every BSSID the phone still caches, each with the time it was last
-    // heard; more than half of them were heard seconds earlier, several metres back along the
-    // walk. So each reading is placed at its own last-seen time (binned to readingBinMs, at
-    // walking pace about a metre) and a cached copy already taken from an earlier scan
-    // of the walk is dropped. false: every reading at its scan's time, as the file lists it.
-    bool readingsAtLastSeen = true;
+    // heard; on ILC site 1 more than half of them were heard seconds earlier, metres back along
+    // the walk. true: each reading is placed at its own last-seen time (binned to readingBinMs,
+    // at walking pace about a metre) and a cached copy already taken from an earlier scan of the
+    // walk is dropped. false (default): every reading at its scan's time, as the file lists it.
+    // Off by default: on site 1 it made the localizer's median better but its floor rate and
+    // IPIN score worse, and left the survey correction nothing to learn (docs/wifi-models.md).
+    bool readingsAtLastSeen = false;
     std::int64_t readingBinMs = 1000;
 };
 

@@ -44,9 +44,10 @@ ReplayedTrack replayTrack(const LocalizerMap& map, const SensorEventLog& log, co
 enum class SmoothingMode {
     None,      // the real-time track itself
     FixedLag,  // FixedLagSmoother: update t's estimate from the particles alive `lag` updates later
+    Full,      // BackwardSmoother: forward filtering, backward smoothing over the whole log (off-line)
 };
 
-std::string_view toString(SmoothingMode mode) noexcept;  // "none", "fixed-lag"
+std::string_view toString(SmoothingMode mode) noexcept;  // "none", "fixed-lag", "full"
 std::optional<SmoothingMode> smoothingModeFromName(std::string_view name) noexcept;
 
 struct SmoothingRequest {
