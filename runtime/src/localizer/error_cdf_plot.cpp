@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/localizer/error_cdf_plot.hpp>
 
+#include "svg_text.hpp"
+
 #include <libfloor_rt/localizer/track_evaluation.hpp>
 
 #include <algorithm>
@@ -17,25 +19,8 @@ constexpr double kLeft = 60.0, kRight = 20.0, kTop = 50.0;
 constexpr double kLegendTop = 56.0, kLegendLine = 18.0;
 constexpr const char* kColours[] = {"#2050d0", "#1a9a3a", "#d07020", "#a02090", "#606060"};
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-    return buf;
-}
-
-std::string escapeXml(const std::string& s) {
-    std::string out;
-    for (const char c : s) {
-        switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+using svg::escapeXml;
+using svg::number;
 
 // A step of 1, 2 or 5 times a power of ten giving at most about eight ticks.
 double tickStep(double span) {

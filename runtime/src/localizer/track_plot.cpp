@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/localizer/track_plot.hpp>
 
+#include "svg_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,25 +17,8 @@ constexpr double kPanelWidth = 900.0;
 constexpr double kMargin = 30.0;
 constexpr double kChartHeight = 220.0;
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-    return buf;
-}
-
-std::string escapeXml(const std::string& s) {
-    std::string out;
-    for (const char c : s) {
-        switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+using svg::escapeXml;
+using svg::number;
 
 struct Frame {
     double minX = 0, minY = 0, scale = 1, top = 0, height = 0;

@@ -33,6 +33,17 @@ void recordUpdate(const Localizer& localizer, ReplayedTrack& out) {
     out.elevatorRides += report.elevatorRides;
 }
 
+// The real-time point of `update` takes the smoothed position and floor (its time and lost flag stay).
+void placeSmoothed(ReplayedTrack& out, const std::map<std::uint64_t, std::size_t>& pointOfUpdate, std::uint64_t update,
+                   const PositionEstimate& estimate) {
+    const auto it = pointOfUpdate.find(update);
+    if (it == pointOfUpdate.end()) return;
+    TrackPoint& p = out.track[it->second];
+    p.x = estimate.x;
+    p.y = estimate.y;
+    p.floor = estimate.floor;
+}
+
 }  // namespace
 
 ReplayedTrack replayTrack(const LocalizerMap& map, const SensorEventLog& log, const LocalizerConfig& config,
@@ -74,14 +85,7 @@ ReplayedTrack smoothedTrackOf(const SmoothingRequest& request, const LocalizerMa
             // Each real-time point's position is replaced by its smoothed one when the smoother
             // gives it out, `lag` updates later (the last ones when the log ends).
             std::map<std::uint64_t, std::size_t> pointOfUpdate;
-            const auto place = [&](const FixedLagSmoother::Smoothed& s) {
-                const auto it = pointOfUpdate.find(s.update);
-                if (it == pointOfUpdate.end()) return;
-                TrackPoint& p = out.track[it->second];
-                p.x = s.estimate.x;
-                p.y = s.estimate.y;
-                p.floor = s.estimate.floor;
-            };
+            const auto place = [&](const FixedLagSmoother::Smoothed& s) { placeSmoothed(out, pointOfUpdate, s.update, s.estimate); };
             for (const SensorEvent& e : log.events) {
                 if (!localizer.push(e)) continue;
                 pointOfUpdate[localizer.updateCount()] = out.track.size();
@@ -104,14 +108,7 @@ ReplayedTrack smoothedTrackOf(const SmoothingRequest& request, const LocalizerMa
                 recordUpdate(localizer, out);
             }
             // Updates past the recorder's limit keep their real-time estimate.
-            for (const SmoothedEstimate& s : localizer.smoothTrack().estimates) {
-                const auto it = pointOfUpdate.find(s.update);
-                if (it == pointOfUpdate.end()) continue;
-                TrackPoint& p = out.track[it->second];
-                p.x = s.estimate.x;
-                p.y = s.estimate.y;
-                p.floor = s.estimate.floor;
-            }
+            for (const SmoothedEstimate& s : localizer.smoothTrack().estimates) placeSmoothed(out, pointOfUpdate, s.update, s.estimate);
             return out;
         }
     }
