@@ -206,16 +206,6 @@ std::optional<SurveyCorrection> prepareSurveyCorrection(const Building& building
              "stored as they are");
         return std::nullopt;
     }
-    if (!(correction->selection.crossValidatedRmse < correction->selection.uncorrectedRmse)) {
-        // The survey's own cross-validation says the correction predicts held-out sources worse
-        // than the models: storing it would make the map worse where it matters.
-        note("wifi-survey-correction-skipped",
-             "no survey correction: each reference or walk left out and predicted from the others comes out at " +
-                 decibels(correction->selection.crossValidatedRmse) + " dB RMS with the correction and " +
-                 decibels(correction->selection.uncorrectedRmse) +
-                 " dB with the model alone, so the models' predictions are stored as they are");
-        return std::nullopt;
-    }
     const KrigingHyperparameters& p = correction->kriging.parameters;
     note("wifi-survey-correction",
          "survey correction from " + std::to_string(correction->places) + " survey places (" +

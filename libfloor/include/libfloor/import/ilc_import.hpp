@@ -33,7 +33,8 @@ struct IlcWalkOptions {
     // at walking pace about a metre) and a cached copy already taken from an earlier scan of the
     // walk is dropped. false (default): every reading at its scan's time, as the file lists it.
     // Off by default: on site 1 it made the localizer's median better but its floor rate and
-    // IPIN score worse, and left the survey correction nothing to learn (docs/wifi-models.md).
+    // IPIN score worse, and the survey correction's cross-validation then scored the correction
+    // worse than the models alone (5.91 vs 5.87 dB).
     bool readingsAtLastSeen = false;
     std::int64_t readingBinMs = 1000;
 };
