@@ -222,15 +222,8 @@ bool writePlots(const Evaluation& e, const MapBundle& bundle, const std::string&
 int runEvaluateCommand(const EvaluateOptions& o) {
     const char* me = "floor-localize evaluate";
     BundleFile file;
-    if (const Status s = file.open(o.bundle); s != Status::Ok) {
-        std::fprintf(stderr, "%s: %s: cannot read the bundle (%s)\n", me, o.bundle.c_str(), std::string(toString(s)).c_str());
-        return 1;
-    }
     MapBundle bundle;
-    if (const Status s = bundle.open(file.bytes()); s != Status::Ok) {
-        std::fprintf(stderr, "%s: %s: %s: %s\n", me, o.bundle.c_str(), std::string(toString(s)).c_str(), bundle.detail().c_str());
-        return 1;
-    }
+    if (!tool::openBundle(me, o.bundle, file, bundle)) return 1;
     const LocalizerMap map = localizerMapOf(bundle);
     if (const std::string problem = checkLocalizerMap(map); !problem.empty()) {
         std::fprintf(stderr, "%s: %s: %s\n", me, o.bundle.c_str(), problem.c_str());

@@ -89,15 +89,8 @@ std::string csvOf(const std::vector<Row>& rows) {
 int runReplayCommand(const ReplayOptions& o) {
     const char* me = "floor-localize replay";
     BundleFile file;
-    if (const Status s = file.open(o.bundle); s != Status::Ok) {
-        std::fprintf(stderr, "%s: %s: cannot read the bundle (%s)\n", me, o.bundle.c_str(), std::string(toString(s)).c_str());
-        return 1;
-    }
     MapBundle bundle;
-    if (const Status s = bundle.open(file.bytes()); s != Status::Ok) {
-        std::fprintf(stderr, "%s: %s: %s: %s\n", me, o.bundle.c_str(), std::string(toString(s)).c_str(), bundle.detail().c_str());
-        return 1;
-    }
+    if (!tool::openBundle(me, o.bundle, file, bundle)) return 1;
     std::optional<LogFormat> format;
     if (o.format != "auto") format = logFormatFromName(o.format);
     const LogReadResult read = readSensorLogFile(o.log, format);

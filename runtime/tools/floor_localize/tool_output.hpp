@@ -3,6 +3,9 @@
 
 // Output helpers shared by the floor-localize subcommands.
 
+#include <libfloor_rt/bundle_reader.hpp>
+#include <libfloor_rt/map_bundle.hpp>
+
 #include <string>
 #include <string_view>
 
@@ -14,5 +17,9 @@ bool saveAtomically(const std::string& path, std::string_view text, std::string&
 
 // `s` as a JSON string literal, quotes included.
 std::string jsonString(std::string_view s);
+
+// Reads and opens the bundle at `path` into `file` and `bundle`; on failure prints why on stderr,
+// prefixed with the command's name `me`, and returns false.
+bool openBundle(const char* me, const std::string& path, BundleFile& file, MapBundle& bundle);
 
 }  // namespace libfloor::rt::tool
