@@ -17,6 +17,7 @@ add_library(floor_runtime STATIC
     src/localizer/parallel_runner.cpp
     src/localizer/particle_filter.cpp
     src/localizer/resampling.cpp
+    src/localizer/rssi_offset.cpp
     src/localizer/smoothing_transition.cpp
     src/localizer/track_evaluation.cpp
     src/localizer/track_plot.cpp

@@ -58,6 +58,9 @@ public:
             ->capture_default_str();
         app->add_flag("--readings-at-last-seen", m_options.readingsAtLastSeen,
                       "Place every Wi-Fi reading at its own last-seen time and drop cached copies (default: at its scan's time)");
+        app->add_option("--max-reading-age", m_options.maxReadingAgeMs,
+                        "Drop a reading last heard more than this many ms before its scan (a cached copy); 0 keeps all")
+            ->capture_default_str();
         return app;
     }
 
@@ -67,6 +70,9 @@ public:
             throw UsageError("import ilc-walks: --phone-height must be between 0 and " + formatNumber(kMaxPhoneHeight) +
                              " m, not " + formatNumber(height));
         }
+        if (m_options.maxReadingAgeMs < 0)
+            throw UsageError("import ilc-walks: --max-reading-age must be 0 (keep all) or a positive number of ms, not " +
+                             std::to_string(m_options.maxReadingAgeMs));
     }
 
     ExitCode run(Streams& streams) override {

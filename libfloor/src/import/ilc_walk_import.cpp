@@ -13,17 +13,32 @@ namespace libfloor {
 
 namespace {
 
-std::vector<WifiScan> scansAsListed(const rt::IlcWalk& walk) {
+struct ListedScans {
     std::vector<WifiScan> scans;
-    scans.reserve(walk.wifiScans.size());
+    std::size_t readings = 0;  // in the file
+    std::size_t stale = 0;     // of them dropped as cached copies
+};
+
+// Each reading at its scan's time; one last heard more than maxAgeMs before the scan is dropped
+// (a missing last-seen time, 0, counts as fresh). A scan left empty is kept: it says nothing was heard.
+ListedScans scansAsListed(const rt::IlcWalk& walk, std::int64_t maxAgeMs) {
+    ListedScans out;
+    out.scans.reserve(walk.wifiScans.size());
     for (const rt::IlcWifiScan& scan : walk.wifiScans) {
         WifiScan wifiScan;
         wifiScan.timeMs = scan.tMs;
         wifiScan.readings.reserve(scan.readings.size());
-        for (const rt::IlcWifiReading& r : scan.readings) wifiScan.readings.push_back({r.bssid, static_cast<double>(r.rssi), r.frequency});
-        scans.push_back(std::move(wifiScan));
+        for (const rt::IlcWifiReading& r : scan.readings) {
+            ++out.readings;
+            if (maxAgeMs > 0 && r.lastSeenMs > 0 && scan.tMs - r.lastSeenMs > maxAgeMs) {
+                ++out.stale;
+                continue;
+            }
+            wifiScan.readings.push_back({r.bssid, static_cast<double>(r.rssi), r.frequency});
+        }
+        out.scans.push_back(std::move(wifiScan));
     }
-    return scans;
+    return out;
 }
 
 // Each reading at its last-seen time (a missing one, 0, or one after its scan: the scan's time),
@@ -166,7 +181,19 @@ ImportResult importIlcWalks(Building building, const std::vector<std::string>& w
             diagnostics.push_back(walkDiagnostic(Severity::Warning, "ilc-walk-unsorted", walkId, fileName,
                                                  "waypoints were not in time order and have been sorted"));
         }
-        reference.scans = options.readingsAtLastSeen ? scansByLastSeen(walk, options.readingBinMs) : scansAsListed(walk);
+        if (options.readingsAtLastSeen) {
+            reference.scans = scansByLastSeen(walk, options.readingBinMs);
+        } else {
+            ListedScans listed = scansAsListed(walk, options.maxReadingAgeMs);
+            if (listed.stale > 0) {
+                diagnostics.push_back(walkDiagnostic(
+                    Severity::Info, "ilc-walk-stale-readings", walkId, fileName,
+                    std::to_string(listed.stale) + " of " + std::to_string(listed.readings) + " Wi-Fi readings were last heard more than " +
+                        std::to_string(options.maxReadingAgeMs) + " ms before their scan and were dropped as cached copies",
+                    "--max-reading-age 0 keeps them"));
+            }
+            reference.scans = std::move(listed.scans);
+        }
         usedIds.insert(walkId);
         building.walks.push_back(std::move(reference));
     }

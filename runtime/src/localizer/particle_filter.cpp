@@ -27,7 +27,7 @@ ParticleFilter::ParticleFilter(const LocalizerMap& map, const LocalizerConfig& c
       m_cluster(map, config.clusterCellM, config.clusterRadiusM), m_runner(config.threads), m_random(config.seed),
       m_smoother(config.smoothingLag),
       m_trackRecorder(config.recordForSmoothing ? config.smoothingParticles : 0, config.smoothingMaxUpdates, config.seed),
-      m_wifiModel(wifiLikelihoodModelOf(config)) {
+      m_rssiOffset(config.rssiOffset), m_wifiModel(wifiLikelihoodModelOf(config)) {
     if (m_config.particleCount == 0) m_config.particleCount = 1;
     if (m_config.transition == TransitionModel::GridRandomWalk && (!map.hasGrid || map.grid.vertices.empty()))
         m_config.transition = TransitionModel::Mesh;  // checkLocalizerMap reports it; never walk a missing grid
@@ -145,7 +145,13 @@ void ParticleFilter::prepareWifi(const WifiObservation& observation, std::span<c
     const bool grid = m_config.transition == TransitionModel::GridRandomWalk;
     const WifiPredictionView& view = grid ? m_map.gridPredictions : m_map.meshPredictions;
     if (particles.data() == m_particles.data()) {  // a new scan
-        m_wifi.begin(view, observation, m_wifiModel);
+        if (m_config.estimateRssiOffset) {
+            const double bias = m_config.rssiOffset.mapBiasSigmaDb;
+            m_wifiModel.commonModeVarianceDb2 = m_rssiOffset.sigmaDb() * m_rssiOffset.sigmaDb() + bias * bias;
+        }
+        ScanLevel level;
+        if (m_config.estimateRssiOffset) level = {m_rssiOffset.offsetDb(), m_config.rssiOffset.minPredictedDbm};
+        m_wifi.begin(view, observation, m_wifiModel, level);
         m_wifiFilled = 0;
     }
     for (const Particle& p : particles) {
@@ -165,6 +171,20 @@ void ParticleFilter::prepareWifi(const WifiObservation& observation, std::span<c
 double ParticleFilter::wifiSquaredResidual(const Particle& p) const noexcept {
     if (m_config.transition == TransitionModel::GridRandomWalk) return m_wifi.squaredResidual(p.cell);
     return m_wifi.squaredResidual(m_map.mesh.triangles[p.cell].v, p.barycentric);
+}
+
+void ParticleFilter::updateRssiOffset() {
+    const bool grid = m_config.transition == TransitionModel::GridRandomWalk;
+    const std::size_t n = m_particles.size();
+    m_offsetResidual.resize(n);
+    m_offsetWeight.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Particle& p = m_particles[i];
+        m_offsetWeight[i] = p.weight;
+        m_offsetResidual[i] = grid ? m_wifi.meanPredictedResidual(p.cell)
+                                   : m_wifi.meanPredictedResidual(m_map.mesh.triangles[p.cell].v, p.barycentric);
+    }
+    m_rssiOffset.update(m_offsetResidual, m_offsetWeight, m_wifi.apCount(), m_wifiModel.sigmaDb);
 }
 
 double ParticleFilter::wifiLogLikelihood(const Particle& p, double& squared) const noexcept {
@@ -320,6 +340,9 @@ void ParticleFilter::update(const FilterObservations& obs) {
         normalizeWeights(m_particles);
     }
 
+    if (useWifi && m_config.estimateRssiOffset) updateRssiOffset();
+    m_report.rssiOffsetDb = m_config.estimateRssiOffset ? m_rssiOffset.offsetDb() : 0.0;
+
     // ---- lost-track detection and recovery
     if (useWifi) {
         double best = std::numeric_limits<double>::max();
@@ -440,7 +463,7 @@ void ParticleFilter::reseed(std::size_t count, const FilterObservations& obs, st
 std::size_t ParticleFilter::workingSetBytes() const noexcept {
     const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     return bytes(m_particles) + bytes(m_scratch) + bytes(m_previousZ) + bytes(m_previousDestination) + bytes(m_rode) + bytes(m_logLikelihood) +
-           bytes(m_wifiRms) + bytes(m_baroResidual) + bytes(m_blocked) + bytes(m_ancestors) + bytes(m_destination) +
+           bytes(m_wifiRms) + bytes(m_offsetResidual) + bytes(m_offsetWeight) + bytes(m_baroResidual) + bytes(m_blocked) + bytes(m_ancestors) + bytes(m_destination) +
            m_wifi.workingSetBytes() + m_cluster.workingSetBytes() + m_smoother.workingSetBytes() + m_trackRecorder.workingSetBytes() +
            m_elevators.stopOfTriangle.capacity() * sizeof(std::int32_t);
 }

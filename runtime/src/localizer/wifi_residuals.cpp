@@ -6,16 +6,18 @@
 
 namespace libfloor::rt {
 
-void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation& observation, const WifiLikelihoodModel& model) {
+void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation& observation, const WifiLikelihoodModel& model,
+                          const ScanLevel& level) {
     m_view = view;
     m_model = model;
     m_unheard = model.unheardDbm > static_cast<double>(view.threshold);
+    m_levelMinPredicted = level.minPredictedDbm;
     m_apIndex.clear();
     m_measured.clear();
     for (const ApReading& r : observation.readings) {
         if (r.apIndex >= view.accessPointCount) continue;  // an AP the predictions do not cover
         m_apIndex.push_back(r.apIndex);
-        m_measured.push_back(static_cast<float>(r.rssi));
+        m_measured.push_back(static_cast<float>(r.rssi - level.offsetDb));
     }
     if (m_stamp.size() != view.pointCount) {
         m_stamp.assign(view.pointCount, 0);
@@ -50,6 +52,8 @@ void WifiResiduals::fillRow(std::size_t i) noexcept {
     // Both the stored values of the point and the scan's APs ascend: one merge.
     std::uint32_t k = m_view.pointStart[p];
     const std::uint32_t end = m_view.pointStart[p + 1];
+    double storedSum = 0.0;
+    int storedCount = 0;
     for (std::size_t a = 0; a < m_apIndex.size(); ++a) {
         while (k < end && m_view.accessPoint[k] < m_apIndex[a]) {
             if (m_unheard) addUnheard(m_view.rssi[k]);
@@ -59,11 +63,32 @@ void WifiResiduals::fillRow(std::size_t i) noexcept {
         const double predicted = stored ? m_view.rssi[k] : m_view.threshold;
         if (stored) ++k;
         out[a] = m_measured[a] - static_cast<float>(predicted);
+        if (stored && predicted >= m_levelMinPredicted) {
+            storedSum += out[a];
+            ++storedCount;
+        }
     }
     if (m_unheard) {
         for (; k < end; ++k) addUnheard(m_view.rssi[k]);
         out[m_apIndex.size()] = static_cast<float>(unheard);
     }
+    out[stride() - 2] = static_cast<float>(storedSum);
+    out[stride() - 1] = static_cast<float>(storedCount);
+}
+
+double WifiResiduals::meanPredictedResidual(const std::uint32_t points[3], const float b[3]) const noexcept {
+    double sum = 0.0, count = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        const float* r = rowData(points[i]);
+        sum += b[i] * r[stride() - 2];
+        count += b[i] * r[stride() - 1];
+    }
+    return count > 0.0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
+
+double WifiResiduals::meanPredictedResidual(std::uint32_t point) const noexcept {
+    const float* r = rowData(point);
+    return r[stride() - 1] > 0.0f ? r[stride() - 2] / r[stride() - 1] : std::numeric_limits<double>::quiet_NaN();
 }
 
 double WifiResiduals::squaredResidual(const std::uint32_t points[3], const float b[3]) const noexcept {
@@ -83,6 +108,16 @@ double scanWeight(const WifiLikelihoodModel& model, std::size_t aps) noexcept {
     return std::min(1.0, model.effectiveAps / static_cast<double>(aps));
 }
 
+// With covariance σ²I + c·11ᵀ the quadratic form is (Σr² − c·s²/(σ² + n·c))/σ² for s = Σr
+// (Sherman–Morrison); this is the part after the minus, halved. Its log-determinant is the same
+// for every particle of a scan and is left out. Never more than Σr²/(2σ²) (Cauchy–Schwarz).
+double commonModeRelief(const WifiLikelihoodModel& model, double level, std::size_t aps) noexcept {
+    const double c = model.commonModeVarianceDb2;
+    if (!(c > 0.0) || model.outlierCap > 0.0 || aps == 0) return 0.0;
+    const double s2 = model.sigmaDb * model.sigmaDb;
+    return 0.5 * c * level * level / (s2 * (s2 + static_cast<double>(aps) * c));
+}
+
 }  // namespace
 
 double WifiResiduals::logLikelihood(const std::uint32_t points[3], const float b[3], const WifiLikelihoodModel& model,
@@ -90,12 +125,14 @@ double WifiResiduals::logLikelihood(const std::uint32_t points[3], const float b
     const std::span<const float> r0 = row(points[0]), r1 = row(points[1]), r2 = row(points[2]);
     const double scale = 0.5 / (model.sigmaDb * model.sigmaDb);
     const double cap = model.outlierCap > 0.0 ? model.outlierCap : std::numeric_limits<double>::infinity();
-    double sum = 0.0, penalty = 0.0;
+    double sum = 0.0, penalty = 0.0, level = 0.0;
     for (std::size_t a = 0; a < r0.size(); ++a) {
         const double r = b[0] * r0[a] + b[1] * r1[a] + b[2] * r2[a];
         sum += r * r;
+        level += r;
         penalty += std::min(r * r * scale, cap);
     }
+    penalty -= commonModeRelief(model, level, r0.size());
     if (m_unheard)
         penalty += b[0] * unheardPenalty(points[0]) + b[1] * unheardPenalty(points[1]) + b[2] * unheardPenalty(points[2]);
     squared = sum;
@@ -105,13 +142,15 @@ double WifiResiduals::logLikelihood(const std::uint32_t points[3], const float b
 double WifiResiduals::logLikelihood(std::uint32_t point, const WifiLikelihoodModel& model, double& squared) const noexcept {
     const double scale = 0.5 / (model.sigmaDb * model.sigmaDb);
     const double cap = model.outlierCap > 0.0 ? model.outlierCap : std::numeric_limits<double>::infinity();
-    double sum = 0.0, penalty = 0.0;
+    double sum = 0.0, penalty = 0.0, level = 0.0;
     const std::span<const float> r = row(point);
     for (const float v : r) {
         const double x = static_cast<double>(v) * v;
         sum += x;
+        level += v;
         penalty += std::min(x * scale, cap);
     }
+    penalty -= commonModeRelief(model, level, r.size());
     penalty += unheardPenalty(point);
     squared = sum;
     return -penalty * scanWeight(model, r.size());

@@ -56,7 +56,7 @@ std::size_t synthesizeWifi(const Trajectory& trajectory, const SimulationScene& 
             const double mean = world.meanRssiDbm(tx, r.x, r.y, r.z) + bodyShadow(r, tx.x, tx.y, options.bodyShadowDb);
             const double fading = options.fastFadingSigmaDb * random.normal();
             for (const std::string& bssid : ap.bssids) {
-                const double rssi = mean + fading + random.uniform(-1.0, 1.0);
+                const double rssi = mean + fading + random.uniform(-1.0, 1.0) + options.phoneOffsetDb;
                 const bool missed = random.chance(options.missProbability);
                 const int frequency = frequencies[bssidIndex++];
                 if (missed || rssi < options.sensitivityDbm) continue;

@@ -45,6 +45,7 @@ struct EvaluateOptions {
     std::size_t particles = 5000;
     std::uint64_t seed = 1;
     std::string start = "unknown";
+    std::vector<std::string> disable;
 };
 
 // What every worker reads; nothing in it changes while they run.
@@ -233,6 +234,7 @@ int runEvaluateCommand(const EvaluateOptions& o) {
     c.config.particleCount = o.particles;
     c.config.seed = o.seed;
     c.config.threads = 1;  // the workers run walks in parallel; each filter runs on one thread
+    tool::applyDisable(o.disable, c.config);
     c.smoothing.mode = smoothingModeFromName(o.smooth).value_or(SmoothingMode::None);
     c.smoothing.lag = o.lag;
     const unsigned threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -296,6 +298,10 @@ void addEvaluateCommand(CLI::App& app) {
     cmd->add_option("--threads", options->threads, "Walks evaluated in parallel (0: one per core)")->check(CLI::Range(0, 256));
     cmd->add_option("--particles", options->particles, "Number of particles")->check(CLI::Range(1, 1000000));
     cmd->add_option("--seed", options->seed, "Random seed (the same for every walk)");
+    cmd->add_option("--disable", options->disable, tool::kDisableHelp)
+        ->allow_extra_args(false)  // one comma-separated list, so that the logs after it stay logs
+        ->delimiter(',')
+        ->check(CLI::IsMember(tool::disableChoices()));
     cmd->add_option("--start", options->start, "Start: unknown (uniform over every floor) or true (at the first ground-truth point)")
         ->check(CLI::IsMember({"unknown", "true"}));
     cmd->callback([options]() {

@@ -123,17 +123,7 @@ int runReplayCommand(const ReplayOptions& o) {
     config.wifiEffectiveAps = o.wifiEffectiveAps;
     config.wifiUnheardDbm = o.wifiUnheard;
     config.wifiReseedShare = o.wifiReseed;
-    for (const std::string& d : o.disable) {
-        if (d == "compass") config.useCompass = false;
-        if (d == "activity") config.useActivity = false;
-        if (d == "barometer") config.useBarometer = false;
-        if (d == "wifi") config.useWifi = false;
-        if (d == "ble") config.useBle = false;
-        if (d == "gps") config.useGps = false;
-        if (d == "recovery") config.recover = false;
-        if (d == "rotation-vector") config.useRotationVector = false;
-        if (d == "wifi-start") config.wifiInitialization = false;
-    }
+    tool::applyDisable(o.disable, config);
     Localizer localizer(map, config);
     if (localizer.status() != Status::Ok) {
         std::fprintf(stderr, "%s: %s: %s\n", me, o.bundle.c_str(), localizer.detail().c_str());
@@ -297,10 +287,7 @@ void addReplayCommand(CLI::App& app) {
         ->check(CLI::Range(-200.0, 0.0));
     cmd->add_option("--wifi-reseed", options->wifiReseed, "Share of particles drawn from every Wi-Fi scan's likelihood (0: off)")
         ->check(CLI::Range(0.0, 0.5));
-    cmd->add_option("--disable", options->disable,
-                    "Leave sensors or stages out: compass, activity, barometer, wifi, ble, gps, recovery, rotation-vector, wifi-start")
-        ->delimiter(',')
-        ->check(CLI::IsMember({"compass", "activity", "barometer", "wifi", "ble", "gps", "recovery", "rotation-vector", "wifi-start"}));
+    cmd->add_option("--disable", options->disable, tool::kDisableHelp)->delimiter(',')->check(CLI::IsMember(tool::disableChoices()));
     cmd->add_option("-o,--output", options->output, "Track CSV (t_ms,x,y,z,floor,...), one row per update");
     cmd->add_option("--plot", options->plot, "SVG of the estimated and true paths on the plan and the error over time");
     cmd->add_flag("--json", options->json, "Print JSON instead of text");

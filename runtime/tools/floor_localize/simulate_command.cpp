@@ -36,6 +36,7 @@ struct SimulateOptions {
     std::optional<std::uint64_t> worldSeed;
     std::vector<double> worldP0, worldExponent, worldSlab, worldShadowing;  // MEAN,SD or SD,LENGTH
     double durationLimitS = 0.0;
+    double phoneOffsetDb = 0.0;
     std::string pose = "portrait";
     bool noWifi = false;
     bool noBle = false;
@@ -99,6 +100,7 @@ int runSimulateCommand(const SimulateOptions& options) {
     if (sim.pose.kind == PhonePoseKind::Flat) sim.pose.tiltDeg = 0.0;
     sim.withWifi = !options.noWifi;
     sim.withBle = !options.noBle;
+    sim.wifi.phoneOffsetDb = options.phoneOffsetDb;
     RadioWorldOptions& world = sim.radioWorld;
     world.seed = options.worldSeed.value_or(options.seed);
     if (!readPair(options.worldP0, "--world-p0", false, world.txPowerDbm.mean, world.txPowerDbm.sd) ||
@@ -129,8 +131,9 @@ int runSimulateCommand(const SimulateOptions& options) {
         char perReading[160];
         std::snprintf(perReading, sizeof perReading,
                       "per reading: fast fading sd %.1f dB (Wi-Fi), %.1f dB (BLE); body %.1f dB behind the walker; "
-                      "Wi-Fi below %.0f dBm unreported",
-                      sim.wifi.fastFadingSigmaDb, sim.ble.fastFadingSigmaDb, sim.wifi.bodyShadowDb, sim.wifi.sensitivityDbm);
+                      "Wi-Fi below %.0f dBm unreported; the phone reads Wi-Fi %+.1f dB off",
+                      sim.wifi.fastFadingSigmaDb, sim.ble.fastFadingSigmaDb, sim.wifi.bodyShadowDb, sim.wifi.sensitivityDbm,
+                      sim.wifi.phoneOffsetDb);
         comments.emplace_back(perReading);
     }
     std::string error;
@@ -185,6 +188,9 @@ void addSimulateCommand(CLI::App& app) {
                     "Wi-Fi shadowing field: SD dB, exponential correlation LENGTH m (default 4,3)")
         ->delimiter(',')
         ->expected(2);
+    cmd->add_option("--phone-offset", options->phoneOffsetDb,
+                    "The phone reads every Wi-Fi access point this many dB high (+) or low (-); default 0")
+        ->check(CLI::Range(-30.0, 30.0));
     cmd->add_option("--duration-limit", options->durationLimitS, "Stop recording after this many seconds")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--pose", options->pose, "How the phone is held: portrait (45 deg), landscape (45 deg) or flat")

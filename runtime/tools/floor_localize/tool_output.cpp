@@ -65,4 +65,25 @@ bool openBundle(const char* me, const std::string& path, BundleFile& file, MapBu
     return true;
 }
 
+const std::vector<std::string>& disableChoices() {
+    static const std::vector<std::string> choices{"compass", "activity", "barometer", "wifi", "ble", "gps", "recovery",
+                                                  "rotation-vector", "wifi-start", "rssi-offset"};
+    return choices;
+}
+
+void applyDisable(const std::vector<std::string>& disabled, LocalizerConfig& config) {
+    for (const std::string& d : disabled) {
+        if (d == "compass") config.useCompass = false;
+        if (d == "activity") config.useActivity = false;
+        if (d == "barometer") config.useBarometer = false;
+        if (d == "wifi") config.useWifi = false;
+        if (d == "ble") config.useBle = false;
+        if (d == "gps") config.useGps = false;
+        if (d == "recovery") config.recover = false;
+        if (d == "rotation-vector") config.useRotationVector = false;
+        if (d == "wifi-start") config.wifiInitialization = false;
+        if (d == "rssi-offset") config.estimateRssiOffset = false;
+    }
+}
+
 }  // namespace libfloor::rt::tool

@@ -4,10 +4,12 @@
 // Output helpers shared by the floor-localize subcommands.
 
 #include <libfloor_rt/bundle_reader.hpp>
+#include <libfloor_rt/localizer/localizer_config.hpp>
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace libfloor::rt::tool {
 
@@ -21,5 +23,11 @@ std::string jsonString(std::string_view s);
 // Reads and opens the bundle at `path` into `file` and `bundle`; on failure prints why on stderr,
 // prefixed with the command's name `me`, and returns false.
 bool openBundle(const char* me, const std::string& path, BundleFile& file, MapBundle& bundle);
+
+// The sensors and stages `--disable` can leave out, and turning them off in `config`.
+const std::vector<std::string>& disableChoices();
+inline constexpr const char* kDisableHelp =
+    "Leave sensors or stages out: compass, activity, barometer, wifi, ble, gps, recovery, rotation-vector, wifi-start, rssi-offset";
+void applyDisable(const std::vector<std::string>& disabled, LocalizerConfig& config);
 
 }  // namespace libfloor::rt::tool

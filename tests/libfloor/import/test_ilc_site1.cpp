@@ -79,11 +79,14 @@ TEST(IlcSite1, ImportsAllFloorsAndPlacesEveryWaypointInTheCorridors) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_TRUE(r.building);
     EXPECT_FALSE(hasErrors(r.diagnostics));
-    std::size_t skippedWarnings = 0;
+    std::size_t skippedWarnings = 0, staleNotes = 0;
     for (const Diagnostic& d : r.diagnostics) {
         if (d.code == "ilc-walk-skipped-lines") ++skippedWarnings;
+        else if (d.code == "ilc-walk-stale-readings" && d.severity == Severity::Info) ++staleNotes;
         else ADD_FAILURE() << d.code << ": " << d.message;
     }
+    // Every walk's scans list cached readings heard seconds before (more than half of them).
+    EXPECT_EQ(staleNotes, walks.size());
     const Building& b = *r.building;
     EXPECT_EQ(b.name, "msilc-site1");
 

@@ -157,10 +157,47 @@ TEST(IlcWalkImport, ReadingsAtLastSeenSitWhenTheyWereHeardAndCachedCopiesAreDrop
     ASSERT_EQ(scans[2].readings.size(), 2u);
     EXPECT_EQ(scans[2].readings[0], (WifiReading{"01:00:00:00:00:01", -55.0, 2412}));
     EXPECT_EQ(scans[2].readings[1].bssid, "01:00:00:00:00:03");
-    // The default keeps the file's scans as they are.
-    const ImportResult listed = importIlcWalks(fixtureLayout(), {file.string()});
+}
+
+TEST(IlcWalkImport, ReadingsHeardLongBeforeTheirScanAreDroppedAsCachedCopies) {
+    const fs::path dir = fs::path(FLOOR_BINARY_DIR) / "test-scratch" / "import" / "stale";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path file = dir / "walk_stale.txt";
+    // Scan 1 at 10 000 ms: AP 1 heard 1.5 s before (fresh), AP 2 2.4 s before (cached). Scan 2 at
+    // 13 000 ms: AP 1 fresh, AP 2's cached copy again, AP 3 without a last-seen time.
+    std::ofstream(file) << "#\tFloorName:F1\n"
+                           "1700000000000\tTYPE_WAYPOINT\t1\t1\n1700000020000\tTYPE_WAYPOINT\t21\t1\n"
+                           "1700000010000\tTYPE_WIFI\ta\t01:00:00:00:00:01\t-50\t2412\t1700000008500\n"
+                           "1700000010000\tTYPE_WIFI\tb\t01:00:00:00:00:02\t-70\t2412\t1700000007600\n"
+                           "1700000013000\tTYPE_WIFI\ta\t01:00:00:00:00:01\t-55\t2412\t1700000012900\n"
+                           "1700000013000\tTYPE_WIFI\tb\t01:00:00:00:00:02\t-70\t2412\t1700000007600\n"
+                           "1700000013000\tTYPE_WIFI\tc\t01:00:00:00:00:03\t-80\t2412\t0\n";
+    // The default: readings at their scan's time, those heard more than 2 s before dropped.
+    const ImportResult r = importIlcWalks(fixtureLayout(), {file.string()});
+    ASSERT_TRUE(r.building);
+    const std::vector<WifiScan>& scans = r.building->walks[0].scans;
+    ASSERT_EQ(scans.size(), 2u);
+    EXPECT_EQ(scans[0].timeMs, 1700000010000);
+    ASSERT_EQ(scans[0].readings.size(), 1u);
+    EXPECT_EQ(scans[0].readings[0], (WifiReading{"01:00:00:00:00:01", -50.0, 2412}));
+    ASSERT_EQ(scans[1].readings.size(), 2u);
+    EXPECT_EQ(scans[1].readings[0].bssid, "01:00:00:00:00:01");
+    EXPECT_EQ(scans[1].readings[1].bssid, "01:00:00:00:00:03");
+    const auto stale = withCode(r.diagnostics, "ilc-walk-stale-readings");
+    ASSERT_EQ(stale.size(), 1u);
+    EXPECT_EQ(stale[0]->severity, Severity::Info);
+    EXPECT_EQ(stale[0]->elementId, "walk-walk_stale");
+    EXPECT_NE(stale[0]->message.find("2 of 5 Wi-Fi readings"), std::string::npos) << stale[0]->message;
+
+    // A limit of 0 keeps the file's scans as they are.
+    IlcWalkOptions keepAll;
+    keepAll.maxReadingAgeMs = 0;
+    const ImportResult listed = importIlcWalks(fixtureLayout(), {file.string()}, keepAll);
     ASSERT_EQ(listed.building->walks[0].scans.size(), 2u);
+    EXPECT_EQ(listed.building->walks[0].scans[0].readings.size(), 2u);
     EXPECT_EQ(listed.building->walks[0].scans[1].readings.size(), 3u);
+    EXPECT_TRUE(withCode(listed.diagnostics, "ilc-walk-stale-readings").empty());
 }
 
 }  // namespace

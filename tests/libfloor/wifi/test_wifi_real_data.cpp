@@ -37,7 +37,12 @@ std::optional<Building> importSite(const fs::path& site) {
     }
     ImportResult layout = importIlcLayout(floors);
     if (!layout.building) return std::nullopt;
-    ImportResult imported = importIlcWalks(std::move(*layout.building), walks);
+    // Every reading as the file lists it, cached copies included: the set-up of
+    // docs/wifi-models.md "Real data". The default import drops readings heard more than 2 s
+    // before their scan, as the localizer does; its held-out figures are in docs/localizer.md.
+    IlcWalkOptions asListed;
+    asListed.maxReadingAgeMs = 0;
+    ImportResult imported = importIlcWalks(std::move(*layout.building), walks, asListed);
     return std::move(imported.building);
 }
 

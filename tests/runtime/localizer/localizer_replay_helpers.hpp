@@ -18,6 +18,7 @@ struct ReplayRun {
     std::size_t updates = 0;
     std::size_t elevatorRides = 0;
     std::size_t reseeds = 0;
+    double rssiOffsetDb = 0.0;  // the filter's estimate after the last update
 };
 
 inline ReplayRun replayLog(const LocalizerMap& map, const SensorEventLog& log, const LocalizerConfig& config) {
@@ -30,6 +31,7 @@ inline ReplayRun replayLog(const LocalizerMap& map, const SensorEventLog& log, c
         ++run.updates;
         run.elevatorRides += localizer.lastReport().elevatorRides;
         run.reseeds += localizer.lastReport().reseeded > 0;
+        run.rssiOffsetDb = localizer.lastReport().rssiOffsetDb;
     }
     return run;
 }

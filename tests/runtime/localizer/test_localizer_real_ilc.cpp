@@ -100,10 +100,10 @@ TEST(LocalizerRealData, IlcSite1HeldOutWalksFromAnUnknownStart) {
     // right floor: not reached. The Wi-Fi peer (../shared/tools/knn_peer.py, same split) gives
     // 9.77 / 19.42 / 42.36 m and 91.4 %.
     const auto centimetres = [](double v) { return std::round(v * 100.0) / 100.0; };
-    EXPECT_LE(centimetres(median), 8.95);
-    EXPECT_LE(centimetres(p75), 17.51);
-    EXPECT_LE(centimetres(p90), 32.96);
-    EXPECT_GE(std::round(floorRate * 1000.0) / 1000.0, 0.824);
+    EXPECT_LE(centimetres(median), 6.11);
+    EXPECT_LE(centimetres(p75), 15.18);
+    EXPECT_LE(centimetres(p90), 24.87);
+    EXPECT_GE(std::round(floorRate * 1000.0) / 1000.0, 0.908);
 }
 
 }  // namespace

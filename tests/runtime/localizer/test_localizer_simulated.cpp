@@ -24,8 +24,16 @@ struct MeasuredFigures {
     double floorPercent;
     std::size_t followed, changes;
 };
-constexpr MeasuredFigures kOffice{4.18, 7.27, 10.39, 91.1, 6, 6};
-constexpr MeasuredFigures kMuseum{8.29, 10.47, 13.61, 74.9, 8, 12};
+constexpr MeasuredFigures kOffice{3.82, 7.17, 10.10, 90.8, 6, 6};
+// The office with a phone reading kPhoneHighDb high: pooled medians with and without the
+// online offset estimate (docs/localizer.md), and how close the estimate ends to the offset.
+constexpr double kPhoneHighDb = 8.0;
+struct PhoneOffsetFigures {
+    double minFoundDb;  // of the kPhoneHighDb, on every seed
+    double withEstimateM, withoutEstimateM;
+};
+constexpr PhoneOffsetFigures kOfficePhoneHigh{4.5, 1.40, 1.47};
+constexpr MeasuredFigures kMuseum{8.07, 9.99, 13.57, 77.9, 9, 12};
 
 struct SimulatedRun {
     test::ReplayRun run;
@@ -33,10 +41,14 @@ struct SimulatedRun {
     SimulatedWalk walk;
 };
 
-SimulatedRun simulateAndLocalize(const test::SampleBundle& sample, std::uint64_t seed, std::size_t particles) {
+// phoneOffsetDb: the simulated phone reads every access point that much high; estimateOffset:
+// whether the localizer estimates that offset online.
+SimulatedRun simulateAndLocalize(const test::SampleBundle& sample, std::uint64_t seed, std::size_t particles,
+                                 double phoneOffsetDb = 0.0, bool estimateOffset = true) {
     SimulatedRun out;
     SimulationOptions options;
     options.seed = seed;
+    options.wifi.phoneOffsetDb = phoneOffsetDb;
     BundleSimulation sim = simulateWalk(sample.bundle, options);
     EXPECT_TRUE(sim.ok) << sim.error;
     out.walk = std::move(sim.walk);
@@ -44,6 +56,7 @@ SimulatedRun simulateAndLocalize(const test::SampleBundle& sample, std::uint64_t
     config.particleCount = particles;
     config.seed = seed;
     config.threads = 2;
+    config.estimateRssiOffset = estimateOffset;
     out.run = test::replayLog(sample.map, out.walk.log, config);
     std::vector<TruthPoint> truth;
     for (const TruthSample& t : out.walk.truth)
@@ -130,6 +143,37 @@ TEST(LocalizerSimulated, OfficeFromAnUnknownStartFollowingStairsAndElevator) {
     EXPECT_GT(p.stairChanges, 0u);
     EXPECT_GT(p.elevatorChanges, 0u);
     expectTheDocumentedFigures(p, kOffice);
+}
+
+// A phone that reads 8 dB high. The simulator's radio world is not the bundle's map, so the
+// offset the localizer should find is not known; but it must find more for the same walk read
+// by that phone than by one without offset: at least minFoundDb of the 8 dB (part of the offset
+// goes into where the cloud is: readings that are too strong also fit places nearer the access
+// points). The pooled medians of the high phone with and without the estimate are those of
+// docs/localizer.md.
+TEST(LocalizerSimulated, OfficeWithAPhoneThatReadsHigh) {
+    const test::SampleBundle& sample = test::sampleBundle("office");
+    ASSERT_TRUE(sample.error.empty()) << sample.error;
+    std::vector<double> estimated, ignored;
+    for (const std::uint64_t seed : {1u, 2u, 3u}) {
+        const SimulatedRun plain = simulateAndLocalize(sample, seed, 5000, 0.0, true);
+        const SimulatedRun high = simulateAndLocalize(sample, seed, 5000, kPhoneHighDb, true);
+        const SimulatedRun ignoring = simulateAndLocalize(sample, seed, 5000, kPhoneHighDb, false);
+        std::printf("office seed %llu: estimated offset %.2f dB (phone +0 dB), %.2f dB (phone %+.0f dB); the high phone's median "
+                    "%.2f m, without the estimate %.2f m\n",
+                    static_cast<unsigned long long>(seed), plain.run.rssiOffsetDb, high.run.rssiOffsetDb, kPhoneHighDb,
+                    high.evaluation.medianM, ignoring.evaluation.medianM);
+        const double found = high.run.rssiOffsetDb - plain.run.rssiOffsetDb;
+        EXPECT_GE(found, kOfficePhoneHigh.minFoundDb) << "seed " << seed;
+        EXPECT_LE(found, kPhoneHighDb) << "seed " << seed;
+        EXPECT_EQ(ignoring.run.rssiOffsetDb, 0.0);
+        for (const PointError& p : high.evaluation.points) estimated.push_back(p.errorM);
+        for (const PointError& p : ignoring.evaluation.points) ignored.push_back(p.errorM);
+    }
+    std::printf("office, phone %+.0f dB, pooled over 3 seeds: median %.2f m, p90 %.2f m with the offset estimate; %.2f m, %.2f m without\n",
+                kPhoneHighDb, quantile(estimated, 0.5), quantile(estimated, 0.9), quantile(ignored, 0.5), quantile(ignored, 0.9));
+    EXPECT_LE(rounded(quantile(estimated, 0.5), 0.01), kOfficePhoneHigh.withEstimateM + 1e-9);
+    EXPECT_LE(rounded(quantile(ignored, 0.5), 0.01), kOfficePhoneHigh.withoutEstimateM + 1e-9);
 }
 
 TEST(LocalizerSimulated, MuseumFromAnUnknownStart) {

@@ -37,6 +37,12 @@ struct IlcWalkOptions {
     // worse than the models alone (5.91 vs 5.87 dB).
     bool readingsAtLastSeen = false;
     std::int64_t readingBinMs = 1000;
+    // With readings at their scan's time: a reading last heard more than this before its scan is
+    // a cached copy from an earlier scan, heard metres back along the walk, and is dropped; the
+    // scan then counts the access point as not heard there, which the latest scan says it was
+    // not. The same limit as the localizer's (rt::WifiObservationConfig::maxReadingAgeMs), so the
+    // radio map is fitted to the readings the localizer will use. 0 keeps every reading.
+    std::int64_t maxReadingAgeMs = 2000;
 };
 
 struct ImportResult {

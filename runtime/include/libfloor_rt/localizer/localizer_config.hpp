@@ -5,6 +5,7 @@
 // L12664-12713) where it gives one; values the thesis leaves open are marked "ours" and
 // docs/localizer.md says why they were chosen.
 
+#include <libfloor_rt/localizer/rssi_offset.hpp>
 #include <cstddef>
 #include <cstdint>
 
@@ -83,6 +84,10 @@ struct LocalizerConfig {
     // An AP the map predicts above this but the scan did not hear counts as a reading at this
     // level (ours; at or below the bundle's prediction threshold: off).
     double wifiUnheardDbm = -200.0;
+    // The phone's RSSI offset, estimated online and taken out of every reading (ours,
+    // localizer/rssi_offset.hpp). Kept across re-initializations: it belongs to the phone.
+    bool estimateRssiOffset = true;
+    RssiOffsetConfig rssiOffset;
     std::size_t wifiMinAps = 3;
     // Wi-Fi quality (5.2): the mean RSSI of the seen APs mapped onto [0, 1] between these;
     // Wi-Fi is not used below the cut-off (thresholds are ours: L9370 gives none).

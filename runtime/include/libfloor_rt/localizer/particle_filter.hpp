@@ -21,6 +21,7 @@
 #include <libfloor_rt/localizer/motion_models.hpp>
 #include <libfloor_rt/localizer/parallel_runner.hpp>
 #include <libfloor_rt/localizer/particle.hpp>
+#include <libfloor_rt/localizer/rssi_offset.hpp>
 #include <libfloor_rt/localizer/wifi_residuals.hpp>
 #include <libfloor_rt/nav_mesh_locator.hpp>
 #include <libfloor_rt/nav_mesh_sampler.hpp>
@@ -69,6 +70,7 @@ struct UpdateReport {
     double compassHeading = 0.0;     // radians, when used
     double wifiQuality = 0.0;
     double wifiBestRmsDb = 0.0;      // smallest RMS residual over the particles
+    double rssiOffsetDb = 0.0;       // the phone's estimated offset after this update (0 when off)
     double barometerBestResidualM = 0.0;  // smallest |particle climb − barometric climb|
     bool resampled = false;
     bool lost = false;               // the deadlock detector fired
@@ -120,6 +122,7 @@ private:
     double wifiSquaredResidual(const Particle& p) const noexcept;
     double wifiLogLikelihood(const Particle& p, double& squared) const noexcept;
     void reseed(std::size_t count, const FilterObservations& observations, std::optional<double> climb);
+    void updateRssiOffset();
     void computeEstimate(std::int64_t tMs);
     double destinationAt(const Particle& p) const noexcept;
 
@@ -133,6 +136,7 @@ private:
     std::mt19937_64 m_random;
     WifiResiduals m_wifi;
     std::size_t m_wifiFilled = 0;  // rows of m_wifi computed so far in this scan
+    RssiOffsetEstimator m_rssiOffset;
     FixedLagSmoother m_smoother;
     BackwardSmoother m_trackRecorder;
 
@@ -143,6 +147,8 @@ private:
     std::vector<std::uint8_t> m_rode;
     std::vector<double> m_logLikelihood;
     std::vector<double> m_wifiRms;
+    std::vector<double> m_offsetResidual;  // per particle, for the RSSI offset estimator
+    std::vector<double> m_offsetWeight;
     std::vector<std::uint8_t> m_blocked;
     std::vector<std::uint32_t> m_ancestors;
     std::vector<float> m_destination;

@@ -34,16 +34,30 @@ struct WifiLikelihoodModel {
     // min((predicted − unheardDbm)², ...) like a reading at unheardDbm, when predicted above it.
     // Off when unheardDbm is not above the predictions' threshold.
     double unheardDbm = -200.0;
+    // Variance (dB²) of a level shared by all of one scan's residuals: what is still unknown of
+    // the phone's offset plus the radio map's own bias at a place (rssi_offset.hpp). The
+    // likelihood is then the Gaussian with covariance σ²·I + c·11ᵀ, which judges a place by the
+    // pattern of its residuals more than by their common level. 0: independent APs. Only
+    // without the outlier cap.
+    double commonModeVarianceDb2 = 0.0;
 };
 
 inline WifiLikelihoodModel wifiLikelihoodModelOf(const LocalizerConfig& config) noexcept {
     return {config.wifiSigmaDb, config.wifiOutlierCap, config.wifiEffectiveAps, config.wifiUnheardDbm};
 }
 
+// The phone's offset (rssi_offset.hpp) taken out of every reading, and which APs the mean
+// residual that estimates it averages over.
+struct ScanLevel {
+    double offsetDb = 0.0;
+    double minPredictedDbm = -1000.0;  // APs the map predicts at least this strongly at the point
+};
+
 class WifiResiduals {
 public:
     // Starts a scan: forgets the previous scan's rows. `view` must stay valid until the next begin.
-    void begin(const WifiPredictionView& view, const WifiObservation& observation, const WifiLikelihoodModel& model = {});
+    void begin(const WifiPredictionView& view, const WifiObservation& observation, const WifiLikelihoodModel& model = {},
+               const ScanLevel& level = {});
 
     // Serial: makes sure point p gets a row.
     void markPoint(std::uint32_t point);
@@ -61,6 +75,12 @@ public:
         return m_unheard ? m_rows[static_cast<std::size_t>(m_rowOf[point]) * stride() + m_apIndex.size()] : 0.0f;
     }
 
+    // The mean residual over the scan's APs that the map predicts at the points at least
+    // ScanLevel::minPredictedDbm strongly, interpolated; NaN where it predicts none of them so
+    // strongly. What the RSSI offset estimator measures.
+    double meanPredictedResidual(const std::uint32_t points[3], const float b[3]) const noexcept;
+    double meanPredictedResidual(std::uint32_t point) const noexcept;
+
     // Σ over APs of the squared interpolated residual at barycentric weights b on three points.
     double squaredResidual(const std::uint32_t points[3], const float b[3]) const noexcept;
     double squaredResidual(std::uint32_t point) const noexcept;
@@ -77,11 +97,17 @@ public:
     }
 
 private:
-    std::size_t stride() const noexcept { return m_apIndex.size() + (m_unheard ? 1 : 0); }
+    // A row: the residual per scan AP, the unheard penalty (when on), then the sum and the
+    // count of the residuals of the APs the point stores.
+    std::size_t stride() const noexcept { return m_apIndex.size() + (m_unheard ? 1 : 0) + 2; }
+    const float* rowData(std::uint32_t point) const noexcept {
+        return m_rows.data() + static_cast<std::size_t>(m_rowOf[point]) * stride();
+    }
 
     WifiPredictionView m_view;
     WifiLikelihoodModel m_model;
     bool m_unheard = false;
+    double m_levelMinPredicted = -1000.0;
     std::vector<std::uint32_t> m_apIndex;  // the scan's APs, ascending
     std::vector<float> m_measured;
     std::vector<std::uint32_t> m_stamp;    // per point: scan number when marked

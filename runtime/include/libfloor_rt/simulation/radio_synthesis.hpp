@@ -30,6 +30,7 @@ struct WifiSynthesisOptions {
     double bodyShadowDb = -5.0;       // transmitter more than 120° off the walking direction
     double missProbability = 0.05;
     double phoneHeightM = 1.2;        // above the ground
+    double phoneOffsetDb = 0.0;       // this phone reads every access point this much high (+) or low (−)
 };
 
 struct BleSynthesisOptions {
