@@ -24,7 +24,9 @@ constexpr std::array<std::array<std::int32_t, 2>, 8> kDirections = {
     {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};
 constexpr std::size_t kSlotUp = 8;
 constexpr std::size_t kSlotDown = 9;
-constexpr double kMaxCoordinate = 1e6;  // metres; beyond that a region is a drawing error
+// The grid header stores its origin in 32-bit centimetres: ±21 474 km. Projected plans (UTM
+// northings reach 10 000 km) lie well inside; past that a region cannot be placed.
+constexpr double kMaxCoordinate = 2e7;
 
 static_assert(static_cast<int>(SurfaceClass::Ramp) == static_cast<int>(rt::NavSurfaceClass::Ramp));
 static_assert(static_cast<int>(SurfaceClass::Elevator) == static_cast<int>(rt::NavSurfaceClass::Elevator));

@@ -341,6 +341,34 @@ TEST(NavGrid, KeepsTheLargestComponentAndNamesWhatItDrops) {
     expectWellFormed(grid);
 }
 
+// Projected plans (UTM metres) keep their coordinates far from the origin: the grid is the same
+// there as at the origin, and only what its 32-bit centimetre origin cannot hold is left out.
+TEST(NavGrid, WorksFarFromTheOriginAsAtIt) {
+    const Building building = floors({{"G", 0.0}});
+    constexpr double kEast = 566557.0;
+    constexpr double kNorth = 5932837.0;
+    WalkableSurface surface;
+    surface.regions.push_back(flat("G", SurfaceClass::Floor, "G-outline", rect(kEast, kNorth, kEast + 10, kNorth + 5), 0.0));
+    const NavGrid grid = buildNavGrid(building, surface);
+    ASSERT_FALSE(hasErrors(grid.diagnostics)) << grid.diagnostics.front().message;
+    EXPECT_FALSE(hasCode(grid, "nav-grid-bad-region"));
+    EXPECT_EQ(grid.vertices.size(), 800u);
+    expectWellFormed(grid);
+    EXPECT_EQ(grid.header.originXCm, 56655700);
+    EXPECT_EQ(grid.header.originYCm, 593283700);
+    const rt::NavGridView view = grid.view();
+    const std::uint32_t centre = view.findVertex(kEast + 5.0, kNorth + 2.5, 0.0);
+    ASSERT_NE(centre, rt::kNoVertex);
+    EXPECT_EQ(view.neighboursOf(centre).size(), 8u);
+
+    WalkableSurface beyond;
+    beyond.regions.push_back(flat("G", SurfaceClass::Floor, "ok", rect(0, 0, 3, 3), 0.0));
+    beyond.regions.push_back(flat("G", SurfaceClass::Floor, "past-int32-cm", rect(2.2e7, 0, 2.2e7 + 3, 3), 0.0));
+    const NavGrid kept = buildNavGrid(building, beyond);
+    EXPECT_TRUE(hasCode(kept, "nav-grid-bad-region", "past-int32-cm"));
+    EXPECT_EQ(kept.vertices.size(), 144u);
+}
+
 TEST(NavGrid, BadInputGivesDiagnosticsNotCrashes) {
     const Building building = floors({{"G", 0.0}});
     WalkableSurface surface;
