@@ -8,6 +8,8 @@ packages=(
   # libfloor / mapcompiler
   libcgal-dev libgmp-dev libmpfr-dev libassimp-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev
+  # projected GeoJSON (EPSG codes) in the GeoJSON importer
+  libproj-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # editor (Qt 6) and its screenshots

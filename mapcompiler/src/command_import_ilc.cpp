@@ -21,6 +21,7 @@ namespace {
 
 constexpr double kMaxWallThickness = 5.0;
 constexpr double kMaxFloorHeight = 100.0;
+constexpr double kMaxSnapTolerance = 1.0;
 
 std::string joinNames(std::span<const std::string_view> names) {
     std::string joined;
@@ -41,6 +42,9 @@ public:
             ->capture_default_str();
         app->add_option("--floor-height", m_options.floorHeight, "Floor-to-floor height, metres")->capture_default_str();
         app->add_flag("--units-walkable", m_options.unitsWalkable, "Mark the units (shops) as walkable rooms");
+        app->add_option("--snap-tolerance", m_options.snapTolerance,
+                        "Corners of a floor closer than this become one point, metres (0: none)")
+            ->capture_default_str();
         return app;
     }
 
@@ -55,6 +59,11 @@ public:
         if (!std::isfinite(thickness) || thickness <= 0.0 || thickness > kMaxWallThickness) {
             throw UsageError("import ilc: --unit-wall-thickness must be above 0 and at most " +
                              formatNumber(kMaxWallThickness) + " m, not " + formatNumber(thickness));
+        }
+        const double snap = m_options.snapTolerance;
+        if (!std::isfinite(snap) || snap < 0.0 || snap > kMaxSnapTolerance) {
+            throw UsageError("import ilc: --snap-tolerance must be from 0 to " + formatNumber(kMaxSnapTolerance) + " m, not " +
+                             formatNumber(snap));
         }
         const double height = m_options.floorHeight;
         if (!std::isfinite(height) || height <= 0.0 || height > kMaxFloorHeight) {

@@ -1,9 +1,11 @@
 find_package(CGAL REQUIRED)
+find_package(PROJ 9 CONFIG REQUIRED)  # projected GeoJSON (EPSG codes) to WGS-84
 
 floor_component(import
     SOURCES
         floor_walls.cpp
         generic_geojson_import.cpp
+        geojson_crs.cpp
         geojson_frame.cpp
         geojson_import.cpp
         geojson_mapping.cpp
@@ -13,6 +15,7 @@ floor_component(import
         ilc_walk_import.cpp
         imdf_import.cpp
         ring_simplicity.cpp
+        vertex_snapping.cpp
         web_mercator.cpp
     DEPENDS libfloor::model
-    PRIVATE_DEPENDS nlohmann_json::nlohmann_json libfloor::runtime libfloor::io CGAL::CGAL)
+    PRIVATE_DEPENDS nlohmann_json::nlohmann_json libfloor::runtime libfloor::io CGAL::CGAL PROJ::proj)

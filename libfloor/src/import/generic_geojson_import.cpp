@@ -184,7 +184,7 @@ private:
         if (!polygons.empty() && isOutline(f.properties)) {
             std::vector<std::vector<std::vector<Vec2>>> outline;
             for (const Polygon& polygon : polygons) {
-                if (auto rings = planPolygon(polygon, m_ctx.frame, f, m_log)) outline.push_back(std::move(*rings));
+                if (auto rings = planPolygon(polygon, m_ctx.frame, m_ctx.snapper, f, m_log)) outline.push_back(std::move(*rings));
             }
             addOutline(outline, name, floor, m_numbers[floorIndex].outlines);
             return;
@@ -193,7 +193,7 @@ private:
             const std::string baseId = floor.id + "-room-" + std::to_string(++m_numbers[floorIndex].rooms);
             const WallMaterial material = materialOf(f);
             for (std::size_t p = 0; p < polygons.size(); ++p) {
-                const auto rings = planPolygon(polygons[p], m_ctx.frame, f, m_log);
+                const auto rings = planPolygon(polygons[p], m_ctx.frame, m_ctx.snapper, f, m_log);
                 if (!rings) continue;
                 Room room;
                 room.id = polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(p + 1);
@@ -210,8 +210,12 @@ private:
         if (!f.geometry.lines.empty()) {
             const WallMaterial material = materialOf(f);
             for (const Line& line : f.geometry.lines) {
-                const std::vector<Vec2> points = planLine(line.points, m_ctx.frame);
-                for (std::size_t i = 0; i + 1 < points.size(); ++i) m_segments[floorIndex].push_back({points[i], points[i + 1], material});
+                std::vector<Vec2> points = planLine(line.points, m_ctx.frame);
+                for (Vec2& point : points) point = m_ctx.snapper.snap(point);
+                for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+                    if (points[i] == points[i + 1]) continue;
+                    m_segments[floorIndex].push_back({points[i], points[i + 1], material});
+                }
             }
             return;
         }

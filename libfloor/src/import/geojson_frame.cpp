@@ -4,6 +4,7 @@
 #include "ring_simplicity.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -14,7 +15,13 @@ namespace {
 
 constexpr double kSemiMajorAxis = 6378137.0;  // WGS-84 a
 constexpr double kEccentricitySquared = 6.69437999014e-3;
-constexpr double kMinArea = 1e-6;  // m²: rings with less are lines
+constexpr double kFarFromOrigin = 1e4;  // m: local plans reaching past this are moved to the origin
+
+std::string formatTolerance(double metres) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g m", metres);
+    return text;
+}
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
@@ -58,17 +65,30 @@ Vec2 TangentPlane::eastNorth(Position lonLat) const {
 }
 
 Vec2 Frame::toPlan(Position position) const {
-    if (!plane) return {position.x, position.y};
+    if (!plane && shift == Vec2{}) return {position.x, position.y};
     // Rounded to the micrometre: far below any survey's accuracy, and files stay readable.
-    const Vec2 p = plane->eastNorth(position) + shift;
+    const Vec2 p = (plane ? plane->eastNorth(position) : Vec2{position.x, position.y}) + shift;
     return {std::round(p.x * 1e6) / 1e6, std::round(p.y * 1e6) / 1e6};
 }
 
 Frame makeFrame(const std::vector<SourceFeature>& features, bool wgs84,
                 const std::function<bool(const SourceFeature&)>& counts) {
     Frame frame;
-    if (!wgs84) return frame;
     constexpr double inf = std::numeric_limits<double>::infinity();
+    if (!wgs84) {
+        // Local metres stay as they are, unless the plan is far off its origin (projected metres
+        // given as local): then its south-west corner moves to (0, 0), where every later stage
+        // keeps its precision (the navigation mesh stores 32-bit floats).
+        Vec2 low{inf, inf};
+        Vec2 high{-inf, -inf};
+        forEachPosition(features, counts, [&](Position p) {
+            low = {std::min(low.x, p.x), std::min(low.y, p.y)};
+            high = {std::max(high.x, p.x), std::max(high.y, p.y)};
+        });
+        const double reach = std::max({std::abs(low.x), std::abs(low.y), std::abs(high.x), std::abs(high.y)});
+        if (std::isfinite(reach) && reach > kFarFromOrigin) frame.shift = Vec2{} - low;
+        return frame;
+    }
     double minLon = inf, minLat = inf, maxLon = -inf, maxLat = -inf;
     forEachPosition(features, counts, [&](Position p) {
         minLon = std::min(minLon, p.x);
@@ -104,30 +124,40 @@ std::vector<Vec2> planLine(const std::vector<Position>& points, const Frame& fra
     return out;
 }
 
-std::optional<std::vector<Vec2>> planRing(const Ring& ring, const Frame& frame, const SourceFeature& feature, ImportLog& log) {
-    std::vector<Vec2> points = planLine(ring.points, frame);
-    while (points.size() > 1 && distance(points.front(), points.back()) <= 1e-9) points.pop_back();
-    if (points.size() >= 3 && !isSimpleRing(points)) {
+std::optional<std::vector<Vec2>> planRing(const Ring& ring, const Frame& frame, VertexSnapper& snapper,
+                                          const SourceFeature& feature, ImportLog& log, RingOutcome* outcome) {
+    const auto report = [&](RingOutcome value) {
+        if (outcome) *outcome = value;
+        return std::nullopt;
+    };
+    std::vector<Vec2> drawn = planLine(ring.points, frame);
+    while (drawn.size() > 1 && distance(drawn.front(), drawn.back()) <= 1e-9) drawn.pop_back();
+    if (drawn.size() >= 3 && !isSimpleRing(drawn)) {
         log.feature(Severity::Error, "geojson-self-intersection", feature, ring.pointer,
                     "ring crosses or touches itself", "split it into simple rings or move the crossing points apart");
-        return std::nullopt;
+        return report(RingOutcome::Invalid);
     }
-    if (points.size() < 3 || std::abs(signedArea(points)) < kMinArea) {
-        log.feature(Severity::Error, "geojson-geometry", feature, ring.pointer, "ring has no area (its points lie on one line)");
-        return std::nullopt;
+    std::vector<Vec2> points = snapRing(drawn, snapper);
+    if (const std::optional<std::string> defect = ringDefect(points)) {
+        log.feature(Severity::Warning, "import-degenerate-ring", feature, ring.pointer,
+                    "ring is left out: after snapping corners closer than " + formatTolerance(snapper.tolerance()) + ", " + *defect);
+        return report(RingOutcome::Degenerate);
     }
+    if (outcome) *outcome = RingOutcome::Usable;
     return points;
 }
 
-std::optional<std::vector<std::vector<Vec2>>> planPolygon(const Polygon& polygon, const Frame& frame,
+std::optional<std::vector<std::vector<Vec2>>> planPolygon(const Polygon& polygon, const Frame& frame, VertexSnapper& snapper,
                                                           const SourceFeature& feature, ImportLog& log) {
     std::vector<std::vector<Vec2>> rings;
     bool usable = true;
-    for (const Ring& ring : polygon.rings) {
-        std::optional<std::vector<Vec2>> points = planRing(ring, frame, feature, log);
+    for (std::size_t r = 0; r < polygon.rings.size(); ++r) {
+        RingOutcome outcome = RingOutcome::Usable;
+        std::optional<std::vector<Vec2>> points = planRing(polygon.rings[r], frame, snapper, feature, log, &outcome);
         if (!points) {
-            usable = false;
-            continue;  // check the other rings too, so that every problem is reported at once
+            // Check the other rings too, so that every problem is reported at once.
+            if (outcome == RingOutcome::Invalid || r == 0) usable = false;
+            continue;
         }
         rings.push_back(std::move(*points));
     }

@@ -7,6 +7,7 @@
 // at a distance d from its centre: 1.4 µm at 700 m, far below a centimetre for any building.
 
 #include "geojson_source.hpp"
+#include "vertex_snapping.hpp"
 
 #include <libfloor/model/building.hpp>
 
@@ -36,18 +37,23 @@ struct Frame {
     Vec2 toPlan(Position position) const;  // lon/lat results rounded to the micrometre
 };
 
-// Over every position of every feature with a valid geometry that `counts`; the identity for
-// local metres.
+// Over every position of every feature with a valid geometry that `counts`. Local metres: the
+// identity, or a shift of the south-west corner to (0, 0) when the plan reaches past 10 km.
 Frame makeFrame(const std::vector<SourceFeature>& features, bool wgs84,
                 const std::function<bool(const SourceFeature&)>& counts);
 
-// The ring in building-frame metres; nullopt after an error naming the feature when it crosses
-// itself or has no area.
-std::optional<std::vector<Vec2>> planRing(const Ring& ring, const Frame& frame, const SourceFeature& feature, ImportLog& log);
+// How a ring came through: usable, degenerate once near-coincident corners are snapped (a
+// warning; the ring is left out), or crossing itself as drawn (an error).
+enum class RingOutcome { Usable, Degenerate, Invalid };
 
-// A polygon's rings ([0] the exterior, then the holes) in building-frame metres; nullopt when any
-// ring is unusable (reported).
-std::optional<std::vector<std::vector<Vec2>>> planPolygon(const Polygon& polygon, const Frame& frame,
+// The ring in building-frame metres, its corners snapped; nullopt when it is degenerate or
+// crosses itself as drawn (reported against the feature, `outcome` says which).
+std::optional<std::vector<Vec2>> planRing(const Ring& ring, const Frame& frame, VertexSnapper& snapper,
+                                          const SourceFeature& feature, ImportLog& log, RingOutcome* outcome = nullptr);
+
+// A polygon's rings ([0] the exterior, then the holes) in building-frame metres; degenerate holes
+// are left out; nullopt when the exterior is degenerate or any ring crosses itself (reported).
+std::optional<std::vector<std::vector<Vec2>>> planPolygon(const Polygon& polygon, const Frame& frame, VertexSnapper& snapper,
                                                           const SourceFeature& feature, ImportLog& log);
 
 std::vector<Vec2> planLine(const std::vector<Position>& points, const Frame& frame);

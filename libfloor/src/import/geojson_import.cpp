@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/import/geojson_import.hpp>
 
+#include "geojson_crs.hpp"
 #include "geojson_mapping.hpp"
 
 #include <cmath>
@@ -47,9 +48,11 @@ std::string buildingNameOf(const std::vector<SourceFeature>& features, const fs:
 
 bool optionsUsable(const GeoJsonImportOptions& options, ImportLog& log) {
     const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-    if (positive(options.floorHeight) && positive(options.wallThickness) && positive(options.doorTolerance)) return true;
+    const bool snapUsable = options.snapTolerance >= 0.0 && options.snapTolerance <= 1.0;
+    if (positive(options.floorHeight) && positive(options.wallThickness) && positive(options.doorTolerance) && snapUsable) return true;
     log.file(Severity::Error, "invalid-option", "options", {},
-             "the floor height, the wall thickness and the door tolerance must be positive numbers");
+             "the floor height, the wall thickness and the door tolerance must be positive numbers, the snap tolerance "
+             "from 0 to 1 m");
     return false;
 }
 
@@ -59,11 +62,11 @@ ImportResult importGeoJson(const std::string& path, const GeoJsonImportOptions& 
     ImportResult result;
     ImportLog log(result.diagnostics);
     if (!optionsUsable(options, log)) return result;
-    const bool wgs84 = options.crs == GeoJsonCrs::Wgs84;
     const fs::path input(path);
     std::error_code ec;
     std::vector<SourceFeature> features;
     bool imdf = false;
+    std::optional<ResolvedCrs> crs;
     if (fs::is_directory(input, ec)) {
         imdf = true;
         if (!fs::is_regular_file(input / "level.geojson", ec)) {
@@ -72,6 +75,8 @@ ImportResult importGeoJson(const std::string& path, const GeoJsonImportOptions& 
                      "pass the folder holding the IMDF files, or a single GeoJSON file");
             return result;
         }
+        // IMDF is WGS-84 by its specification; only --crs overrides that.
+        crs = resolveCrs(options, nlohmann::json::object(), input.generic_string(), log);
         bool allRead = true;
         for (const std::string& type : kImdfFiles) {
             const fs::path file = input / (type + ".geojson");
@@ -82,7 +87,7 @@ ImportResult importGeoJson(const std::string& path, const GeoJsonImportOptions& 
                 allRead = false;
                 continue;
             }
-            std::vector<SourceFeature> read = readFeatures(*document, fileName, type, wgs84, log);
+            std::vector<SourceFeature> read = readFeatures(*document, fileName, type, crs->kind == GeoJsonCrs::Wgs84, log);
             features.insert(features.end(), std::make_move_iterator(read.begin()), std::make_move_iterator(read.end()));
         }
         // Mapping what could be read would bury the real problem under warnings about missing levels.
@@ -91,15 +96,31 @@ ImportResult importGeoJson(const std::string& path, const GeoJsonImportOptions& 
         const std::string fileName = input.generic_string();
         const std::optional<nlohmann::json> document = readJsonFile(path, fileName, log);
         if (!document) return result;
-        features = readFeatures(*document, fileName, {}, wgs84, log);
+        crs = resolveCrs(options, *document, fileName, log);
+        if (!crs) return result;
+        features = readFeatures(*document, fileName, {}, crs->kind == GeoJsonCrs::Wgs84, log);
         imdf = std::any_of(features.begin(), features.end(), [](const SourceFeature& f) { return !f.featureType.empty(); });
     } else {
         log.file(Severity::Error, "io", input.generic_string(), {}, "does not exist (neither a file nor a folder)");
         return result;
     }
+    if (crs->kind == GeoJsonCrs::Epsg) {
+        if (const std::optional<std::string> problem = checkEpsgCode(crs->epsgCode)) {
+            log.file(Severity::Error, "geojson-crs", input.generic_string(), "/crs", "EPSG:" + std::to_string(crs->epsgCode) +
+                     " (" + crs->source + "): " + *problem, "give the plan's CRS with --crs EPSG:<code>");
+            return result;
+        }
+        transformToLonLat(features, crs->epsgCode, log);
+    }
     // Features with malformed geometry are reported and skipped; the mapping still runs, so that
     // every problem (a ring crossing itself, too) is listed at once. No building comes back.
-    const Frame frame = makeFrame(features, wgs84, [imdf](const SourceFeature& f) { return placesBuilding(f, imdf); });
+    const bool lonLat = crs->kind != GeoJsonCrs::Local;
+    const Frame frame = makeFrame(features, lonLat, [imdf](const SourceFeature& f) { return placesBuilding(f, imdf); });
+    if (!lonLat && (frame.shift.x != 0.0 || frame.shift.y != 0.0) && !features.empty()) {
+        log.file(Severity::Info, "geojson-recentred", features.front().file, {},
+                 "the plan lies more than 10 km from its origin; it is moved by (" + formatNumber(frame.shift.x) + ", " +
+                     formatNumber(frame.shift.y) + ") m so that its south-west corner is (0, 0)");
+    }
     Building building;
     building.name = !options.buildingName.empty() ? options.buildingName : buildingNameOf(features, input);
     building.id = slugOf(building.name, "building");
@@ -107,7 +128,8 @@ ImportResult importGeoJson(const std::string& path, const GeoJsonImportOptions& 
         building.georeference.origin = frame.origin;
         building.northAngleDeg = 90.0;  // x east, y north
     }
-    const MappingContext context{options, frame, log};
+    VertexSnapper snapper(options.snapTolerance);
+    const MappingContext context{options, frame, snapper, log};
     if (imdf) mapImdf(features, context, building);
     else mapGenericFeatures(features, context, building);
     if (!log.hasErrors()) result.building = std::move(building);

@@ -7,6 +7,7 @@
 #include "floor_walls.hpp"
 #include "geojson_frame.hpp"
 #include "geojson_source.hpp"
+#include "vertex_snapping.hpp"
 
 #include <libfloor/import/geojson_import.hpp>
 
@@ -18,6 +19,7 @@ namespace libfloor::geojson {
 struct MappingContext {
     const GeoJsonImportOptions& options;
     const Frame& frame;
+    VertexSnapper& snapper;  // one for the whole import: floors share their plan coordinates
     ImportLog& log;
 };
 

@@ -12,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kMaxLocal = 1e7;  // m: local coordinates past this are not a building
+constexpr double kMaxLocal = 1e8;  // m: projected or local coordinates past this are no place on Earth
 constexpr const char* kLocalCrsHint = "if the coordinates are metres, import with the local CRS (--crs local)";
 
 std::string indexed(const std::string& pointer, std::size_t i) { return pointer + "/" + std::to_string(i); }
@@ -96,7 +96,7 @@ private:
             return std::nullopt;
         }
         if (!m_wgs84 && (std::abs(p.x) > kMaxLocal || std::abs(p.y) > kMaxLocal)) {
-            fail(pointer, "position [" + value[0].dump() + ", " + value[1].dump() + "] is more than 10000 km from the origin");
+            fail(pointer, "position [" + value[0].dump() + ", " + value[1].dump() + "] is more than 100 000 km from the origin");
             return std::nullopt;
         }
         return p;

@@ -2,6 +2,7 @@
 #include <libfloor/import/ilc_import.hpp>
 
 #include "ilc_floor_elevation.hpp"
+#include "vertex_snapping.hpp"
 #include "web_mercator.hpp"
 
 #include <nlohmann/json.hpp>
@@ -20,8 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using geojson::VertexSnapper;
+using geojson::snapRing;
+using geojson::ringDefect;
 
-constexpr double kMinEdgeLength = 1e-9;  // metres; shorter edges are repeated points
+constexpr double kMinWallLength = 0.01;  // m: validation's minimum; shorter walls are dropped
+constexpr double kCoveredShare = 0.5;    // an outline guessed by size must hold this share of the units
 
 std::optional<std::string> readText(const fs::path& path) {
     std::error_code ec;
@@ -187,12 +192,25 @@ std::vector<Vec2> toLocal(const std::vector<LonLat>& ring, const IlcFloorFrame& 
     return points;
 }
 
-void addRingWalls(const std::vector<Vec2>& ring, const std::string& idPrefix, int& wallNumber, const IlcLayoutOptions& options,
+// "feature 3 (id 'u3')": its index in the file and, when it has one, its properties.id.
+std::string describeFeature(std::size_t index, const json& properties) {
+    std::string text = "feature " + std::to_string(index);
+    if (const std::string id = stringProperty(properties, "id"); !id.empty()) text += " (id '" + id + "')";
+    return text;
+}
+
+void addRingWalls(const std::vector<Vec2>& ring, const std::string& idPrefix, const std::string& ringPointer,
+                  const std::string& feature, int& wallNumber, const IlcLayoutOptions& options, const FloorContext& ctx,
                   Floor& floor) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
         const Vec2 start = ring[i];
         const Vec2 end = ring[(i + 1) % ring.size()];
-        if (distance(start, end) < kMinEdgeLength) continue;
+        if (distance(start, end) < kMinWallLength) {
+            ctx.warning("import-short-wall", idPrefix, ringPointer + "/" + std::to_string(i),
+                        feature + ": edge " + std::to_string(i) + " is " + json(std::round(distance(start, end) * 1e4) / 10).dump() +
+                            " mm long, under the 1 cm minimum wall length; it makes no wall");
+            continue;
+        }
         Wall wall;
         wall.id = idPrefix + "-wall-" + std::to_string(++wallNumber);
         wall.start = start;
@@ -212,29 +230,124 @@ struct IlcFloorSource {
     json geojson;
     std::size_t outlineFeature = 0;
     IlcFloorFrame frame;
-    std::optional<double> elevation;  // from the name
+    std::optional<double> elevation;  // from the name or the outline's properties
 };
+
+// Shoelace area of a lon/lat ring, east-west degrees scaled by cos(latitude): for ranking only.
+double ringArea(const std::vector<LonLat>& ring) {
+    double twice = 0.0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const LonLat& a = ring[i];
+        const LonLat& b = ring[(i + 1) % ring.size()];
+        twice += a.lon * b.lat - b.lon * a.lat;
+    }
+    return std::abs(twice) / 2.0 * std::cos(ring.front().lat * 3.14159265358979323846 / 180.0);
+}
+
+bool insideRing(const LonLat& p, const std::vector<LonLat>& ring) {
+    bool inside = false;
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+        const LonLat& a = ring[i];
+        const LonLat& b = ring[j];
+        if ((a.lat > p.lat) != (b.lat > p.lat) && p.lon < (b.lon - a.lon) * (p.lat - a.lat) / (b.lat - a.lat) + a.lon) inside = !inside;
+    }
+    return inside;
+}
+
+// The polygons of every feature, read without reporting (the conversion reports them later).
+std::vector<std::vector<GeoPolygon>> readAllPolygons(const json& features, const FloorContext& ctx) {
+    std::vector<Diagnostic> ignored;
+    const FloorContext quiet{ctx.floorId, ctx.fileName, &ignored};
+    std::vector<std::vector<GeoPolygon>> all;
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        const json& feature = features[i];
+        if (!feature.is_object() || !feature.contains("geometry") || feature["geometry"].is_null()) {
+            all.emplace_back();
+            continue;
+        }
+        all.push_back(readPolygons(feature["geometry"], "/features/" + std::to_string(i) + "/geometry", {}, quiet));
+    }
+    return all;
+}
+
+const json& propertiesOf(const json& feature) {
+    static const json empty = json::object();
+    if (!feature.is_object()) return empty;
+    const auto it = feature.find("properties");
+    return it != feature.end() && it->is_object() ? *it : empty;
+}
+
+double featureArea(const std::vector<GeoPolygon>& polygons) {
+    double area = 0.0;
+    for (const GeoPolygon& polygon : polygons) area += ringArea(polygon.rings.front());
+    return area;
+}
+
+// The outline by its role: the first feature with type or category "floor"; else, of those with
+// a "floor" property (the floor's name), the largest; else the largest (Multi)Polygon that holds
+// the centres of most other polygons. `how` says which rule found it.
+std::optional<std::size_t> findOutline(const json& features, const std::vector<std::vector<GeoPolygon>>& polygons, std::string& how) {
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        const json& properties = propertiesOf(features[i]);
+        for (const char* key : {"type", "category"}) {
+            if (stringProperty(properties, key) == "floor" && !polygons[i].empty()) {
+                how = std::string("properties.") + key + " is \"floor\"";
+                return i;
+            }
+        }
+    }
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        const json& properties = propertiesOf(features[i]);
+        if (!properties.contains("floor") || properties["floor"].is_null() || polygons[i].empty()) continue;
+        if (!best || featureArea(polygons[i]) > featureArea(polygons[*best])) best = i;
+    }
+    if (best) {
+        how = "it has a 'floor' property (" + propertiesOf(features[*best])["floor"].dump() + ")";
+        return best;
+    }
+    std::vector<LonLat> centres;  // the first corner of each polygon: inside the outline when the polygon is
+    for (const auto& featurePolygons : polygons) {
+        for (const GeoPolygon& polygon : featurePolygons) centres.push_back(polygon.rings.front().front());
+    }
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        if (polygons[i].empty()) continue;
+        if (best && featureArea(polygons[i]) <= featureArea(polygons[*best])) continue;
+        std::size_t others = 0;
+        std::size_t held = 0;
+        for (std::size_t k = 0; k < polygons.size(); ++k) {
+            if (k == i) continue;
+            for (const GeoPolygon& polygon : polygons[k]) {
+                ++others;
+                const LonLat& corner = polygon.rings.front().front();
+                const bool inside = std::any_of(polygons[i].begin(), polygons[i].end(), [&](const GeoPolygon& outer) {
+                    return insideRing(corner, outer.rings.front()) ||
+                           std::find(outer.rings.front().begin(), outer.rings.front().end(), corner) != outer.rings.front().end();
+                });
+                if (inside) ++held;
+            }
+        }
+        if (others > 0 && static_cast<double>(held) >= kCoveredShare * static_cast<double>(others)) best = i;
+    }
+    if (best) how = "it is the largest (Multi)Polygon and holds most of the other features";
+    return best;
+}
 
 // Finds the outline and its frame; false (with an error) when there is no usable outline.
 bool readOutlineFrame(IlcFloorSource& source, const FloorContext& ctx) {
     const json& features = source.geojson["features"];
-    std::optional<std::size_t> outline;
-    for (std::size_t i = 0; i < features.size(); ++i) {
-        const json& feature = features[i];
-        if (feature.is_object() && feature.contains("properties") && feature["properties"].is_object() &&
-            stringProperty(feature["properties"], "type") == "floor") {
-            outline = i;
-            break;
-        }
-    }
+    std::string how;
+    const std::optional<std::size_t> outline = findOutline(features, readAllPolygons(features, ctx), how);
     if (!outline) {
         ctx.error("ilc-no-outline", source.id, "/features",
-                  "no feature with properties.type \"floor\" (the floor outline) was found");
+                  "no feature is the floor outline: none has properties.type or properties.category \"floor\" or a "
+                  "'floor' property, and no (Multi)Polygon holds most of the other features");
         return false;
     }
     if (*outline != 0) {
         ctx.warning("ilc-outline-not-first", source.id, "/features/" + std::to_string(*outline),
-                    "the floor outline is feature " + std::to_string(*outline) + ", not feature 0; its extent sets the frame");
+                    "the floor outline is feature " + std::to_string(*outline) + " (" + how +
+                        "), not feature 0; its extent sets the frame");
     }
     source.outlineFeature = *outline;
     const std::string pointer = "/features/" + std::to_string(*outline) + "/geometry";
@@ -275,48 +388,94 @@ Vec2 outlineExtent(const IlcFloorSource& source, const FloorContext& ctx) {
     return extent;
 }
 
+// The first non-empty of the name properties the survey exports use.
+std::string nameOf(const json& properties) {
+    for (const char* key : {"name", "display", "title", "label"}) {
+        if (std::string name = stringProperty(properties, key); !name.empty()) return name;
+    }
+    return {};
+}
+
+// The ring in the building frame with near-coincident corners snapped; nullopt, after a warning
+// naming the feature, when nothing usable is left of it.
+std::optional<std::vector<Vec2>> planRing(const std::vector<LonLat>& ring, const IlcFloorSource& source, Vec2 shift,
+                                          VertexSnapper& snapper, const std::string& elementId, const std::string& pointer,
+                                          const std::string& feature, const FloorContext& ctx) {
+    std::vector<Vec2> points = snapRing(toLocal(ring, source.frame, shift), snapper);
+    if (const std::optional<std::string> defect = ringDefect(points)) {
+        ctx.warning("import-degenerate-ring", elementId, pointer,
+                    feature + ": ring is left out: after snapping corners closer than " + json(snapper.tolerance()).dump() +
+                        " m, " + *defect);
+        return std::nullopt;
+    }
+    return points;
+}
+
 void convertFloor(const IlcFloorSource& source, Vec2 shift, const IlcLayoutOptions& options, const FloorContext& ctx, Floor& floor) {
     const json& features = source.geojson["features"];
+    VertexSnapper snapper(options.snapTolerance);
     for (std::size_t i = 0; i < features.size(); ++i) {
         const json& feature = features[i];
         const std::string pointer = "/features/" + std::to_string(i);
         const bool isOutline = i == source.outlineFeature;
         const std::string baseId = isOutline ? floor.id + "-outline" : floor.id + "-unit-" + std::to_string(i);
-        if (!feature.is_object() || !feature.contains("geometry")) {
+        if (!feature.is_object() || !feature.contains("geometry") || feature["geometry"].is_null()) {
             ctx.warning("geojson-shape", baseId, pointer, "feature has no geometry and is left out");
             continue;
         }
-        const json properties = feature.contains("properties") ? feature["properties"] : json::object();
+        const json& properties = propertiesOf(feature);
+        const std::string described = describeFeature(i, properties);
         const std::vector<GeoPolygon> polygons = readPolygons(feature["geometry"], pointer + "/geometry", baseId, ctx);
+        // Each polygon's rings in the plan, [0] the exterior; polygons whose exterior is unusable are left out.
+        std::vector<std::vector<std::vector<Vec2>>> planned;
+        std::vector<const GeoPolygon*> plannedSource;
+        for (std::size_t p = 0; p < polygons.size(); ++p) {
+            const std::string partId = isOutline || polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(p + 1);
+            std::vector<std::vector<Vec2>> rings;
+            for (std::size_t r = 0; r < polygons[p].rings.size(); ++r) {
+                std::optional<std::vector<Vec2>> ring = planRing(polygons[p].rings[r], source, shift, snapper, partId,
+                                                                 polygons[p].pointer + "/" + std::to_string(r), described, ctx);
+                if (!ring) {
+                    if (r == 0) break;  // without its exterior the holes mean nothing
+                    continue;
+                }
+                rings.push_back(std::move(*ring));
+            }
+            if (rings.empty()) continue;
+            planned.push_back(std::move(rings));
+            plannedSource.push_back(&polygons[p]);
+        }
         if (isOutline) {
-            for (std::size_t p = 0; p < polygons.size(); ++p) {
+            for (std::size_t p = 0; p < planned.size(); ++p) {
                 const std::string outlineId = baseId + "-" + std::to_string(p + 1);
-                for (std::size_t r = 0; r < polygons[p].rings.size(); ++r) {
+                for (std::size_t r = 0; r < planned[p].size(); ++r) {
                     FloorPolygon polygon;
                     polygon.id = r == 0 ? outlineId : outlineId + "-hole-" + std::to_string(r);
-                    polygon.name = stringProperty(properties, "name");
+                    polygon.name = nameOf(properties);
                     polygon.role = r == 0 ? PolygonRole::Add : PolygonRole::Remove;
-                    polygon.points = toLocal(polygons[p].rings[r], source.frame, shift);
+                    polygon.points = std::move(planned[p][r]);
                     floor.polygons.push_back(std::move(polygon));
                 }
             }
             continue;
         }
-        std::string name = stringProperty(properties, "name");
-        if (name.empty()) name = stringProperty(properties, "display");
-        for (std::size_t p = 0; p < polygons.size(); ++p) {
-            const std::string roomId = polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(p + 1);
+        for (std::size_t p = 0; p < planned.size(); ++p) {
+            const std::size_t part = static_cast<std::size_t>(plannedSource[p] - polygons.data());
+            const std::string roomId = polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(part + 1);
             Room room;
             room.id = roomId;
-            room.name = name;
+            room.name = nameOf(properties);
             room.category = stringProperty(properties, "category");
             room.walkable = options.unitsWalkable;
-            room.points = toLocal(polygons[p].rings.front(), source.frame, shift);
+            room.points = planned[p].front();
             int wallNumber = 0;
-            for (const auto& ring : polygons[p].rings) addRingWalls(toLocal(ring, source.frame, shift), roomId, wallNumber, options, floor);
-            if (polygons[p].rings.size() > 1) {
-                ctx.warning("ilc-unit-hole", roomId, polygons[p].pointer,
-                            "unit has " + std::to_string(polygons[p].rings.size() - 1) +
+            for (std::size_t r = 0; r < planned[p].size(); ++r) {
+                addRingWalls(planned[p][r], roomId, plannedSource[p]->pointer + "/" + std::to_string(r), described, wallNumber,
+                             options, ctx, floor);
+            }
+            if (planned[p].size() > 1) {
+                ctx.warning("ilc-unit-hole", roomId, plannedSource[p]->pointer,
+                            "unit has " + std::to_string(planned[p].size() - 1) +
                                 " hole(s): their walls are imported, the room keeps its outer ring only");
             }
             floor.rooms.push_back(std::move(room));
@@ -355,9 +514,10 @@ ImportResult importIlcLayout(const std::vector<std::string>& floorDirectories, c
                                              "pass the folders B1, F1, F2, ... of one site"));
         return result;
     }
-    if (!(options.floorHeight > 0.0) || !std::isfinite(options.floorHeight) || !(options.unitWallThickness > 0.0)) {
+    if (!(options.floorHeight > 0.0) || !std::isfinite(options.floorHeight) || !(options.unitWallThickness > 0.0) ||
+        !(options.snapTolerance >= 0.0) || !(options.snapTolerance <= 1.0)) {
         diagnostics.push_back(makeDiagnostic(Severity::Error, "invalid-option", {}, {},
-                                             "the floor height and the unit wall thickness must be positive"));
+                                             "the floor height and the unit wall thickness must be positive, the snap tolerance from 0 to 1 m"));
         return result;
     }
 
@@ -392,6 +552,18 @@ ImportResult importIlcLayout(const std::vector<std::string>& floorDirectories, c
         source.geojson = std::move(*geojson);
         if (!readOutlineFrame(source, ctx)) continue;
         source.elevation = ilcFloorElevation(source.id, options.floorHeight);
+        if (!source.elevation) {
+            const json& outlineProperties = propertiesOf(source.geojson["features"][source.outlineFeature]);
+            if (const std::optional<FloorElevationSource> fromProperty = ilcFloorElevationFromProperties(outlineProperties, options.floorHeight)) {
+                source.elevation = fromProperty->elevation;
+                diagnostics.push_back(makeDiagnostic(
+                    Severity::Info, "ilc-floor-elevation-property", source.id,
+                    "/features/" + std::to_string(source.outlineFeature) + "/properties/" + fromProperty->property,
+                    source.geojsonName + ": floor folder '" + source.id + "' is not a floor name; its outline's " +
+                        fromProperty->property + " " + outlineProperties[fromProperty->property].dump() + " places it at elevation " +
+                        json(fromProperty->elevation).dump() + " m"));
+            }
+        }
         sources.push_back(std::move(source));
     }
     if (hasErrors(diagnostics)) return result;
@@ -407,7 +579,7 @@ ImportResult importIlcLayout(const std::vector<std::string>& floorDirectories, c
         top += options.floorHeight;
         source.elevation = top;
         diagnostics.push_back(makeDiagnostic(Severity::Warning, "ilc-floor-name", source.id, {},
-                                             "floor folder '" + source.id + "' is not named B<k> or F<k>; placed at elevation " +
+                                             "floor folder '" + source.id + "' is not a floor name (B<k>, F<k>, <k>F, L<k>, G) and its outline names no floor; placed at elevation " +
                                                  json(top).dump() + " m by its order",
                                              "rename it (F1 is the ground floor) or fix the elevation in the editor"));
     }

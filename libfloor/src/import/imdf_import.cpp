@@ -148,7 +148,7 @@ private:
             floor.height = m_ctx.options.floorHeight;
             std::vector<std::vector<std::vector<Vec2>>> outline;
             for (const Polygon& polygon : f.geometry.polygons) {
-                if (auto rings = planPolygon(polygon, m_ctx.frame, f, m_log)) outline.push_back(std::move(*rings));
+                if (auto rings = planPolygon(polygon, m_ctx.frame, m_ctx.snapper, f, m_log)) outline.push_back(std::move(*rings));
             }
             if (f.geometryValid && f.geometry.polygons.empty()) {
                 m_log.feature(Severity::Warning, "imdf-level-outline", f, f.pointer + "/geometry",
@@ -200,7 +200,7 @@ private:
         const WallMaterial material = materialForUnit(category, m_ctx.options.wallMaterial);
         const auto& polygons = f.geometry.polygons;
         for (std::size_t p = 0; p < polygons.size(); ++p) {
-            const std::optional<std::vector<std::vector<Vec2>>> rings = planPolygon(polygons[p], m_ctx.frame, f, m_log);
+            const std::optional<std::vector<std::vector<Vec2>>> rings = planPolygon(polygons[p], m_ctx.frame, m_ctx.snapper, f, m_log);
             if (!rings) continue;
             const std::string id = polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(p + 1);
             if (!f.id.empty() && !m_unitFloors.contains(f.id)) m_unitFloors.emplace(f.id, *floorIndex);
@@ -245,7 +245,7 @@ private:
             floor.id + "-" + f.featureType + "-" + std::to_string(++m_obstacleNumbers[f.featureType][*floorIndex]);
         const auto& polygons = f.geometry.polygons;
         for (std::size_t p = 0; p < polygons.size(); ++p) {
-            const std::optional<std::vector<std::vector<Vec2>>> rings = planPolygon(polygons[p], m_ctx.frame, f, m_log);
+            const std::optional<std::vector<std::vector<Vec2>>> rings = planPolygon(polygons[p], m_ctx.frame, m_ctx.snapper, f, m_log);
             if (!rings) continue;
             Room room;
             room.id = polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(p + 1);

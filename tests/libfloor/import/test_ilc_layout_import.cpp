@@ -2,6 +2,7 @@
 #include <libfloor/import/ilc_import.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -148,6 +149,12 @@ TEST(IlcLayoutImport, ElevationsComeFromTheFolderNames) {
     for (const char* name : {"F3", "B2", "F1", "Mezzanine", "F10"}) {
         fs::create_directories(dir / name);
         fs::copy_file(geojson, dir / name / "geojson_map.json");
+        if (std::string(name) == "Mezzanine") {  // an outline that names no floor either
+            nlohmann::json map = nlohmann::json::parse(std::ifstream(geojson));
+            map["features"][0]["properties"].erase("floor_num");
+            map["features"][0]["properties"].erase("name");
+            write(dir / name / "geojson_map.json", map.dump());
+        }
         fs::copy_file(kSite + "/F1/floor_info.json", dir / name / "floor_info.json");
         fs::copy_file(kSite + "/F1/floor_image.png", dir / name / "floor_image.png");
     }

@@ -13,8 +13,10 @@
 namespace libfloor {
 
 enum class GeoJsonCrs {
-    Wgs84,  // RFC 7946: [longitude, latitude] in degrees
-    Local,  // already metres in the building frame: [x, y], taken as they are
+    FromFile,  // the file's "crs" member (GeoJSON 2008), else CRS84 as RFC 7946 says
+    Wgs84,     // RFC 7946: [longitude, latitude] in degrees
+    Local,     // already metres in the building frame: [x, y]
+    Epsg,      // a projected CRS by its EPSG code (UTM: 326zz north, 327zz south), through PROJ
 };
 
 struct GeoJsonImportOptions {
@@ -23,10 +25,12 @@ struct GeoJsonImportOptions {
     bool makeWalls = true;        // walls along unit (room) boundaries
     WallMaterial wallMaterial = WallMaterial::Drywall;
     double wallThickness = 0.1;
-    GeoJsonCrs crs = GeoJsonCrs::Wgs84;
+    GeoJsonCrs crs = GeoJsonCrs::FromFile;
+    int epsgCode = 0;             // with GeoJsonCrs::Epsg
     std::string floorProperty;    // generic GeoJSON: the property naming the floor; empty: the first of
                                   // "level", "floor", "level_id", "ordinal" that a feature has
     double doorTolerance = 0.3;   // metres an opening may lie off the wall it is placed on
+    double snapTolerance = 0.02;  // m: corners closer than this become one point (0: none)
 };
 
 // `path` is an IMDF folder (holding level.geojson, unit.geojson, ...) or one GeoJSON file (IMDF
@@ -45,10 +49,14 @@ struct GeoJsonImportOptions {
 // Generic: Polygon → Room "<floor>-room-<n>" (with "type"/"kind" "floor" or "outline": a floor
 // polygon), LineString → walls, Point → PointOfInterest "<floor>-poi-<n>".
 //
-// Coordinates: WGS-84 lon/lat go onto the WGS-84 tangent plane (east, north) at the centre of
-// the data's lon/lat box, then shift so that the south-west corner of all data is (0, 0). The
-// georeference is a GeoOrigin at that tangent point (its building-frame position in `local`),
-// rotation 0, Building::northAngleDeg 90 (x east, y north).
+// Coordinates: the CRS is the option's, else the file's "crs" member, else CRS84. Projected
+// positions (EPSG codes) go to WGS-84 lon/lat through PROJ first. WGS-84 lon/lat go onto the
+// WGS-84 tangent plane (east, north) at the centre of the data's lon/lat box, then shift so that
+// the south-west corner of all data is (0, 0): a plan far from its CRS origin (UTM metres) ends
+// near the building-frame origin. The georeference is a GeoOrigin at that tangent point (its
+// building-frame position in `local`), rotation 0, Building::northAngleDeg 90 (x east, y north).
+// Local metres are taken as they are, unless the plan lies more than 10 km from the origin: then
+// its south-west corner is moved to (0, 0) and an Info diagnostic gives the offset.
 //
 // Every diagnostic names the file, the feature (its index and "id" member) and a JSON pointer.
 // The building is set only when there are no errors.
