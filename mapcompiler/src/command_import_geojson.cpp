@@ -49,6 +49,9 @@ public:
                         "(a projected CRS, e.g. EPSG:32632 for UTM 32N); default: the file's crs member, else wgs84");
         app->add_option("--floor-property", m_options.floorProperty,
                         "Plain GeoJSON: the property naming a feature's floor (default: level, floor, level_id or ordinal)");
+        app->add_option("--mapping", m_options.mappingFile,
+                        "Plain GeoJSON: a JSON file saying which property and values mean wall, door, window, room, "
+                        "corridor, stair, elevator, furniture, outline or ignore");
         app->add_option("--snap-tolerance", m_options.snapTolerance,
                         "Corners of a floor closer than this become one point, metres (0: none)")
             ->capture_default_str();

@@ -3,6 +3,8 @@ find_package(PROJ 9 CONFIG REQUIRED)  # projected GeoJSON (EPSG codes) to WGS-84
 
 floor_component(import
     SOURCES
+        bar_polygons.cpp
+        feature_mapping.cpp
         floor_walls.cpp
         generic_geojson_import.cpp
         geojson_crs.cpp
@@ -15,6 +17,7 @@ floor_component(import
         ilc_walk_import.cpp
         imdf_import.cpp
         ring_simplicity.cpp
+        role_mapping.cpp
         vertex_snapping.cpp
         web_mercator.cpp
     DEPENDS libfloor::model

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Plain GeoJSON features (no IMDF feature_type) that name their floor in a property.
 #include "geojson_mapping.hpp"
+#include "role_mapping.hpp"
 
 #include <libfloor/model/enum_names.hpp>
 
@@ -51,8 +52,11 @@ struct FloorDef {
 
 class GenericMapper {
 public:
-    GenericMapper(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building)
-        : m_features(features), m_ctx(context), m_log(context.log), m_building(building) {}
+    GenericMapper(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building,
+                  const FeatureMapping* mapping)
+        : m_features(features), m_ctx(context), m_log(context.log), m_building(building) {
+        if (mapping) m_roles.emplace(*mapping, context, building);
+    }
 
     void run() {
         std::vector<std::optional<FloorKey>> keys;
@@ -74,11 +78,9 @@ public:
         makeFloors(keys);
         m_segments.resize(m_building.floors.size());
         for (std::size_t i = 0; i < m_features.size(); ++i) mapFeature(m_features[i], m_floorIndex.at(*keys[i]));
-        for (std::size_t i = 0; i < m_building.floors.size(); ++i) {
-            Floor& floor = m_building.floors[i];
-            addWalls(m_segments[i], m_ctx.options.wallThickness, floor);
-            addBoundsOutlineWhenMissing(floor);
-        }
+        for (std::size_t i = 0; i < m_building.floors.size(); ++i) addWalls(m_segments[i], m_ctx.options.wallThickness, m_building.floors[i]);
+        if (m_roles) m_roles->finish();
+        for (Floor& floor : m_building.floors) addBoundsOutlineWhenMissing(floor);
     }
 
 private:
@@ -176,6 +178,10 @@ private:
             m_log.feature(Severity::Warning, "geojson-no-geometry", f, f.pointer + "/geometry", "has no geometry; it is left out");
             return;
         }
+        if (m_roles) {
+            m_roles->map(f, floorIndex);
+            return;
+        }
         const std::string name = textProperty(f.properties, "name");
         std::string category = textProperty(f.properties, "category");
         if (category.empty()) category = textProperty(f.properties, "type");
@@ -269,12 +275,14 @@ private:
     std::map<FloorKey, std::size_t> m_floorIndex;
     std::map<std::size_t, Numbers> m_numbers;
     std::vector<std::vector<WallSegment>> m_segments;
+    std::optional<RoleMapper> m_roles;  // with a mapping file
 };
 
 }  // namespace
 
-void mapGenericFeatures(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building) {
-    GenericMapper(features, context, building).run();
+void mapGenericFeatures(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building,
+                        const FeatureMapping* mapping) {
+    GenericMapper(features, context, building, mapping).run();
 }
 
 }  // namespace libfloor::geojson

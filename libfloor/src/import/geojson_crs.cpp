@@ -3,9 +3,12 @@
 
 #include <proj.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <numbers>
 
 namespace libfloor::geojson {
 
@@ -110,33 +113,61 @@ std::optional<std::string> checkEpsgCode(int epsgCode) {
     return "PROJ knows no transformation from EPSG:" + std::to_string(epsgCode) + " to WGS-84 (" + transform.error() + ")";
 }
 
-void transformToLonLat(std::vector<SourceFeature>& features, int epsgCode, ImportLog& log) {
+Frame projectedFrame(std::vector<SourceFeature>& features, int epsgCode,
+                     const std::function<bool(const SourceFeature&)>& counts, ImportLog& log) {
     const ProjTransform transform(epsgCode);
     const std::string crs = "EPSG:" + std::to_string(epsgCode);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    Vec2 low{inf, inf};
+    Vec2 high{-inf, -inf};
     for (SourceFeature& f : features) {
         if (!f.geometryValid) continue;
-        std::string failed;  // the pointer of the first position that would not transform
-        const auto move = [&](Position& p, const std::string& pointer) {
-            if (!failed.empty()) return;
-            if (const std::optional<Position> lonLat = transform.toLonLat(p)) p = *lonLat;
-            else failed = pointer;
+        std::string failed;  // the pointer of the first position that does not transform
+        std::vector<Position> seen;
+        const auto check = [&](const Position& p, const std::string& pointer) {
+            if (failed.empty() && !transform.toLonLat(p)) failed = pointer;
+            seen.push_back(p);
         };
-        for (Polygon& polygon : f.geometry.polygons) {
-            for (Ring& ring : polygon.rings) {
-                for (Position& p : ring.points) move(p, ring.pointer);
+        for (const Polygon& polygon : f.geometry.polygons) {
+            for (const Ring& ring : polygon.rings) {
+                for (const Position& p : ring.points) check(p, ring.pointer);
             }
         }
-        for (Line& line : f.geometry.lines) {
-            for (Position& p : line.points) move(p, line.pointer);
+        for (const Line& line : f.geometry.lines) {
+            for (const Position& p : line.points) check(p, line.pointer);
         }
-        for (PointGeometry& point : f.geometry.points) move(point.position, point.pointer);
+        for (const PointGeometry& point : f.geometry.points) check(point.position, point.pointer);
         if (!failed.empty()) {
             f.geometryValid = false;
             log.feature(Severity::Error, "geojson-coordinate", f, failed,
                         "a position does not transform from " + crs + " to WGS-84 longitude/latitude",
                         "check that the file is in " + crs + ", or give its CRS with --crs");
+            continue;
+        }
+        if (!counts(f)) continue;
+        for (const Position& p : seen) {
+            low = {std::min(low.x, p.x), std::min(low.y, p.y)};
+            high = {std::max(high.x, p.x), std::max(high.y, p.y)};
         }
     }
+    Frame frame;
+    if (!std::isfinite(low.x)) return frame;
+    const Position centre{(low.x + high.x) / 2.0, (low.y + high.y) / 2.0};
+    const std::optional<Position> centreLonLat = transform.toLonLat(centre);
+    constexpr double kProbe = 100.0;  // grid metres east of the centre: sets scale and convergence
+    const std::optional<Position> eastLonLat = transform.toLonLat({centre.x + kProbe, centre.y});
+    if (!centreLonLat || !eastLonLat) return frame;
+    const TangentPlane plane(centreLonLat->x, centreLonLat->y);
+    const Vec2 gridEast = plane.eastNorth(*eastLonLat);
+    frame.scale = length(gridEast) / kProbe;
+    frame.offset = low;
+    const Vec2 centrePlan = frame.toPlan(centre);
+    frame.origin = GeoOrigin{.latitude = centreLonLat->y,
+                             .longitude = centreLonLat->x,
+                             .altitude = 0.0,
+                             .local = {centrePlan.x, centrePlan.y, 0.0},
+                             .rotationDeg = std::atan2(gridEast.y, gridEast.x) * 180.0 / std::numbers::pi};
+    return frame;
 }
 
 }  // namespace libfloor::geojson

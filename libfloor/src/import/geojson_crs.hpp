@@ -5,12 +5,14 @@
 // projected positions (UTM metres, ...) onto WGS-84 longitude/latitude with PROJ, so that every
 // CRS then takes the same path to the building frame (geojson_frame.hpp).
 
+#include "geojson_frame.hpp"
 #include "geojson_source.hpp"
 
 #include <libfloor/import/geojson_import.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,8 +37,14 @@ std::optional<ResolvedCrs> resolveCrs(const GeoJsonImportOptions& options, const
 // Whether PROJ knows the code as a CRS; the error text otherwise.
 std::optional<std::string> checkEpsgCode(int epsgCode);
 
-// Every position of every valid feature from EPSG:`epsgCode` to WGS-84 longitude/latitude. A
-// position PROJ cannot transform marks its feature invalid, with an error naming it.
-void transformToLonLat(std::vector<SourceFeature>& features, int epsgCode, ImportLog& log);
+// The building frame of a plan in EPSG:`epsgCode` metres. The plan keeps its grid axes (a
+// rotation would turn the drawing's straight, axis-parallel lines into ones a hair off their
+// neighbours): grid metres minus the data's south-west corner, times the ground metres per grid
+// metre at the data's centre (UTM: 1/0.9996 on the central meridian). The georeference is a
+// GeoOrigin at that centre, its rotation the angle from true east to grid east there (the
+// meridian convergence), both measured with PROJ. Every position is checked to transform; one
+// that does not marks its feature invalid, with an error naming it.
+Frame projectedFrame(std::vector<SourceFeature>& features, int epsgCode,
+                     const std::function<bool(const SourceFeature&)>& counts, ImportLog& log);
 
 }  // namespace libfloor::geojson

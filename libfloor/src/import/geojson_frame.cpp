@@ -65,9 +65,15 @@ Vec2 TangentPlane::eastNorth(Position lonLat) const {
 }
 
 Vec2 Frame::toPlan(Position position) const {
-    if (!plane && shift == Vec2{}) return {position.x, position.y};
+    const auto micrometre = [](double v) { return std::round(v * 1e6) / 1e6; };
+    if (!plane) {
+        if (offset == Vec2{} && scale == 1.0) return {position.x, position.y};
+        // Rounded before the scale, so that corners drawn at one coordinate stay at one (and
+        // midpoints of two corners land where a third corner between them is).
+        return {micrometre(position.x - offset.x) * scale, micrometre(position.y - offset.y) * scale};
+    }
     // Rounded to the micrometre: far below any survey's accuracy, and files stay readable.
-    const Vec2 p = (plane ? plane->eastNorth(position) : Vec2{position.x, position.y}) + shift;
+    const Vec2 p = plane->eastNorth(position) + shift;
     return {std::round(p.x * 1e6) / 1e6, std::round(p.y * 1e6) / 1e6};
 }
 
@@ -86,7 +92,7 @@ Frame makeFrame(const std::vector<SourceFeature>& features, bool wgs84,
             high = {std::max(high.x, p.x), std::max(high.y, p.y)};
         });
         const double reach = std::max({std::abs(low.x), std::abs(low.y), std::abs(high.x), std::abs(high.y)});
-        if (std::isfinite(reach) && reach > kFarFromOrigin) frame.shift = Vec2{} - low;
+        if (std::isfinite(reach) && reach > kFarFromOrigin) frame.offset = low;
         return frame;
     }
     double minLon = inf, minLat = inf, maxLon = -inf, maxLat = -inf;

@@ -31,10 +31,12 @@ private:
 
 struct Frame {
     std::optional<TangentPlane> plane;  // nullopt: positions are already metres
-    Vec2 shift;                         // added after the projection
+    Vec2 shift;                         // lon/lat: added after the projection
+    Vec2 offset;                        // metres: subtracted first (a far plan's south-west corner)
+    double scale = 1.0;                 // metres: then ground metres per unit (1 / a projection's point scale)
     std::optional<GeoOrigin> origin;    // the georeference: the tangent point and its building-frame position
 
-    Vec2 toPlan(Position position) const;  // lon/lat results rounded to the micrometre
+    Vec2 toPlan(Position position) const;  // rounded to the micrometre unless taken as they are
 };
 
 // Over every position of every feature with a valid geometry that `counts`. Local metres: the

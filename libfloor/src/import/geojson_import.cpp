@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/import/geojson_import.hpp>
 
+#include "feature_mapping.hpp"
 #include "geojson_crs.hpp"
 #include "geojson_mapping.hpp"
 
@@ -110,28 +111,39 @@ ImportResult importGeoJson(const std::string& path, const GeoJsonImportOptions& 
                      " (" + crs->source + "): " + *problem, "give the plan's CRS with --crs EPSG:<code>");
             return result;
         }
-        transformToLonLat(features, crs->epsgCode, log);
     }
     // Features with malformed geometry are reported and skipped; the mapping still runs, so that
     // every problem (a ring crossing itself, too) is listed at once. No building comes back.
-    const bool lonLat = crs->kind != GeoJsonCrs::Local;
-    const Frame frame = makeFrame(features, lonLat, [imdf](const SourceFeature& f) { return placesBuilding(f, imdf); });
-    if (!lonLat && (frame.shift.x != 0.0 || frame.shift.y != 0.0) && !features.empty()) {
+    const auto counts = [imdf](const SourceFeature& f) { return placesBuilding(f, imdf); };
+    const Frame frame = crs->kind == GeoJsonCrs::Epsg ? projectedFrame(features, crs->epsgCode, counts, log)
+                                                      : makeFrame(features, crs->kind == GeoJsonCrs::Wgs84, counts);
+    if (crs->kind == GeoJsonCrs::Local && frame.offset != Vec2{} && !features.empty()) {
         log.file(Severity::Info, "geojson-recentred", features.front().file, {},
-                 "the plan lies more than 10 km from its origin; it is moved by (" + formatNumber(frame.shift.x) + ", " +
-                     formatNumber(frame.shift.y) + ") m so that its south-west corner is (0, 0)");
+                 "the plan lies more than 10 km from its origin; it is moved by (" + formatNumber(-frame.offset.x) + ", " +
+                     formatNumber(-frame.offset.y) + ") m so that its south-west corner is (0, 0)");
     }
     Building building;
     building.name = !options.buildingName.empty() ? options.buildingName : buildingNameOf(features, input);
     building.id = slugOf(building.name, "building");
     if (frame.origin) {
         building.georeference.origin = frame.origin;
-        building.northAngleDeg = 90.0;  // x east, y north
+        building.northAngleDeg = 90.0 - frame.origin->rotationDeg;  // x east (or grid east), y north
     }
     VertexSnapper snapper(options.snapTolerance);
     const MappingContext context{options, frame, snapper, log};
-    if (imdf) mapImdf(features, context, building);
-    else mapGenericFeatures(features, context, building);
+    if (imdf) {
+        if (!options.mappingFile.empty()) {
+            log.file(Severity::Warning, "geojson-mapping-ignored", options.mappingFile, {},
+                     "the input is IMDF, whose feature types say what each feature is; the mapping file is not used");
+        }
+        mapImdf(features, context, building);
+    } else if (!options.mappingFile.empty()) {
+        const std::optional<FeatureMapping> mapping = readFeatureMapping(options.mappingFile, log);
+        if (!mapping) return result;
+        mapGenericFeatures(features, context, building, &*mapping);
+    } else {
+        mapGenericFeatures(features, context, building);
+    }
     if (!log.hasErrors()) result.building = std::move(building);
     return result;
 }

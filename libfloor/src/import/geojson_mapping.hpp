@@ -26,8 +26,12 @@ struct MappingContext {
 // IMDF features of every file, in file order → floors, rooms, walls, doors, POIs, elevators.
 void mapImdf(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building);
 
-// Features that name their floor in a property → floors, rooms, walls, POIs.
-void mapGenericFeatures(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building);
+struct FeatureMapping;
+
+// Features that name their floor in a property → floors, rooms, walls, POIs; with a mapping
+// file, by the role the mapping gives each feature (role_mapping.hpp).
+void mapGenericFeatures(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building,
+                        const FeatureMapping* mapping = nullptr);
 
 // The exterior of each polygon as an Add FloorPolygon "<floor>-outline-<p>", its holes as
 // Remove "<floor>-outline-<p>-hole-<h>"; p continues from `outlineNumber`, h counts from 1.

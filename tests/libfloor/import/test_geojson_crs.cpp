@@ -64,18 +64,12 @@ TEST(GeoJsonCrs, TheFilesEpsgCrsGoesThroughProjAndIsRecentred) {
     ASSERT_TRUE(r.building) << messages(r.diagnostics);
     const Room& room = r.building->floors.at(0).rooms.at(0);
     ASSERT_EQ(room.points.size(), 4u);
-    // Recentred: the south-west corner of the data's box at the building-frame origin. The
-    // frame's y is true north; UTM's grid north is turned from it by the meridian convergence
-    // γ = Δλ·sin φ = (10.00435° − 9°)·sin 53.54° = 0.808°, so the south-east corner is the lowest.
-    double minX = 1e9, minY = 1e9;
-    for (const Vec2 p : room.points) {
-        minX = std::min(minX, p.x);
-        minY = std::min(minY, p.y);
-    }
-    EXPECT_NEAR(minX, 0.0, 1e-6);
-    EXPECT_NEAR(minY, 0.0, 1e-6);
-    const Vec2 south = room.points[1] - room.points[0];
-    EXPECT_NEAR(std::atan2(-south.y, south.x) * 180.0 / 3.14159265358979323846, 0.808, 0.01);
+    // Recentred on the south-west corner, the grid axes kept: the drawing's straight lines stay
+    // exactly straight and parallel.
+    EXPECT_EQ(room.points[0], (Vec2{0, 0}));
+    EXPECT_EQ(room.points[1].y, 0.0);
+    EXPECT_EQ(room.points[3].x, 0.0);
+    EXPECT_EQ(room.points[2].x, room.points[1].x);
     EXPECT_NEAR(distance(room.points[0], room.points[1]), kGroundSide, 0.001);
     EXPECT_NEAR(distance(room.points[1], room.points[2]), kGroundSide, 0.001);
     // The georeference keeps the offset: it puts the corners back on the globe where UTM says.
@@ -83,7 +77,10 @@ TEST(GeoJsonCrs, TheFilesEpsgCrsGoesThroughProjAndIsRecentred) {
     const GeoOrigin& origin = *r.building->georeference.origin;
     EXPECT_NEAR(distance(planPointOf(origin, kSouthWest), room.points[0]), 0.0, 0.01);
     EXPECT_NEAR(distance(planPointOf(origin, kSouthEast), room.points[1]), 0.0, 0.01);
-    EXPECT_DOUBLE_EQ(r.building->northAngleDeg, 90.0);
+    // Grid east is turned from true east by the meridian convergence
+    // γ = Δλ·sin φ = (10.00443° − 9°)·sin 53.54° = 0.808° (clockwise, east of the central meridian).
+    EXPECT_NEAR(origin.rotationDeg, -0.808, 0.01);
+    EXPECT_DOUBLE_EQ(r.building->northAngleDeg, 90.0 - origin.rotationDeg);
     EXPECT_FALSE(hasErrors(validateBuilding(*r.building)));
 }
 

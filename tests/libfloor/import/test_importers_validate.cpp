@@ -74,6 +74,14 @@ TEST(ImportersValidate, RealIlcSite1) {
 TEST(ImportersValidate, EveryGeoJsonFixture) {
     expectValid(importGeoJson(kData + "/geojson/generic-two-floors.geojson"), "generic-two-floors.geojson");
     expectValid(importGeoJson(kData + "/geojson/imdf-venue"), "imdf-venue");
+    GeoJsonImportOptions mapped;
+    mapped.mappingFile = kData + "/geojson/utm32n-mapping.json";
+    expectValid(importGeoJson(kData + "/geojson/utm32n-office.geojson", mapped), "utm32n-office.geojson with its mapping");
+    GeoJsonImportOptions unsnapped = mapped;
+    unsnapped.snapTolerance = 0.0;
+    expectValid(importGeoJson(kData + "/geojson/utm32n-office.geojson", unsnapped), "utm32n-office.geojson without snapping");
+    GeoJsonImportOptions plain;  // without the mapping: every polygon a room, as before
+    expectValid(importGeoJson(kData + "/geojson/utm32n-office.geojson", plain), "utm32n-office.geojson without mapping");
 }
 
 }  // namespace

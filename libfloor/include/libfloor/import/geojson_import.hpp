@@ -31,6 +31,8 @@ struct GeoJsonImportOptions {
                                   // "level", "floor", "level_id", "ordinal" that a feature has
     double doorTolerance = 0.3;   // metres an opening may lie off the wall it is placed on
     double snapTolerance = 0.02;  // m: corners closer than this become one point (0: none)
+    std::string mappingFile;      // generic GeoJSON: a mapping of a property's values onto roles
+                                  // (wall, door, ...; docs/mapcompiler.md); empty: none
 };
 
 // `path` is an IMDF folder (holding level.geojson, unit.geojson, ...) or one GeoJSON file (IMDF
@@ -48,6 +50,16 @@ struct GeoJsonImportOptions {
 // "<floor>-wall-<n>".
 // Generic: Polygon → Room "<floor>-room-<n>" (with "type"/"kind" "floor" or "outline": a floor
 // polygon), LineString → walls, Point → PointOfInterest "<floor>-poi-<n>".
+// Generic with a mapping file: by the role the mapping gives the feature's property value. Wall
+// polygons → centre-line walls "<floor>-wall-<n>" as thick as the polygon; door and window
+// polygons → "<floor>-door-<n>" / "<floor>-window-<n>" on the wall they lie along, or on a wall
+// piece of their own size when they fill a gap between wall polygons; room, corridor and
+// furniture polygons → rooms "<floor>-room-<n>", "<floor>-corridor-<n>", "<floor>-furniture-<n>"
+// (furniture not walkable), making no walls; stair polygons → "stair-<n>", one flight along the
+// polygon's long axis rising from the end nearer its first corner, between the mapping's floors
+// (default: its own floor and the next one up); elevator polygons at one place (centroids within
+// 1 m) on two or more floors → "elevator-<n>". Values the mapping does not know are reported
+// (geojson-unmapped-value, one warning per value) and their features left out.
 //
 // Coordinates: the CRS is the option's, else the file's "crs" member, else CRS84. Projected
 // positions (EPSG codes) go to WGS-84 lon/lat through PROJ first. WGS-84 lon/lat go onto the
