@@ -61,12 +61,13 @@ struct GeoJsonImportOptions {
 // 1 m) on two or more floors → "elevator-<n>". Values the mapping does not know are reported
 // (geojson-unmapped-value, one warning per value) and their features left out.
 //
-// Coordinates: the CRS is the option's, else the file's "crs" member, else CRS84. Projected
-// positions (EPSG codes) go to WGS-84 lon/lat through PROJ first. WGS-84 lon/lat go onto the
-// WGS-84 tangent plane (east, north) at the centre of the data's lon/lat box, then shift so that
-// the south-west corner of all data is (0, 0): a plan far from its CRS origin (UTM metres) ends
-// near the building-frame origin. The georeference is a GeoOrigin at that tangent point (its
-// building-frame position in `local`), rotation 0, Building::northAngleDeg 90 (x east, y north).
+// Coordinates: the CRS is the option's, else the file's "crs" member, else CRS84. WGS-84
+// lon/lat go onto the WGS-84 tangent plane (east, north) at the centre of the data's lon/lat
+// box, then shift so that the south-west corner of all data is (0, 0); the georeference is a
+// GeoOrigin at that tangent point (its building-frame position in `local`), rotation 0,
+// Building::northAngleDeg 90 (x east, y north). Projected plans (EPSG codes, through PROJ) keep
+// their grid axes: grid metres minus the south-west corner, times the ground scale at the
+// centre; the GeoOrigin sits at the centre, rotated by the meridian convergence there.
 // Local metres are taken as they are, unless the plan lies more than 10 km from the origin: then
 // its south-west corner is moved to (0, 0) and an Info diagnostic gives the offset.
 //
