@@ -193,6 +193,14 @@ TEST(GeoJsonMapping, ImportValidateBuildAndTheRoomsAreConnectedThroughTheDoors) 
     }
 }
 
+TEST(GeoJsonMapping, IsDeterministic) {
+    const ImportResult a = importOffice();
+    const ImportResult b = importOffice();
+    ASSERT_TRUE(a.building && b.building);
+    EXPECT_EQ(*a.building, *b.building);
+    EXPECT_EQ(a.diagnostics, b.diagnostics);
+}
+
 TEST(GeoJsonMapping, ABadMappingFileIsAnErrorNamingItsPointer) {
     const fs::path dir = fs::path(FLOOR_BINARY_DIR) / "test-scratch" / "geojson-mapping";
     fs::create_directories(dir);
