@@ -413,7 +413,6 @@ std::optional<std::vector<Vec2>> planRing(const std::vector<LonLat>& ring, const
 
 void convertFloor(const IlcFloorSource& source, Vec2 shift, const IlcLayoutOptions& options, const FloorContext& ctx, Floor& floor) {
     const json& features = source.geojson["features"];
-    VertexSnapper snapper(options.snapTolerance);
     for (std::size_t i = 0; i < features.size(); ++i) {
         const json& feature = features[i];
         const std::string pointer = "/features/" + std::to_string(i);
@@ -433,6 +432,9 @@ void convertFloor(const IlcFloorSource& source, Vec2 shift, const IlcLayoutOptio
             const std::string partId = isOutline || polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(p + 1);
             std::vector<std::vector<Vec2>> rings;
             for (std::size_t r = 0; r < polygons[p].rings.size(); ++r) {
+                // Within each ring only: every unit is walled on its own (no shared walls to
+                // merge), and the real site 1 keeps its corners as surveyed.
+                VertexSnapper snapper(options.snapTolerance);
                 std::optional<std::vector<Vec2>> ring = planRing(polygons[p].rings[r], source, shift, snapper, partId,
                                                                  polygons[p].pointer + "/" + std::to_string(r), described, ctx);
                 if (!ring) {

@@ -3,8 +3,9 @@
 
 // Imported plans draw one corner several times, a few millimetres apart (each unit its own copy
 // of a shared corner). Left as they are, such corners make walls shorter than validation's 1 cm
-// minimum and slivers between neighbours. Every vertex of a floor is moved onto the first vertex
-// seen within the tolerance, so that copies of one corner become one point.
+// minimum and slivers between neighbours. Every vertex given to one snapper is moved onto the
+// first vertex it was given within the tolerance, so that copies of one corner become one point
+// (GeoJSON: one snapper for the import; ILC: one per ring).
 
 #include <libfloor/model/vec.hpp>
 

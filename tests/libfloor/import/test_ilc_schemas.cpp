@@ -48,16 +48,17 @@ TEST(IlcSchemas, NearCoincidentCornersAreSnappedAndSliversDroppedWithAWarning) {
     const ImportResult r = importIlcLayout({kIlc + "/mall-floor-property/F1"});
     ASSERT_TRUE(r.building);
     const Floor& f1 = r.building->floors[0];
-    // Shop s2's corners drawn 9 mm off s1's are moved onto them; s3's extra corner 8 mm from
-    // (35, 10) is gone, so s3 keeps 4 corners and 4 walls.
+    // s3's extra corner 8 mm from (35, 10) is gone, so s3 keeps 4 corners and 4 walls. Shop s2's
+    // corners drawn 9 mm off s1's stay (snapping is within each ring: units are walled each on
+    // its own), and make no short wall.
     const auto room = [&](const std::string& id) {
         return *std::find_if(f1.rooms.begin(), f1.rooms.end(), [&](const Room& x) { return x.id == id; });
     };
     const Room s1 = room("F1-unit-1");
     const Room s2 = room("F1-unit-2");
     const Room s3 = room("F1-unit-3");
-    EXPECT_EQ(s2.points[0], s1.points[1]);
-    EXPECT_EQ(s2.points[3], s1.points[2]);
+    EXPECT_NEAR(distance(s2.points[0], s1.points[1]), 0.009, 0.0005);
+    EXPECT_NEAR(distance(s2.points[3], s1.points[2]), 0.009, 0.0005);
     EXPECT_EQ(s3.points.size(), 4u);
     EXPECT_GE(shortestWall(*r.building), 7.99);  // every wall a whole shop side
 

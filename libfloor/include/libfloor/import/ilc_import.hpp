@@ -20,7 +20,7 @@ struct IlcLayoutOptions {
     double unitWallThickness = 0.1;
     double floorHeight = 5.0;                     // floor-to-floor; sets the elevation of every floor from its name
     bool unitsWalkable = false;                   // the surveyors walked corridors only
-    double snapTolerance = 0.02;                  // m: corners of one floor closer than this become one point
+    double snapTolerance = 0.02;                  // m: corners of one ring closer than this become one point
     std::string outputDirectory;                  // where the floorplan will be saved: background paths are
                                                   // written relative to it; empty: as found on disk
 };
