@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Plain GeoJSON features (no IMDF feature_type) that name their floor in a property.
 #include "geojson_mapping.hpp"
+#include "role_mapping.hpp"
 
 #include <libfloor/model/enum_names.hpp>
 
@@ -51,8 +52,11 @@ struct FloorDef {
 
 class GenericMapper {
 public:
-    GenericMapper(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building)
-        : m_features(features), m_ctx(context), m_log(context.log), m_building(building) {}
+    GenericMapper(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building,
+                  const FeatureMapping* mapping)
+        : m_features(features), m_ctx(context), m_log(context.log), m_building(building) {
+        if (mapping) m_roles.emplace(*mapping, context, building);
+    }
 
     void run() {
         std::vector<std::optional<FloorKey>> keys;
@@ -74,11 +78,9 @@ public:
         makeFloors(keys);
         m_segments.resize(m_building.floors.size());
         for (std::size_t i = 0; i < m_features.size(); ++i) mapFeature(m_features[i], m_floorIndex.at(*keys[i]));
-        for (std::size_t i = 0; i < m_building.floors.size(); ++i) {
-            Floor& floor = m_building.floors[i];
-            addWalls(m_segments[i], m_ctx.options.wallThickness, floor);
-            addBoundsOutlineWhenMissing(floor);
-        }
+        for (std::size_t i = 0; i < m_building.floors.size(); ++i) addWalls(m_segments[i], m_ctx.options.wallThickness, m_building.floors[i]);
+        if (m_roles) m_roles->finish();
+        for (Floor& floor : m_building.floors) addBoundsOutlineWhenMissing(floor);
     }
 
 private:
@@ -176,6 +178,10 @@ private:
             m_log.feature(Severity::Warning, "geojson-no-geometry", f, f.pointer + "/geometry", "has no geometry; it is left out");
             return;
         }
+        if (m_roles) {
+            m_roles->map(f, floorIndex);
+            return;
+        }
         const std::string name = textProperty(f.properties, "name");
         std::string category = textProperty(f.properties, "category");
         if (category.empty()) category = textProperty(f.properties, "type");
@@ -184,7 +190,7 @@ private:
         if (!polygons.empty() && isOutline(f.properties)) {
             std::vector<std::vector<std::vector<Vec2>>> outline;
             for (const Polygon& polygon : polygons) {
-                if (auto rings = planPolygon(polygon, m_ctx.frame, f, m_log)) outline.push_back(std::move(*rings));
+                if (auto rings = planPolygon(polygon, m_ctx.frame, m_ctx.snapper, f, m_log)) outline.push_back(std::move(*rings));
             }
             addOutline(outline, name, floor, m_numbers[floorIndex].outlines);
             return;
@@ -193,7 +199,7 @@ private:
             const std::string baseId = floor.id + "-room-" + std::to_string(++m_numbers[floorIndex].rooms);
             const WallMaterial material = materialOf(f);
             for (std::size_t p = 0; p < polygons.size(); ++p) {
-                const auto rings = planPolygon(polygons[p], m_ctx.frame, f, m_log);
+                const auto rings = planPolygon(polygons[p], m_ctx.frame, m_ctx.snapper, f, m_log);
                 if (!rings) continue;
                 Room room;
                 room.id = polygons.size() == 1 ? baseId : baseId + "-part-" + std::to_string(p + 1);
@@ -210,8 +216,12 @@ private:
         if (!f.geometry.lines.empty()) {
             const WallMaterial material = materialOf(f);
             for (const Line& line : f.geometry.lines) {
-                const std::vector<Vec2> points = planLine(line.points, m_ctx.frame);
-                for (std::size_t i = 0; i + 1 < points.size(); ++i) m_segments[floorIndex].push_back({points[i], points[i + 1], material});
+                std::vector<Vec2> points = planLine(line.points, m_ctx.frame);
+                for (Vec2& point : points) point = m_ctx.snapper.snap(point);
+                for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+                    if (points[i] == points[i + 1]) continue;
+                    m_segments[floorIndex].push_back({points[i], points[i + 1], material});
+                }
             }
             return;
         }
@@ -265,12 +275,14 @@ private:
     std::map<FloorKey, std::size_t> m_floorIndex;
     std::map<std::size_t, Numbers> m_numbers;
     std::vector<std::vector<WallSegment>> m_segments;
+    std::optional<RoleMapper> m_roles;  // with a mapping file
 };
 
 }  // namespace
 
-void mapGenericFeatures(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building) {
-    GenericMapper(features, context, building).run();
+void mapGenericFeatures(const std::vector<SourceFeature>& features, const MappingContext& context, Building& building,
+                        const FeatureMapping* mapping) {
+    GenericMapper(features, context, building, mapping).run();
 }
 
 }  // namespace libfloor::geojson
