@@ -17,6 +17,7 @@ void runBuild(QPromise<std::shared_ptr<BuiltMap>>& promise, const Building& buil
     promise.setProgressRange(0, 100);
     auto map = std::make_shared<BuiltMap>();
     MapBuildOptions options;
+    options.includeGrid = true;  // the editor draws the grid beside the mesh
     // QPromise is thread-safe: the Wi-Fi fit reports from its worker threads.
     const MapBuildResult result = buildMapBundle(
         building, options,

@@ -4,11 +4,14 @@
 #include "command_error.hpp"
 #include "output.hpp"
 
+#include <libfloor/bundle/prediction_chunk.hpp>
+
 #include <libfloor_rt/bundle_format.hpp>
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -49,6 +52,48 @@ BundleCounts countsOf(const rt::MapBundle& bundle) {
     return c;
 }
 
+// Bytes of one prediction chunk by access point: what each costs the download.
+struct PredictionBytes {
+    std::string chunk;           // "WPMV"
+    std::size_t chunkBytes = 0;  // the whole payload
+    std::size_t valueBytes = 0;  // of it, the stored values (the rest: per-point arrays, header)
+    double meanPerAccessPoint = 0.0;
+    struct Top {
+        std::string id;
+        std::size_t bytes = 0;
+        std::size_t values = 0;
+    };
+    std::vector<Top> largest;  // the five costliest, most bytes first (ties: table order)
+};
+
+std::vector<PredictionBytes> predictionBytesOf(const rt::MapBundle& bundle) {
+    std::vector<PredictionBytes> out;
+    for (const auto& [id, view] : {std::pair{rt::kChunkWifiMesh, &bundle.meshPredictions()},
+                                   std::pair{rt::kChunkWifiGrid, &bundle.gridPredictions()}}) {
+        const rt::ChunkView* chunk = bundle.container().find(id);
+        if (chunk == nullptr || view->accessPointCount == 0) continue;
+        PredictionBytes b;
+        b.chunk = std::string(rt::fourccText(id).view());
+        b.chunkBytes = chunk->payload.size();
+        const std::vector<std::size_t> perAp = predictionBytesPerAccessPoint(*view);
+        std::vector<std::size_t> values(perAp.size(), 0);
+        for (std::uint16_t ap : view->accessPoint)
+            if (ap < values.size()) ++values[ap];
+        for (std::size_t bytes : perAp) b.valueBytes += bytes;
+        b.meanPerAccessPoint = static_cast<double>(b.valueBytes) / static_cast<double>(perAp.size());
+        std::vector<std::size_t> order(perAp.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return perAp[x] > perAp[y]; });
+        for (std::size_t i = 0; i < std::min<std::size_t>(5, order.size()); ++i) {
+            const std::size_t ap = order[i];
+            b.largest.push_back({ap < bundle.accessPoints().size() ? bundle.accessPoints()[ap].id : std::to_string(ap), perAp[ap],
+                                 values[ap]});
+        }
+        out.push_back(std::move(b));
+    }
+    return out;
+}
+
 std::string producerOf(const rt::FileHeader& header) {
     return std::string(header.producer, strnlen(header.producer, sizeof header.producer));
 }
@@ -74,6 +119,7 @@ ExitCode describeBundle(const std::string& path, bool json, Streams& streams) {
     const rt::FileHeader& header = bundle.container().header();
     const rt::BundleMetadata& meta = bundle.metadata();
     const BundleCounts counts = countsOf(bundle);
+    const std::vector<PredictionBytes> predictionBytes = predictionBytesOf(bundle);
     const std::string version = std::to_string(header.versionMajor) + "." + std::to_string(header.versionMinor);
 
     if (json) {
@@ -95,6 +141,17 @@ ExitCode describeBundle(const std::string& path, bool json, Streams& streams) {
         nlohmann::ordered_json c = nlohmann::ordered_json::object();
         for (const auto& [name, value] : counts.rows) c[name] = value;
         report["counts"] = c;
+        nlohmann::ordered_json wifi = nlohmann::ordered_json::array();
+        for (const PredictionBytes& b : predictionBytes) {
+            nlohmann::ordered_json largest = nlohmann::ordered_json::array();
+            for (const PredictionBytes::Top& t : b.largest) largest.push_back({{"id", t.id}, {"bytes", t.bytes}, {"values", t.values}});
+            wifi.push_back({{"chunk", b.chunk},
+                            {"bytes", b.chunkBytes},
+                            {"valueBytes", b.valueBytes},
+                            {"meanBytesPerAccessPoint", b.meanPerAccessPoint},
+                            {"largest", largest}});
+        }
+        report["predictionBytes"] = wifi;
         nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
         for (const auto& [key, value] : meta.buildParameters) parameters[key] = value;
         report["parameters"] = parameters;
@@ -112,6 +169,12 @@ ExitCode describeBundle(const std::string& path, bool json, Streams& streams) {
     out << "chunks:\n";
     for (const rt::ChunkView& chunk : bundle.container().chunks())
         out << "  " << rt::fourccText(chunk.id).view() << "  v" << chunk.version << "  " << chunk.payload.size() << " bytes\n";
+    for (const PredictionBytes& b : predictionBytes) {
+        out << "prediction bytes (" << b.chunk << "): " << b.valueBytes << " of " << b.chunkBytes << " in values, "
+            << formatNumber(b.meanPerAccessPoint) << " per access point on average; the largest:";
+        for (const PredictionBytes::Top& t : b.largest) out << ' ' << t.id << ' ' << t.bytes << " (" << t.values << " values)";
+        out << '\n';
+    }
     out << "counts:\n";
     for (const auto& [name, value] : counts.rows) out << "  " << name << ": " << value << '\n';
     out << "build parameters:\n";

@@ -58,7 +58,12 @@ public:
         app->add_option("--prediction-threshold", m_options.predictionThreshold,
                         "Weaker predictions (dBm) are not stored")
             ->capture_default_str();
-        app->add_flag("--no-grid", m_noGrid, "Leave out the navigation grid and its predictions");
+        app->add_option("--prediction-budget", m_budgetMib,
+                        "MiB each prediction chunk may take; beyond it every point keeps only its strongest access "
+                        "points (0: no budget)")
+            ->capture_default_str();
+        app->add_flag("--grid", m_grid, "Also store the navigation grid and its predictions (for the grid filter)");
+        app->add_flag("--no-grid", m_noGrid, "Leave out the navigation grid and its predictions (the default)");
         app->add_flag("--no-empiric-fallback", m_noEmpiricFallback,
                       "Leave access points without the model unpredicted, even at known positions (default: the empiric "
                       "model eld-empiric)");
@@ -74,7 +79,10 @@ public:
     }
 
     void setup() override {
-        m_options.includeGrid = !m_noGrid;
+        if (m_grid && m_noGrid) throw UsageError("build: --grid and --no-grid exclude each other");
+        m_options.includeGrid = m_grid;
+        if (!(m_budgetMib >= 0.0 && m_budgetMib <= 4096.0)) throw UsageError("build: --prediction-budget must be between 0 and 4096 MiB");
+        m_options.predictionBudgetBytes = static_cast<std::size_t>(std::llround(m_budgetMib * 1048576.0));
         m_options.empiricFallback = !m_noEmpiricFallback;
         m_options.surveyCorrection = m_surveyCorrection == "on";
         if (!wifiModelKindFromString(m_options.wifiModel)) {
@@ -144,7 +152,11 @@ private:
         if (c.empiricAccessPoints > 0) out << " (" << c.empiricAccessPoints << " empiric)";
         if (c.surveyCorrected) out << ", survey-corrected from " << c.surveyPlaces << " places";
         out << ", " << c.meshPredictions << " mesh values";
-        if (m_options.includeGrid) out << ", " << c.gridPredictions << " grid values";
+        if (c.meshMaxPerPoint > 0) out << " (the strongest " << c.meshMaxPerPoint << " per vertex of " << c.meshPredictionsAboveThreshold << ")";
+        if (m_options.includeGrid) {
+            out << ", " << c.gridPredictions << " grid values";
+            if (c.gridMaxPerPoint > 0) out << " (the strongest " << c.gridMaxPerPoint << " per vertex of " << c.gridPredictionsAboveThreshold << ")";
+        }
         out << '\n';
         out << "beacons: " << c.beacons << ", places: " << c.places << ", walls: " << c.walls << '\n';
         if (!m_noTimings) {
@@ -182,6 +194,10 @@ private:
                             {"surveyPlaces", c.surveyPlaces},
                             {"meshPredictions", c.meshPredictions},
                             {"gridPredictions", c.gridPredictions},
+                            {"meshPredictionsAboveThreshold", c.meshPredictionsAboveThreshold},
+                            {"gridPredictionsAboveThreshold", c.gridPredictionsAboveThreshold},
+                            {"meshMaxPerPoint", c.meshMaxPerPoint},
+                            {"gridMaxPerPoint", c.gridMaxPerPoint},
                             {"beacons", c.beacons},
                             {"places", c.places},
                             {"walls", c.walls}};
@@ -201,6 +217,8 @@ private:
     std::string m_output;
     MapBuildOptions m_options;
     bool m_noGrid = false;
+    bool m_grid = false;
+    double m_budgetMib = static_cast<double>(MapBuildOptions{}.predictionBudgetBytes) / 1048576.0;
     bool m_noEmpiricFallback = false;
     std::string m_surveyCorrection = "on";
     bool m_noTimings = false;

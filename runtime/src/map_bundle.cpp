@@ -36,7 +36,9 @@ Status MapBundle::open(std::span<const std::byte> bytes) noexcept {
             for (const ChunkView& chunk : reader.chunks()) {
                 if (chunk.id != id) continue;
                 if (++seen > 1) return fail(Status::InconsistentIndices, chunkName(id) + ": appears more than once");
-                const std::uint32_t known = id == kChunkNavGrid ? kNavGridLayoutVersion : kChunkLayoutVersion;
+                const std::uint32_t known = id == kChunkNavGrid                                ? kNavGridLayoutVersion
+                                            : id == kChunkWifiMesh || id == kChunkWifiGrid ? kPredictionLayoutVersion
+                                                                                           : kChunkLayoutVersion;
                 if (chunk.version > known)
                     return fail(Status::VersionTooNew, chunkName(id) + ": layout version " + std::to_string(chunk.version) +
                                                            " is newer than this reader's " + std::to_string(known));
@@ -76,14 +78,14 @@ Status MapBundle::open(std::span<const std::byte> bytes) noexcept {
         const auto apCount = static_cast<std::uint32_t>(result.m_accessPoints.size());
         if (const ChunkView* c = reader.find(kChunkWifiMesh)) {
             const auto points = static_cast<std::uint32_t>(result.m_navMesh.vertices.size());
-            if (Status s = decoded(kChunkWifiMesh, detail::decodePredictions(c->payload, points, apCount, result.m_meshPredictions));
+            if (Status s = decoded(kChunkWifiMesh, detail::decodePredictions(c->payload, c->version, points, apCount, result.m_meshPredictions));
                 s != Status::Ok)
                 return s;
         }
         if (const ChunkView* c = reader.find(kChunkWifiGrid)) {
             if (!result.m_hasNavGrid) return fail(Status::MissingChunk, chunkName(kChunkWifiGrid) + ": grid predictions without an NGRD chunk");
             const auto points = static_cast<std::uint32_t>(result.m_navGrid.vertices.size());
-            if (Status s = decoded(kChunkWifiGrid, detail::decodePredictions(c->payload, points, apCount, result.m_gridPredictions));
+            if (Status s = decoded(kChunkWifiGrid, detail::decodePredictions(c->payload, c->version, points, apCount, result.m_gridPredictions));
                 s != Status::Ok)
                 return s;
         }

@@ -34,8 +34,8 @@ file(REMOVE_RECURSE ${seeds})
 file(MAKE_DIRECTORY ${seeds} ${corpus} ${BUILD_DIR}/artifacts)
 set(office ${SOURCE_DIR}/samples/office/office.floorplan.json)
 set(museum ${SOURCE_DIR}/samples/museum/museum.floorplan.json)
-foreach(seed "office-nogrid;${office};--no-grid" "office-grid1m;${office};--grid-spacing;1"
-             "museum-grid1m;${museum};--grid-spacing;1" "museum-glb;${museum};--no-grid;--max-edge;6;--with-glb")
+foreach(seed "office-nogrid;${office};--no-grid" "office-grid1m;${office};--grid;--grid-spacing;1"
+             "museum-grid1m;${museum};--grid;--grid-spacing;1" "museum-glb;${museum};--no-grid;--max-edge;6;--with-glb")
     list(POP_FRONT seed name source)
     execute_process(COMMAND ${MAPCOMPILER} build ${source} -o ${seeds}/${name}.floorbundle --no-timings ${seed}
                     RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)

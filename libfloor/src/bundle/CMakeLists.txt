@@ -9,8 +9,9 @@ floor_component(bundle
         chunk_wifi_sigma.cpp
         map_build.cpp
         model_3d_chunk.cpp
+        prediction_chunk.cpp
         sectioned_payload_writer.cpp
         wifi_stage.cpp
-    DEPENDS libfloor::model libfloor::runtime
-    PRIVATE_DEPENDS libfloor::validate libfloor::nav libfloor::wifi libfloor::geometry libfloor::export libfloor::io)
+    DEPENDS libfloor::model libfloor::runtime libfloor::wifi
+    PRIVATE_DEPENDS libfloor::validate libfloor::nav libfloor::geometry libfloor::export libfloor::io)
 target_compile_definitions(floor_bundle PRIVATE FLOOR_VERSION="${PROJECT_VERSION}")

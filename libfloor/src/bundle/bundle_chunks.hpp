@@ -27,7 +27,6 @@ std::vector<std::byte> displayChunk(const Building& building);
 std::vector<std::byte> navMeshChunk(const NavMesh& mesh, const std::vector<rt::NavElement>& elements);
 
 std::vector<std::byte> accessPointsChunk(const std::vector<rt::BundleAccessPoint>& accessPoints);
-std::vector<std::byte> predictionsChunk(const QuantizedPredictions& predictions, double height);
 // WSMV/WSGV: the survey correction's σ per point, quantized.
 std::vector<std::byte> predictionSigmaChunk(const std::vector<double>& sigmaDb, const KrigingHyperparameters& parameters);
 std::vector<std::byte> beaconsChunk(const Building& building);

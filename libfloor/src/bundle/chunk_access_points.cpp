@@ -30,26 +30,4 @@ std::vector<std::byte> accessPointsChunk(const std::vector<rt::BundleAccessPoint
     return payload.finish();
 }
 
-std::vector<std::byte> predictionsChunk(const QuantizedPredictions& predictions, double height) {
-    SectionedPayloadWriter payload;
-    ByteWriter header;
-    header.put(predictions.threshold);
-    for (int i = 0; i < 3; ++i) header.put(std::uint8_t{0});
-    header.put(static_cast<std::uint32_t>(predictions.pointCount));
-    header.put(static_cast<std::uint32_t>(predictions.modelCount));
-    header.put(static_cast<float>(height));
-    payload.addSection(1, sizeof(rt::PredictionHeaderRecord), header);
-
-    ByteWriter starts;
-    for (std::uint32_t s : predictions.pointStart) starts.put(s);
-    payload.addSection(static_cast<std::uint32_t>(predictions.pointStart.size()), sizeof(std::uint32_t), starts);
-    ByteWriter models;
-    for (std::uint16_t m : predictions.model) models.put(m);
-    payload.addSection(static_cast<std::uint32_t>(predictions.model.size()), sizeof(std::uint16_t), models);
-    ByteWriter rssi;
-    for (std::int8_t r : predictions.rssi) rssi.put(r);
-    payload.addSection(static_cast<std::uint32_t>(predictions.rssi.size()), sizeof(std::int8_t), rssi);
-    return payload.finish();
-}
-
 }  // namespace libfloor

@@ -6,6 +6,7 @@
 #include "wifi_stage.hpp"
 
 #include <libfloor/bundle/bundle_writer.hpp>
+#include <libfloor/bundle/prediction_chunk.hpp>
 #include <libfloor/nav/nav_grid.hpp>
 #include <libfloor/nav/nav_grid_payload.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
@@ -78,6 +79,7 @@ std::vector<std::pair<std::string, std::string>> buildParameters(const MapBuildO
         {"grid-vertical-spacing", number(o.gridVerticalSpacing)},
         {"max-edge", number(o.maxEdgeLength)},
         {"model-3d", o.embedGlb ? "yes" : "no"},
+        {"prediction-budget", std::to_string(o.predictionBudgetBytes)},
         {"prediction-height", number(o.predictionHeight)},
         {"prediction-threshold", std::to_string(o.predictionThreshold)},
         {"producer", std::string(bundleProducer())},
@@ -162,6 +164,32 @@ std::vector<PredictionPoint> gridPoints(const NavGrid& grid, double height) {
     return points;
 }
 
+// The predictions within the byte budget; an info says what the cap left out.
+BudgetedPredictions fitToBudget(const Building& building, const char* pointName, QuantizedPredictions predictions,
+                                std::size_t budget, std::vector<Diagnostic>& diagnostics) {
+    std::size_t longest = 0;
+    for (std::size_t p = 0; p < predictions.pointCount; ++p)
+        longest = std::max<std::size_t>(longest, predictions.pointStart[p + 1] - predictions.pointStart[p]);
+    const std::size_t above = predictions.rssi.size();
+    const int threshold = predictions.threshold;
+    BudgetedPredictions fitted = fitPredictionsToBudget(std::move(predictions), budget);
+    const QuantizedPredictions& capped = fitted.predictions;
+    if (capped.maxPerPoint == 0) return fitted;
+    Diagnostic d;
+    d.severity = Severity::Info;
+    d.code = "wifi-predictions-capped";
+    d.elementId = building.id;
+    d.message = "the Wi-Fi predictions above " + std::to_string(threshold) + " dBm (" + std::to_string(above) +
+                " values, up to " + std::to_string(longest) + " per " + pointName + ") exceed the budget of " +
+                std::to_string(budget) + " bytes: each " + pointName + " keeps its " + std::to_string(capped.maxPerPoint) +
+                " strongest access points (" + std::to_string(capped.rssi.size()) + " values in " +
+                std::to_string(fitted.stepDb) + " dB levels, " + std::to_string(predictionsChunkBytes(capped, fitted.stepDb)) +
+                " bytes); the others read there as the mean of those left out";
+    d.hint = "raise --prediction-budget (MiB, 0 for none) to keep more, or --prediction-threshold to keep only the stronger values";
+    diagnostics.push_back(std::move(d));
+    return fitted;
+}
+
 MapBuildResult build(const Building& building, const MapBuildOptions& options, const MapBuildProgressCallback& progress,
                      std::stop_token stop) {
     MapBuildResult result;
@@ -242,6 +270,14 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
                                                 options.predictionThreshold, predictProgress.part(meshShare, 1.0), kriging,
                                                 &gridSigma);
     }
+    result.counts.meshPredictionsAboveThreshold = meshPredictions.rssi.size();
+    result.counts.gridPredictionsAboveThreshold = gridPredictions.rssi.size();
+    const BudgetedPredictions meshStored =
+        fitToBudget(building, "mesh vertex", std::move(meshPredictions), options.predictionBudgetBytes, result.diagnostics);
+    const BudgetedPredictions gridStored =
+        options.includeGrid
+            ? fitToBudget(building, "grid vertex", std::move(gridPredictions), options.predictionBudgetBytes, result.diagnostics)
+            : BudgetedPredictions{};
     clock.stop();
 
     std::vector<std::byte> model3d;
@@ -270,9 +306,11 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     add(rt::kChunkNavMesh, rt::kChunkLayoutVersion, navMeshChunk(mesh, navElementsOf(building, mesh)));
     if (options.includeGrid) add(rt::kChunkNavGrid, rt::kNavGridLayoutVersion, navGridPayload(grid));
     add(rt::kChunkAccessPoints, rt::kChunkLayoutVersion, accessPointsChunk(models.accessPoints));
-    add(rt::kChunkWifiMesh, rt::kChunkLayoutVersion, predictionsChunk(meshPredictions, options.predictionHeight));
+    add(rt::kChunkWifiMesh, rt::kPredictionLayoutVersion,
+        predictionsChunk(meshStored.predictions, options.predictionHeight, meshStored.stepDb));
     if (options.includeGrid)
-        add(rt::kChunkWifiGrid, rt::kChunkLayoutVersion, predictionsChunk(gridPredictions, options.predictionHeight));
+        add(rt::kChunkWifiGrid, rt::kPredictionLayoutVersion,
+            predictionsChunk(gridStored.predictions, options.predictionHeight, gridStored.stepDb));
     if (correction) {
         add(rt::kChunkWifiSigmaMesh, rt::kChunkLayoutVersion, predictionSigmaChunk(meshSigma, correction->kriging.parameters));
         if (options.includeGrid)
@@ -297,8 +335,10 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     c.fitted = models.fitted;
     c.surveyCorrected = correction.has_value();
     c.surveyPlaces = correction ? static_cast<std::size_t>(correction->places) : 0;
-    c.meshPredictions = meshPredictions.rssi.size();
-    c.gridPredictions = gridPredictions.rssi.size();
+    c.meshPredictions = meshStored.predictions.rssi.size();
+    c.gridPredictions = gridStored.predictions.rssi.size();
+    c.meshMaxPerPoint = meshStored.predictions.maxPerPoint;
+    c.gridMaxPerPoint = gridStored.predictions.maxPerPoint;
     c.beacons = building.beacons.size();
     for (const Floor& floor : building.floors) {
         c.places += floor.rooms.size() + floor.pois.size();

@@ -4,6 +4,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -62,6 +63,9 @@ QuantizedPredictions quantizePredictions(const std::vector<double>& predictions,
 std::vector<double> dequantizePredictions(const QuantizedPredictions& quantized) {
     std::vector<double> out(quantized.pointCount * quantized.modelCount, static_cast<double>(quantized.threshold));
     for (std::size_t p = 0; p < quantized.pointCount && p + 1 < quantized.pointStart.size(); ++p) {
+        if (p < quantized.absent.size())
+            std::fill_n(out.begin() + static_cast<std::ptrdiff_t>(p * quantized.modelCount), quantized.modelCount,
+                        static_cast<double>(quantized.absent[p]));
         for (std::uint32_t i = quantized.pointStart[p]; i < quantized.pointStart[p + 1]; ++i) {
             out[p * quantized.modelCount + quantized.model[i]] = static_cast<double>(quantized.rssi[i]);
         }

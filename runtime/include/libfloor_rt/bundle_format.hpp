@@ -20,8 +20,10 @@
 namespace libfloor::rt {
 
 inline constexpr char kBundleMagic[8] = {'F', 'L', 'O', 'O', 'R', 'B', 'N', 'D'};
-inline constexpr std::uint16_t kBundleVersionMajor = 1;
-inline constexpr std::uint16_t kBundleVersionMinor = 1;  // 1.1: the optional WSMV/WSGV chunks
+// 1.1: the optional WSMV/WSGV chunks. 2.0: WPMV/WPGV in compact rows (layout version 2); this
+// reader still reads 1.x bundles.
+inline constexpr std::uint16_t kBundleVersionMajor = 2;
+inline constexpr std::uint16_t kBundleVersionMinor = 0;
 inline constexpr std::size_t kChunkAlignment = 64;  // cache line; more than any record needs
 
 // A chunk id is four ASCII characters read as a little-endian 32-bit integer ("NMSH").

@@ -151,8 +151,28 @@ struct AccessPointRecord {
 static_assert(sizeof(AccessPointRecord) == 120);
 
 // ---------------------------------------------------------------- WPMV, WPGV
-// Sections: 0 header (1 record), 1 pointStart (uint32, pointCount + 1), 2 access point index
-// (uint16), 3 rssi (int8). Sections 1–3 are used in place.
+// Layout version 1 (bundles of format 1.x, still read): sections 0 header (1 record),
+// 1 pointStart (uint32, pointCount + 1), 2 access point index (uint16), 3 rssi (int8), 4 strings.
+// Sections 1–3 are used in place.
+//
+// Layout version 2 (format 2.0): sections 0 header (PredictionRowsHeaderRecord), 1 rowStart
+// (uint32, pointCount + 1: byte offsets into section 3), 2 absent (int8 per point: what an access
+// point not stored at the point reads as, ≥ threshold), 3 rows (bytes, libfloor_rt/prediction_rows.hpp),
+// 4 strings. Decoded once at open into the same arrays as version 1.
+inline constexpr std::uint32_t kPredictionLayoutVersion = 2;
+
+struct PredictionRowsHeaderRecord {
+    std::int8_t threshold;     // dBm; the weakest value stored
+    std::uint8_t stepDb;       // level step, 1…16 dB
+    std::uint16_t reserved0;
+    std::uint32_t pointCount;
+    std::uint32_t accessPointCount;
+    float height;              // metres above the walking surface the predictions were made at
+    std::uint32_t maxPerPoint; // informative: the cap that fitted the byte budget (0: none, every value ≥ threshold kept)
+    std::uint32_t reserved1[3];
+};
+static_assert(sizeof(PredictionRowsHeaderRecord) == 32);
+
 struct PredictionHeaderRecord {
     std::int8_t threshold;
     std::uint8_t reserved0[3];

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -136,8 +137,10 @@ struct BundleAccessPoint {
 };
 
 // Quantized predictions at a set of points (mesh vertices or grid vertices), compressed sparse
-// rows: point p's stored values are model[pointStart[p] .. pointStart[p+1]) (ascending AP index)
-// with rssi[] in dBm; an AP not stored at a point reads as `threshold`.
+// rows: point p's stored values are accessPoint[pointStart[p] .. pointStart[p+1]) (ascending AP
+// index) with rssi[] in dBm; an AP not stored at a point reads as absentAt(p): `threshold`, or
+// where the build kept only the point's strongest values to fit its byte budget, the mean of
+// those it left out.
 struct WifiPredictionView {
     std::int8_t threshold = -100;
     std::uint32_t pointCount = 0;
@@ -145,7 +148,14 @@ struct WifiPredictionView {
     std::span<const std::uint32_t> pointStart;  // pointCount + 1
     std::span<const std::uint16_t> accessPoint; // AP index per stored value
     std::span<const std::int8_t> rssi;
+    std::span<const std::int8_t> absent;        // per point, ≥ threshold; empty: every point reads `threshold`
     float height = 0.0f;  // metres above the walking surface (vertex z) the model was evaluated at
+    // How the chunk stored the values: 0 one int8 each (layout version 1), else the level step
+    // in dB of the compact rows (version 2, libfloor_rt/prediction_rows.hpp).
+    std::uint8_t stepDb = 0;
+    // Owns the arrays above when they were decoded at open (layout version 2) rather than viewed
+    // in the bundle's bytes; copies of the view share it.
+    std::shared_ptr<const void> storage;
     // The standard deviation of a reading around the stored value, per point, shared by the
     // access points (WSMV/WSGV, written when the build krigged survey data into the map: small
     // near the survey, larger away from it). Codes in steps of `sigmaStep` dB; empty when the
@@ -153,8 +163,10 @@ struct WifiPredictionView {
     std::span<const std::uint8_t> sigma;
     float sigmaStep = 0.0f;
 
-    // dBm of AP `ap` at point `p` (threshold when not stored). O(log k) in the APs stored at p.
+    // dBm of AP `ap` at point `p` (absentAt(p) when not stored). O(log k) in the APs stored at p.
     double at(std::uint32_t p, std::uint32_t ap) const noexcept;
+    // What an access point not stored at point `p` reads as.
+    double absentAt(std::uint32_t p) const noexcept { return p < absent.size() ? absent[p] : threshold; }
     // σ in dB at point `p`; 0 when the bundle has none (or p is out of range).
     double sigmaAt(std::uint32_t p) const noexcept;
 };

@@ -56,7 +56,7 @@ void WifiResiduals::fillRow(std::size_t i) noexcept {
             ++k;
         }
         const bool stored = k < end && m_view.accessPoint[k] == m_apIndex[a];
-        const double predicted = stored ? m_view.rssi[k] : m_view.threshold;
+        const double predicted = stored ? m_view.rssi[k] : m_view.absentAt(p);
         if (stored) ++k;
         out[a] = m_measured[a] - static_cast<float>(predicted);
     }

@@ -21,9 +21,10 @@ DecodeResult decodeDisplay(std::span<const std::byte> payload, std::size_t floor
 DecodeResult decodeNavMesh(std::span<const std::byte> payload, std::size_t floorCount, NavMeshView& mesh,
                            std::vector<NavElement>& elements);
 DecodeResult decodeAccessPoints(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundleAccessPoint>& out);
-// `pointCount`: the mesh's or grid's vertex count the predictions must match.
-DecodeResult decodePredictions(std::span<const std::byte> payload, std::uint32_t pointCount, std::uint32_t accessPointCount,
-                               WifiPredictionView& out);
+// `pointCount`: the mesh's or grid's vertex count the predictions must match. Layout version 1
+// is viewed in place; version 2 (compact rows) is decoded into arrays the view owns.
+DecodeResult decodePredictions(std::span<const std::byte> payload, std::uint32_t layoutVersion, std::uint32_t pointCount,
+                               std::uint32_t accessPointCount, WifiPredictionView& out);
 // Adds the σ codes of a WSMV/WSGV payload to already decoded predictions.
 DecodeResult decodePredictionSigma(std::span<const std::byte> payload, WifiPredictionView& predictions);
 DecodeResult decodeBeacons(std::span<const std::byte> payload, std::size_t floorCount, std::vector<BundleBeacon>& out);

@@ -7,3 +7,6 @@ floor_add_test(test_map_build
 floor_add_test(test_map_bundle_damage
     SOURCES test_map_bundle_damage.cpp
     LIBS libfloor::bundle libfloor::io libfloor::runtime)
+floor_add_test(test_prediction_chunk
+    SOURCES test_prediction_chunk.cpp
+    LIBS libfloor::bundle libfloor::io libfloor::runtime)

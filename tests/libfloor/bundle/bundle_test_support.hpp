@@ -38,7 +38,8 @@ inline const Building& officeBuilding() {
 }
 
 inline const MapBuildResult& officeBundle() {
-    static const MapBuildResult result = buildMapBundle(officeBuilding());
+    // With the grid (off by default), so the tests see every chunk kind.
+    static const MapBuildResult result = buildMapBundle(officeBuilding(), MapBuildOptions{.includeGrid = true});
     return result;
 }
 

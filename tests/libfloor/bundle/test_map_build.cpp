@@ -129,8 +129,9 @@ TEST(MapBuild, TablesCarryTheBuildingsElements) {
     EXPECT_TRUE(bundle.model3d().empty());
 }
 
-// The localizer reads the model at mesh vertex v from WPMV: within the quantization's half dB
-// of the model itself, for every stored value; weaker ones read as the threshold.
+// The localizer reads the model at mesh vertex v from WPMV: within the rounding's half dB of
+// the model itself, for every stored value (the office fits the budget at 1 dB levels, which
+// keep whole dBm exactly; nothing is capped); weaker ones read as the threshold.
 // Without the survey correction the stored values are the model's (with it, see below).
 TEST(MapBuild, MeshPredictionsReproduceTheModelWithinHalfADecibel) {
     const MapBuildResult result = buildMapBundle(officeBuilding(), MapBuildOptions{.surveyCorrection = false});
@@ -173,6 +174,8 @@ TEST(MapBuild, MeshPredictionsReproduceTheModelWithinHalfADecibel) {
         }
     }
     EXPECT_GT(compared, 100u);
+    EXPECT_EQ(result.counts.meshMaxPerPoint, 0u);
+    EXPECT_EQ(predictions.stepDb, 1);
     EXPECT_LE(worst, 0.5 + 1e-4);
     EXPECT_EQ(predictions.at(predictions.pointCount, 0), predictions.threshold);  // out of range reads as the threshold
     EXPECT_TRUE(predictions.sigma.empty());  // no WSMV without the correction
@@ -268,7 +271,7 @@ TEST(MapBuild, TheSurveyCorrectionFollowsTheReferencesAndStoresSigma) {
 }
 
 TEST(MapBuild, TwoBuildsAreByteIdentical) {
-    const MapBuildResult again = buildMapBundle(officeBuilding());
+    const MapBuildResult again = buildMapBundle(officeBuilding(), MapBuildOptions{.includeGrid = true});
     ASSERT_TRUE(again.ok) << errorsOf(again);
     EXPECT_TRUE(again.bundle == officeBundle().bundle);
 }

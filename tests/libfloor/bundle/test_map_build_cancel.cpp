@@ -59,7 +59,7 @@ TEST_P(StopInsideStage, EndsTheBuildBeforeTheStageIsDone) {
     std::stop_source stop;
     Recorder recorder;
     const MapBuildResult result = buildMapBundle(
-        surveyedBuilding(), {},
+        surveyedBuilding(), MapBuildOptions{.includeGrid = true},
         [&](const MapBuildProgress& p) {
             recorder.add(p);
             if (p.stage == stage && p.intermediate) stop.request_stop();
@@ -94,7 +94,8 @@ INSTANTIATE_TEST_SUITE_P(MapBuildCancel, StopInsideStage,
 
 TEST(MapBuildCancel, EveryStageReportsRisingFractionsBetweenItsStartAndEnd) {
     Recorder recorder;
-    const MapBuildResult result = buildMapBundle(surveyedBuilding(), {}, [&](const MapBuildProgress& p) { recorder.add(p); });
+    const MapBuildResult result =
+        buildMapBundle(surveyedBuilding(), MapBuildOptions{.includeGrid = true}, [&](const MapBuildProgress& p) { recorder.add(p); });
     ASSERT_TRUE(result.ok);
     EXPECT_TRUE(result.counts.fitted);
     EXPECT_TRUE(result.counts.surveyCorrected);

@@ -74,7 +74,7 @@ TEST(MapBuildEmpiric, AnAccessPointAtAKnownPositionWithoutDataGetsTheEmpiricMode
     rt::MapBundle bundle;
     // Without the survey correction, which would pull ap-02 down where the references did not
     // hear it (checked below): here the stored values are the empiric model's.
-    const MapBuildOptions modelOnly{.surveyCorrection = false};
+    const MapBuildOptions modelOnly{.includeGrid = true, .surveyCorrection = false};
     const MapBuildResult result = buildOpen(building, modelOnly, bytes, bundle);
     ASSERT_TRUE(result.ok);
     EXPECT_TRUE(result.counts.fitted);
@@ -111,7 +111,8 @@ TEST(MapBuildEmpiric, AnAccessPointAtAKnownPositionWithoutDataGetsTheEmpiricMode
     EXPECT_EQ(bundle.accessPoints()[2].model, "");
 
     // One open floor: no wall or slab between the AP and the phone, so the prediction is
-    // -40 - 30 log10(d) with the distance clamped to 1 m; stored rounded to whole dBm.
+    // -40 - 30 log10(d) with the distance clamped to 1 m; stored rounded to whole dBm (1 dB
+    // levels: the building fits the prediction budget).
     const rt::WifiPredictionView& grid = bundle.gridPredictions();
     const rt::NavGridView view = bundle.navGrid();
     ASSERT_EQ(grid.pointCount, view.vertices.size());

@@ -246,21 +246,22 @@ TEST(MapBundleDamage, InconsistentIndicesNameTheRecord) {
                   poke(mesh, section(mesh, 2).offset + 28, std::uint32_t{0xFFFFFF});
               }),
               Status::InconsistentIndices);
-    // A prediction's access point index >= the access point count.
+    // A prediction's access point index >= the access point count: point 0's first value
+    // (compact rows, layout version 2) made a varint delta of 65551.
     EXPECT_EQ(afterEdit([](auto& chunks) {
                   Chunk& wp = chunk(chunks, "WPMV");
-                  poke(wp, section(wp, 2).offset, std::uint16_t{5000});
+                  poke(wp, section(wp, 3).offset, std::uint32_t{0x03FFFFF0u});
               }, &detail),
               Status::InconsistentIndices);
-    EXPECT_NE(detail.find("access point index 5000"), std::string::npos) << detail;
-    // pointStart not monotone.
+    EXPECT_NE(detail.find("point 0: access point index 65550"), std::string::npos) << detail;
+    // rowStart not monotone.
     EXPECT_EQ(afterEdit([](auto& chunks) {
                   Chunk& wp = chunk(chunks, "WPMV");
                   const rt::SectionEntry starts = section(wp, 1);
                   poke(wp, starts.offset + 4 * (starts.count / 2), std::uint32_t{0});
               }, &detail),
               Status::InconsistentIndices);
-    EXPECT_NE(detail.find("pointStart"), std::string::npos) << detail;
+    EXPECT_NE(detail.find("rowStart not monotone"), std::string::npos) << detail;
     // A string reference past the string table.
     EXPECT_EQ(afterEdit([](auto& chunks) {
                   Chunk& meta = chunk(chunks, "META");

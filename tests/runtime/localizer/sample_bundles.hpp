@@ -36,7 +36,8 @@ inline const SampleBundle& sampleBundle(const std::string& name) {
         s.error = "cannot load " + path;
         return s;
     }
-    const MapBuildResult built = buildMapBundle(*loaded.building);
+    // With the grid (off by default): the grid filter's tests use it.
+    const MapBuildResult built = buildMapBundle(*loaded.building, MapBuildOptions{.includeGrid = true});
     if (!built.ok) {
         s.error = "cannot build the bundle of " + path;
         for (const Diagnostic& d : built.diagnostics) s.error += "; " + d.message;

@@ -31,7 +31,9 @@ struct MapBuildOptions {
     double maxEdgeLength = 2.0;         // navigation-mesh refinement bound, metres
     double gridSpacing = 0.25;          // gs, metres: a whole number of centimetres
     double gridVerticalSpacing = 0.05;  // gsz, metres
-    bool includeGrid = true;            // NGRD and WPGV chunks
+    // NGRD and WPGV chunks: off by default, the mesh (NMSH, WPMV) carries what the localizer's
+    // default mesh filter needs; the grid is for TransitionModel::GridRandomWalk.
+    bool includeGrid = false;
     std::string wifiModel = "ldcw";     // a model kind name (wifi/model_kind.hpp)
     bool fitWhenMissing = true;         // fit the model when references exist and no AP has its parameters
     bool empiricFallback = true;        // an AP left without the model but at a known position gets eld-empiric
@@ -40,6 +42,10 @@ struct MapBuildOptions {
     // references or walks.
     bool surveyCorrection = true;
     int predictionThreshold = -100;     // dBm; weaker predictions are not stored
+    // Bytes each prediction chunk (WPMV, WPGV) may take; when the values above the threshold
+    // need more, every point keeps only its strongest K (libfloor/bundle/prediction_chunk.hpp).
+    // 0: no budget. 12 MiB keeps a bundle of ~45 000 mesh vertices within 16 MiB.
+    std::size_t predictionBudgetBytes = std::size_t{12} << 20;
     double predictionHeight = 1.2;      // metres above the walking surface (a phone in the hand)
     bool embedGlb = false;              // GLB3 chunk: the 3D building as binary glTF
 };
@@ -69,8 +75,12 @@ struct MapBuildCounts {
     bool fitted = false;                   // the parameters were fitted during this build
     bool surveyCorrected = false;          // the survey correction is in the predictions (and WSMV/WSGV written)
     std::size_t surveyPlaces = 0;          // survey places the correction learnt from
-    std::size_t meshPredictions = 0;       // stored values (above the threshold)
+    std::size_t meshPredictions = 0;       // stored values (above the threshold, within the budget)
     std::size_t gridPredictions = 0;
+    std::size_t meshPredictionsAboveThreshold = 0;  // before the budget's cap
+    std::size_t gridPredictionsAboveThreshold = 0;
+    std::size_t meshMaxPerPoint = 0;       // the budget's cap K per mesh vertex; 0: none was needed
+    std::size_t gridMaxPerPoint = 0;
     std::size_t beacons = 0;
     std::size_t places = 0;
     std::size_t walls = 0;

@@ -39,13 +39,17 @@ struct QuantizedPredictions {
     std::vector<std::uint32_t> pointStart;  // pointCount + 1 offsets into model/rssi
     std::vector<std::uint16_t> model;       // ascending per point
     std::vector<std::int8_t> rssi;
+    // Per point, what a model not stored there reads as; empty: the threshold everywhere. Set
+    // when only each point's strongest values are kept (capPredictionsPerPoint, libfloor/bundle).
+    std::vector<std::int8_t> absent;
+    std::size_t maxPerPoint = 0;            // that cap; 0: every value ≥ threshold is stored
 };
 
 // Throws std::invalid_argument when the threshold is outside [−128, 127], there are more than
 // 65 535 models, or the sizes do not match.
 QuantizedPredictions quantizePredictions(const std::vector<double>& predictions, std::size_t pointCount,
                                          std::size_t modelCount, int threshold);
-// Dense again, row-major; values not stored read as the threshold.
+// Dense again, row-major; values not stored read as the point's absent value (the threshold).
 std::vector<double> dequantizePredictions(const QuantizedPredictions& quantized);
 
 }  // namespace libfloor
