@@ -5,6 +5,9 @@
 //
 //   bench_bundle            office, museum, generated 5 floors x 100 x 100 m (gs 25 cm and 20 cm)
 //   bench_bundle quick      the two samples only
+//   bench_bundle aps2300    generated 3 floors x 150 x 130 m with 2300 APs, default options: the
+//                           bundle now against the same bundle with format 1.1's predictions (three
+//                           bytes a value, every value above the threshold); ~2.5 min on 2 cores
 #include "common/process_memory.hpp"
 
 #include <libfloor/bundle/map_build.hpp>
@@ -109,6 +112,56 @@ void measure(const std::string& name, const libfloor::Building& building, const 
     std::filesystem::remove(path);
 }
 
+// Payload bytes of a format-1.1 WPMV chunk (layout version 1: header, uint32 point starts,
+// uint16 indices, int8 values, empty strings; 8-byte aligned sections) for these counts.
+std::size_t formatOnePredictionBytes(std::size_t points, std::size_t values) {
+    auto align8 = [](std::size_t n) { return (n + 7) / 8 * 8; };
+    std::size_t at = align8(8 + 5 * 16);
+    at = align8(at + 16);
+    at = align8(at + 4 * (points + 1));
+    at = align8(at + 2 * values);
+    return align8(at + values);
+}
+
+void measureManyAccessPoints() {
+    libfloor::GeneratorOptions generator;
+    generator.floors = 3;
+    generator.width = 150.0;
+    generator.depth = 130.0;
+    generator.accessPoints = 2300;
+    const libfloor::Building building = libfloor::generateBuilding(generator);
+    const libfloor::MapBuildOptions defaults;
+    const auto t0 = Clock::now();
+    const libfloor::MapBuildResult result = libfloor::buildMapBundle(building, defaults);
+    const double seconds = secondsSince(t0);
+    if (!result.ok) {
+        std::printf("generated-3x150x130-2300aps: build FAILED\n");
+        return;
+    }
+    const auto& c = result.counts;
+    std::size_t wpmv = 0;
+    for (const auto& chunk : result.chunks)
+        if (chunk.id == "WPMV") wpmv = chunk.bytes;
+    const std::size_t oldWpmv = formatOnePredictionBytes(c.meshVertices, c.meshPredictionsAboveThreshold);
+    // The other chunks are the same bytes (META one build parameter longer); payloads are 64-byte aligned.
+    const std::size_t oldTotal = result.bundle.size() - wpmv + oldWpmv;
+    auto mib = [](std::size_t bytes) { return static_cast<double>(bytes) / 1048576.0; };
+    std::printf("generated-3x150x130-2300aps: %zu mesh vertices, %zu APs, build %.1f s, peak RSS %.0f MiB\n", c.meshVertices,
+                c.accessPoints, seconds, processStatusMiB("VmHWM:"));
+    std::printf("  chunks:");
+    for (const auto& chunk : result.chunks) std::printf(" %s %.1f KiB;", chunk.id.c_str(), kib(chunk.bytes));
+    std::printf("\n  %-44s %12s %10s %10s %14s\n", "", "bundle", "WPMV", "values", "WPMV B/value");
+    std::printf("  %-44s %8.2f MiB %6.2f MiB %10zu %14.2f\n", "old: format 1.1 predictions, threshold only", mib(oldTotal),
+                mib(oldWpmv), c.meshPredictionsAboveThreshold,
+                static_cast<double>(oldWpmv) / static_cast<double>(std::max<std::size_t>(1, c.meshPredictionsAboveThreshold)));
+    std::printf("  %-44s %8.2f MiB %6.2f MiB %10zu %14.2f\n", "new: compact rows within the 12 MiB budget", mib(result.bundle.size()),
+                mib(wpmv), c.meshPredictions,
+                static_cast<double>(wpmv) / static_cast<double>(std::max<std::size_t>(1, c.meshPredictions)));
+    std::printf("  cap per vertex: %zu strongest APs (0: none needed); the old default also wrote the grid (NGRD, WPGV), "
+                "now off by default\n",
+                c.meshMaxPerPoint);
+}
+
 libfloor::Building sample(const char* relative) {
     auto loaded = libfloor::loadFloorplan(std::string(FLOOR_SOURCE_DIR) + "/" + relative);
     if (!loaded.building) {
@@ -121,8 +174,14 @@ libfloor::Building sample(const char* relative) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::string(argv[1]) == "aps2300") {
+        measureManyAccessPoints();
+        return 0;
+    }
     const bool quick = argc > 1 && std::string(argv[1]) == "quick";
-    const libfloor::MapBuildOptions defaults;
+    // With the grid (off by default since format 2.0): these rows measure it too.
+    libfloor::MapBuildOptions defaults;
+    defaults.includeGrid = true;
     measure("office", sample("samples/office/office.floorplan.json"), defaults);
     measure("museum", sample("samples/museum/museum.floorplan.json"), defaults);
     if (quick) return 0;
