@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
@@ -170,8 +171,10 @@ ExitCode describeBundle(const std::string& path, bool json, Streams& streams) {
     for (const rt::ChunkView& chunk : bundle.container().chunks())
         out << "  " << rt::fourccText(chunk.id).view() << "  v" << chunk.version << "  " << chunk.payload.size() << " bytes\n";
     for (const PredictionBytes& b : predictionBytes) {
-        out << "prediction bytes (" << b.chunk << "): " << b.valueBytes << " of " << b.chunkBytes << " in values, "
-            << formatNumber(b.meanPerAccessPoint) << " per access point on average; the largest:";
+        char mean[32];
+        std::snprintf(mean, sizeof mean, "%.1f", b.meanPerAccessPoint);
+        out << "prediction bytes (" << b.chunk << "): " << b.valueBytes << " of " << b.chunkBytes << " in values, " << mean
+            << " per access point on average; the largest:";
         for (const PredictionBytes::Top& t : b.largest) out << ' ' << t.id << ' ' << t.bytes << " (" << t.values << " values)";
         out << '\n';
     }
