@@ -47,6 +47,7 @@ add_library(floor_runtime STATIC
     src/routing/route_places.cpp
     src/routing/route_profile.cpp
     src/routing/route_search.cpp
+    src/routing/search_graph.cpp
     src/routing/router.cpp
     src/logs/ilc_sensor_events.cpp
     src/logs/ipin_log_reader.cpp

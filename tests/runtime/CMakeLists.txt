@@ -13,6 +13,7 @@ floor_add_test(test_runtime_sensor_logs
 floor_add_test(test_runtime_nav_mesh SOURCES test_nav_mesh_locator.cpp LIBS libfloor::runtime)
 floor_add_test(test_runtime_routing
     SOURCES routing/test_router.cpp routing/test_destination_field.cpp routing/test_route_bundle.cpp
+        routing/test_route_search_graph.cpp
     LIBS libfloor::bundle libfloor::nav libfloor::io libfloor::runtime)
 add_test(NAME runtime.floor_localize_route
     COMMAND ${CMAKE_COMMAND}

@@ -3,6 +3,7 @@
 
 #include "funnel.hpp"
 #include "mesh_points.hpp"
+#include "search_graph.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -70,6 +71,20 @@ Point3 nearestOnSegment(Point3 a, Point3 b, Point3 p) {
     return {a.x + s * dx, a.y + s * dy, a.z + s * (b.z - a.z)};
 }
 
+// The point of segment [a, b] on the way from p to g: where the 2D line p -> g crosses it, or
+// else the end with the shorter detour (z interpolated along the segment).
+Point3 towardsOnSegment(Point3 a, Point3 b, Point3 p, Point3 g) {
+    const double ex = b.x - a.x, ey = b.y - a.y, dx = g.x - p.x, dy = g.y - p.y;
+    const double denominator = ex * dy - ey * dx;
+    if (std::abs(denominator) > 1e-12) {
+        const double s = ((p.x - a.x) * dy - (p.y - a.y) * dx) / denominator;
+        const double t = ((p.x - a.x) * ey - (p.y - a.y) * ex) / denominator;
+        if (s >= 0.0 && s <= 1.0 && t >= 0.0) return {a.x + s * ex, a.y + s * ey, a.z + s * (b.z - a.z)};
+    }
+    auto detour = [&](Point3 x) { return std::hypot(x.x - p.x, x.y - p.y) + std::hypot(g.x - x.x, g.y - x.y); };
+    return detour(a) <= detour(b) ? a : b;
+}
+
 double maxSpeed(const RouterSettings& s, RouteProfile profile) {
     if (profile == RouteProfile::StepFree) return std::max({s.wheelchairSpeed, std::min(s.rampSpeed, s.wheelchairSpeed), 1e-3});
     return std::max({s.walkingSpeed, s.stairSpeed, s.rampSpeed, s.escalatorSpeed, 1e-3});
@@ -104,8 +119,175 @@ bool directionAllows(const Router& router, std::uint32_t from, std::uint32_t to)
     return true;
 }
 
+namespace {
+
+ChannelSearch searchTriangles(const Router& router, const std::vector<bool>& allowed, RouteProfile profile, const NavLocation& start,
+                              const NavLocation& goal);
+
+// Per-polygon search state, reused like SearchState.
+struct PolygonSearchState {
+    std::vector<std::uint32_t> stamp;
+    std::vector<double> cost;
+    std::vector<Point3> entry;
+    std::vector<std::int32_t> parent;
+    std::vector<std::uint8_t> settled;
+    std::vector<std::pair<double, std::uint32_t>> open;  // a binary heap, smallest first
+    std::uint32_t generation = 0;
+
+    void begin(std::size_t n) {
+        if (stamp.size() != n) {
+            stamp.assign(n, 0);
+            cost.resize(n);
+            entry.resize(n);
+            parent.resize(n);
+            settled.resize(n);
+            generation = 0;
+        }
+        if (++generation == 0) {
+            std::fill(stamp.begin(), stamp.end(), 0);
+            generation = 1;
+        }
+        open.clear();
+    }
+    void touch(std::uint32_t p) {
+        if (stamp[p] == generation) return;
+        stamp[p] = generation;
+        cost[p] = kInfinity;
+        settled[p] = 0;
+        parent[p] = -1;
+    }
+    void push(double estimate, std::uint32_t p) {
+        open.emplace_back(estimate, p);
+        std::push_heap(open.begin(), open.end(), std::greater<>());
+    }
+    std::pair<double, std::uint32_t> pop() {
+        std::pop_heap(open.begin(), open.end(), std::greater<>());
+        const auto top = open.back();
+        open.pop_back();
+        return top;
+    }
+};
+
+Point3 toPoint3(const SearchPoint& p) { return {p.x, p.y, p.z}; }
+
+// A* over the convex polygons of the search graph for the corridor, then over the triangles of
+// the corridor for the channel. Costs as over triangles (a stretch is travelled at its ground's
+// speed), but a polygon is crossed in one straight line, and a portal is entered where the way
+// from the polygon's entry point to the goal crosses it (else at its end nearer that way):
+// with polygons that large, the nearest point of the portal would make the costs zigzag.
+ChannelSearch searchPolygons(const Router& router, const std::vector<bool>& allowed, RouteProfile profile, const NavLocation& start,
+                             const NavLocation& goal) {
+    const SearchGraph& graph = router.searchGraph();
+    const RouterSettings& settings = router.settings();
+    thread_local PolygonSearchState state;
+    state.begin(graph.polygonCount());
+    ChannelSearch result;
+
+    const Point3 goalPoint{goal.position.x, goal.position.y, goal.position.z};
+    const std::uint32_t goalPolygon = graph.polygonOf[goal.triangle], startPolygon = graph.polygonOf[start.triangle];
+    const double inverseSpeed = 1.0 / maxSpeed(settings, profile);
+    // Admissible and consistent: from another floor the way passes some floor change first.
+    const std::uint16_t goalFloor = graph.polygonFloor[goalPolygon];
+    thread_local std::vector<double> boxToGoal;
+    boxToGoal.clear();
+    for (const FloorChangeBox& box : graph.floorChanges) boxToGoal.push_back(box.distance(goalPoint.x, goalPoint.y));
+    auto heuristic = [&](Point3 p, std::uint32_t polygon) {
+        const double dx = p.x - goalPoint.x, dy = p.y - goalPoint.y;
+        double horizontal = std::sqrt(dx * dx + dy * dy);
+        if (graph.polygonFloor[polygon] != goalFloor && !boxToGoal.empty()) {
+            double viaChange = kInfinity;
+            for (std::size_t b = 0; b < boxToGoal.size(); ++b)
+                viaChange = std::min(viaChange, graph.floorChanges[b].distance(p.x, p.y) + boxToGoal[b]);
+            horizontal = std::max(horizontal, viaChange);
+        }
+        const double rise = goalPoint.z - p.z;
+        return std::max({horizontal * inverseSpeed, router.verticalTimeBound(rise, profile), router.travelTimeBound(horizontal, rise, profile)});
+    };
+
+    state.touch(startPolygon);
+    state.cost[startPolygon] = 0.0;
+    state.entry[startPolygon] = {start.position.x, start.position.y, start.position.z};
+    state.push(heuristic(state.entry[startPolygon], startPolygon), startPolygon);
+    double bestGoalCost = kInfinity;
+    // The polygon is convex: the straight line to the goal stays on the ground of one kind.
+    if (startPolygon == goalPolygon) bestGoalCost = router.travelTime(goal.triangle, distance3(state.entry[startPolygon], goalPoint), profile);
+
+    auto relax = [&](std::uint32_t from, std::uint32_t to, Point3 entry, double cost) {
+        state.touch(to);
+        if (state.settled[to] || cost >= state.cost[to]) return;
+        state.cost[to] = cost;
+        state.entry[to] = entry;
+        state.parent[to] = static_cast<std::int32_t>(from);
+        if (to == goalPolygon) bestGoalCost = std::min(bestGoalCost, cost + router.travelTime(goal.triangle, distance3(entry, goalPoint), profile));
+        state.push(cost + heuristic(entry, to), to);
+    };
+
+    std::vector<std::uint32_t> settledPolygons;
+    while (!state.open.empty()) {
+        const auto [estimate, p] = state.pop();
+        if (state.settled[p]) continue;
+        if (estimate >= bestGoalCost) break;
+        state.settled[p] = 1;
+        settledPolygons.push_back(p);
+        const Point3 here = state.entry[p];
+        const double costHere = state.cost[p];
+        const std::uint32_t firstTriangle = graph.triangles[graph.firstTriangle[p]];
+        for (std::uint32_t k = graph.firstPortal[p]; k < graph.firstPortal[p + 1]; ++k) {
+            const SearchPortal& portal = graph.portals[k];
+            if (!portal.directionAllows || !allowed[portal.toTriangle]) continue;
+            if (state.stamp[portal.toPolygon] == state.generation && state.settled[portal.toPolygon]) continue;
+            const Point3 entry = towardsOnSegment(toPoint3(portal.right), toPoint3(portal.left), here, goalPoint);
+            const double cost = costHere + router.travelTime(firstTriangle, distance3(here, entry), profile);
+            relax(p, portal.toPolygon, entry, cost);
+        }
+        for (std::uint32_t k = graph.firstLink[p]; k < graph.firstLink[p + 1]; ++k) {
+            const SearchElevatorLink& searchLink = graph.links[k];
+            const Router::ElevatorLink& link = router.elevatorLinks(searchLink.fromTriangle)[searchLink.link];
+            if (!allowed[link.toTriangle]) continue;
+            const NavLocation from = router.stopAnchor(link.fromStop), to = router.stopAnchor(link.toStop);
+            const Point3 boarding{from.position.x, from.position.y, from.position.z};
+            const double cost = costHere + router.travelTime(firstTriangle, distance3(here, boarding), profile) +
+                                router.elevatorTime(link.fromStop, link.toStop);
+            relax(p, graph.polygonOf[link.toTriangle], {to.position.x, to.position.y, to.position.z}, cost);
+        }
+    }
+    if (bestGoalCost == kInfinity || state.stamp[goalPolygon] != state.generation) {
+        // The explanations want the triangles the search reached.
+        for (std::uint32_t p : settledPolygons)
+            for (std::uint32_t k = graph.firstTriangle[p]; k < graph.firstTriangle[p + 1]; ++k) result.reached.push_back(graph.triangles[k]);
+        return result;
+    }
+
+    // The corridor: the polygons from the start to the goal and those beside them (a polygon
+    // path may pass an inner vertex on the side the shortest way does not; the neighbours hold
+    // the other side). The triangle search in it picks the channel as it always did.
+    thread_local std::vector<bool> corridor;
+    corridor.assign(allowed.size(), false);
+    auto addPolygon = [&](std::uint32_t polygon) {
+        for (std::uint32_t k = graph.firstTriangle[polygon]; k < graph.firstTriangle[polygon + 1]; ++k)
+            corridor[graph.triangles[k]] = allowed[graph.triangles[k]];
+    };
+    for (std::int32_t p = static_cast<std::int32_t>(goalPolygon); p >= 0; p = state.parent[static_cast<std::size_t>(p)]) {
+        const auto polygon = static_cast<std::uint32_t>(p);
+        addPolygon(polygon);
+        for (std::uint32_t k = graph.firstPortal[polygon]; k < graph.firstPortal[polygon + 1]; ++k) addPolygon(graph.portals[k].toPolygon);
+        if (polygon == startPolygon) break;
+    }
+    return searchTriangles(router, corridor, profile, start, goal);
+}
+
+}  // namespace
+
 ChannelSearch searchChannel(const Router& router, const std::vector<bool>& allowed, RouteProfile profile,
                             const NavLocation& start, const NavLocation& goal) {
+    if (router.settings().searchGraph == RouteSearchGraph::ConvexPolygons) return searchPolygons(router, allowed, profile, start, goal);
+    return searchTriangles(router, allowed, profile, start, goal);
+}
+
+namespace {
+
+ChannelSearch searchTriangles(const Router& router, const std::vector<bool>& allowed, RouteProfile profile, const NavLocation& start,
+                              const NavLocation& goal) {
     const NavMeshView& mesh = router.map().mesh;
     const RouterSettings& settings = router.settings();
     thread_local SearchState state;
@@ -201,5 +383,7 @@ ChannelSearch searchChannel(const Router& router, const std::vector<bool>& allow
     std::reverse(result.channel.begin(), result.channel.end());
     return result;
 }
+
+}  // namespace
 
 }  // namespace libfloor::rt::detail

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// A* over the triangles of the navigation mesh (thesis 3.6.3 step 1: the channel). A triangle
-// is entered at the point of its (clearance-shrunk) portal nearest to where the previous one
-// was entered, so the costs follow the later string-pulled path closely; costs are seconds.
+// A* for the channel of triangles (thesis 3.6.3 step 1). Over triangles, a triangle is entered
+// at the point of its (clearance-shrunk) portal nearest to where the previous one was entered,
+// so the costs follow the later string-pulled path closely; costs are seconds. By default a
+// first A* over the router's convex polygons (search_graph.hpp) finds the corridor, and the
+// triangle search runs inside it; RouteSearchGraph::Triangles searches all triangles.
 
 #include <libfloor_rt/routing/router.hpp>
 

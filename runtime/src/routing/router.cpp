@@ -5,6 +5,7 @@
 #include "route_failure.hpp"
 #include "route_search.hpp"
 #include "mesh_points.hpp"
+#include "search_graph.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -230,7 +231,19 @@ Router::Router(RoutingMap map, RouterSettings settings)
                 m_links[m_stopAnchor[s].triangle].push_back(
                     {m_stopAnchor[o].triangle, static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(o)});
     }
+    double maxRideRise = 0.0;
+    for (const auto& links : m_links)
+        for (const ElevatorLink& link : links)
+            maxRideRise = std::max(maxRideRise, std::abs(stopAnchor(link.toStop).position.z - stopAnchor(link.fromStop).position.z));
+    for (RouteProfile profile : {RouteProfile::Default, RouteProfile::StepFree, RouteProfile::AvoidEscalators})
+        m_timeBound[static_cast<std::size_t>(profile)] = timeBoundOf(profile, maxRideRise);
+
+    // Last: it reads the boundary vertices, directions and elevator links set up above.
+    if (m_settings.searchGraph == RouteSearchGraph::ConvexPolygons)
+        m_searchGraph = std::make_shared<const detail::SearchGraph>(detail::buildSearchGraph(*this));
 }
+
+std::size_t Router::searchPolygonCount() const noexcept { return m_searchGraph ? m_searchGraph->polygonCount() : 0; }
 
 std::int64_t Router::elementIndex(std::string_view id) const noexcept {
     for (std::size_t i = 0; i < m_map.elements.size(); ++i)
@@ -284,6 +297,56 @@ double Router::verticalTimeBound(double rise, RouteProfile profile) const noexce
     if (!m_map.mesh.elevatorStops.empty())
         bound = std::min(bound, m_settings.elevatorWaitTime + m_settings.elevatorStopTime + rise / std::max(m_settings.elevatorSpeed, 1e-3));
     return std::isfinite(bound) ? bound : 0.0;
+}
+
+// The largest seconds per metre of height mu with lambda * h + mu * c <= 1 for a way of moving
+// at `speed` along slopes up to asin(maxSine): h = speed cos(a), c = speed sin(a).
+double risePace(double speed, double maxSine, double lambda) {
+    if (speed <= 0.0 || maxSine <= 1e-9) return std::numeric_limits<double>::infinity();  // cannot climb
+    const double maxCos = std::sqrt(std::max(0.0, 1.0 - maxSine * maxSine));
+    auto fits = [&](double mu) {
+        // The largest lambda cos(a) + mu sin(a) over a in [0, amax].
+        const double peak = std::atan2(mu, lambda) <= std::asin(std::min(1.0, maxSine)) ? std::hypot(lambda, mu) : lambda * maxCos + mu * maxSine;
+        return speed * peak <= 1.0;
+    };
+    double low = 0.0, high = 1.0 / (speed * maxSine);
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (low + high);
+        (fits(mid) ? low : high) = mid;
+    }
+    return low;
+}
+
+Router::TimeBound Router::timeBoundOf(RouteProfile profile, double maxRideRise) const noexcept {
+    const bool stepFree = profile == RouteProfile::StepFree;
+    TimeBound bound;
+    double fastest = stepFree ? m_settings.wheelchairSpeed : std::max({m_settings.walkingSpeed, m_settings.stairSpeed, m_settings.rampSpeed, m_settings.escalatorSpeed});
+    fastest = std::max({fastest, stepFree ? std::min(m_settings.rampSpeed, m_settings.wheelchairSpeed) : 0.0, 1e-3});
+    bound.perMetre = 1.0 / fastest;
+    double mu = std::numeric_limits<double>::infinity();
+    if (!stepFree) mu = std::min(mu, risePace(m_settings.stairSpeed, m_stairSlopeSine, bound.perMetre));
+    if (!stepFree && profile != RouteProfile::AvoidEscalators) mu = std::min(mu, risePace(m_settings.escalatorSpeed, m_escalatorSlopeSine, bound.perMetre));
+    mu = std::min(mu, risePace(stepFree ? std::min(m_settings.rampSpeed, m_settings.wheelchairSpeed) : m_settings.rampSpeed, m_rampSlopeSine, bound.perMetre));
+    bound.elevators = maxRideRise > 0.0;
+    const double riding = 1.0 / std::max(m_settings.elevatorSpeed, 1e-3);
+    bound.rideFixed = m_settings.elevatorWaitTime + m_settings.elevatorStopTime;
+    if (bound.elevators) {
+        bound.perRiseRiding = std::min(mu, riding);
+        // Without counting the wait, a ride must still never cost less than the bound drops by.
+        mu = std::min(mu, bound.rideFixed / maxRideRise + riding);
+    }
+    bound.perRise = std::isfinite(mu) ? mu : 0.0;
+    return bound;
+}
+
+double Router::travelTimeBound(double horizontal, double rise, RouteProfile profile) const noexcept {
+    const std::size_t index = static_cast<std::size_t>(profile);
+    if (index >= 3) return 0.0;
+    const TimeBound& b = m_timeBound[index];
+    rise = std::abs(rise);
+    double bound = b.perMetre * horizontal + b.perRise * rise;
+    if (b.elevators && rise >= 1e-3) bound = std::min(bound, b.rideFixed + b.perMetre * horizontal + b.perRiseRiding * rise);
+    return bound;
 }
 
 double Router::elevatorTime(std::uint32_t fromStop, std::uint32_t toStop) const noexcept {

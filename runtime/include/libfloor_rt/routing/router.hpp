@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// Routes on the navigation mesh (thesis 3.6.3): A* over triangles, crossing their shared edges
-// (portals), across floors on stairs, ramps and escalators (shared edges) and elevators (links
-// between the cabin triangles of their stops); then string pulling (the funnel algorithm) over
-// the channel of triangles, with every portal shrunk by a clearance at its wall ends so that the
-// path keeps off walls and corners. Costs are travel times: walking speed on floors, slower on
-// stairs, riding speed on escalators, waiting plus ride time in elevators.
+// Routes on the navigation mesh (thesis 3.6.3): A* over convex polygons merged from the
+// triangles at set-up, crossing their shared edges (portals), across floors on stairs, ramps
+// and escalators (shared edges) and elevators (links between the cabin triangles of their
+// stops); then string pulling (the funnel algorithm) over the channel of triangles inside those
+// polygons, with every portal shrunk by a clearance at its wall ends so that the path keeps off
+// walls and corners. Costs are travel times: walking speed on floors, slower on stairs, riding
+// speed on escalators, waiting plus ride time in elevators.
 //
 // The router works on a NavMeshView plus the element table (what each NavTriangle::element is),
 // so it runs on a MapBundle as well as on a mesh built with libfloor in a test. It owns only
@@ -19,6 +20,7 @@
 #include <libfloor_rt/routing/route_profile.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,6 +34,10 @@ enum class TravelDirection : std::uint8_t {
     UpOnly = 1,    // from the lower floor to the upper floor
     DownOnly = 2,
 };
+
+namespace detail {
+struct SearchGraph;
+}
 
 // Everything the router reads about a building besides the mesh arrays.
 struct RoutingMap {
@@ -47,6 +53,15 @@ TravelDirection travelDirectionOf(const NavElement& element) noexcept;
 // The routing map of an opened bundle (mesh viewed in place, elements and floor names copied).
 RoutingMap routingMapOf(const MapBundle& bundle);
 
+// What A* searches for the channel of triangles the path is pulled through.
+enum class RouteSearchGraph : std::uint8_t {
+    // Convex polygons merged from the triangles at set-up (routing/search_graph.hpp): about a
+    // quarter of the nodes, each crossed in one straight line.
+    ConvexPolygons = 0,
+    // The triangles themselves, the former search; kept for benchmarks/routing to compare with.
+    Triangles = 1,
+};
+
 // Speeds and times; defaults from the thesis where it has them (1.4 m/s walking, L4624;
 // about 0.55 m/s on stairs, L5897), the rest are common planning values.
 struct RouterSettings {
@@ -60,6 +75,7 @@ struct RouterSettings {
     double elevatorStopTime = 8.0;     // s, doors and acceleration per ride
     double clearance = 0.2;            // m kept from walls and corners on top of the mesh's own erosion
     double snapDistance = 1.5;         // m, how far an endpoint may be off the mesh and still be used
+    RouteSearchGraph searchGraph = RouteSearchGraph::ConvexPolygons;
 };
 
 // Where a route starts or ends: a point on a floor. z is optional; without it the point is put
@@ -157,6 +173,13 @@ public:
     // on the steepest slope of the mesh at its speed, or by elevator with its fixed times (A*'s
     // heuristic for routes across floors).
     double verticalTimeBound(double rise, RouteProfile profile) const noexcept;
+    // A sharper lower bound of the seconds for a way of at least `horizontal` metres seen from
+    // above and `rise` metres up or down, under a profile: every way of moving (walking, a stair
+    // at up to its steepest slope, an escalator, a ramp, an elevator ride) covers ground and
+    // height at rates that bound what a second can buy of both together (linear programming
+    // duality), and a way that rides an elevator waits at least once. Consistent for A*: a step
+    // never costs less than the bound drops by.
+    double travelTimeBound(double horizontal, double rise, RouteProfile profile) const noexcept;
 
     struct ElevatorLink {
         std::uint32_t toTriangle;   // the anchor triangle of the other stop
@@ -171,6 +194,9 @@ public:
     bool hasOneWayElements() const noexcept { return m_hasOneWay; }
     // Vertices on the mesh boundary (touching an edge without neighbour): corners to keep clear of.
     bool isBoundaryVertex(std::uint32_t vertex) const noexcept { return m_boundaryVertex[vertex]; }
+    // The convex polygons A* searches (set up only with RouteSearchGraph::ConvexPolygons).
+    const detail::SearchGraph& searchGraph() const noexcept { return *m_searchGraph; }
+    std::size_t searchPolygonCount() const noexcept;
 
 private:
     std::string m_mapError;  // declared before m_map: set while m_map is checked
@@ -187,6 +213,15 @@ private:
     // Usable triangles per profile without closures: [profile][allowRestricted].
     std::vector<bool> m_usable[3][2];
     std::vector<NavLocation> m_stopAnchor;           // per elevator stop
+    // travelTimeBound per profile: seconds per metre seen from above and per metre of height,
+    // without an elevator ride and with one (plus its fixed time).
+    struct TimeBound {
+        double perMetre = 0.0, perRise = 0.0, perRiseRiding = 0.0, rideFixed = 0.0;
+        bool elevators = false;
+    };
+    TimeBound m_timeBound[3];
+    TimeBound timeBoundOf(RouteProfile profile, double maxRideRise) const noexcept;
+    std::shared_ptr<const detail::SearchGraph> m_searchGraph;  // shared by copies of the router
 };
 
 }  // namespace libfloor::rt
