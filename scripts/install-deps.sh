@@ -10,6 +10,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtbb-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # bench_routing_vs_detour only (zlib licence; never linked into the runtime)
+  librecast-dev
   # editor (Qt 6) and its screenshots
   qt6-base-dev qt6-base-dev-tools qt6-pdf-dev libqt6opengl6-dev libgl-dev
   xvfb xauth
