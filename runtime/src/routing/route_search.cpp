@@ -81,7 +81,8 @@ Point3 towardsOnSegment(Point3 a, Point3 b, Point3 p, Point3 g) {
         const double t = ((p.x - a.x) * ey - (p.y - a.y) * ex) / denominator;
         if (s >= 0.0 && s <= 1.0 && t >= 0.0) return {a.x + s * ex, a.y + s * ey, a.z + s * (b.z - a.z)};
     }
-    auto detour = [&](Point3 x) { return std::hypot(x.x - p.x, x.y - p.y) + std::hypot(g.x - x.x, g.y - x.y); };
+    auto length = [](double dx, double dy) { return std::sqrt(dx * dx + dy * dy); };  // hypot is slow
+    auto detour = [&](Point3 x) { return length(x.x - p.x, x.y - p.y) + length(g.x - x.x, g.y - x.y); };
     return detour(a) <= detour(b) ? a : b;
 }
 
@@ -232,12 +233,13 @@ ChannelSearch searchPolygons(const Router& router, const std::vector<bool>& allo
         const Point3 here = state.entry[p];
         const double costHere = state.cost[p];
         const std::uint32_t firstTriangle = graph.triangles[graph.firstTriangle[p]];
+        const double pace = router.travelTime(firstTriangle, 1.0, profile);  // seconds per metre, one for the polygon
         for (std::uint32_t k = graph.firstPortal[p]; k < graph.firstPortal[p + 1]; ++k) {
             const SearchPortal& portal = graph.portals[k];
             if (!portal.directionAllows || !allowed[portal.toTriangle]) continue;
             if (state.stamp[portal.toPolygon] == state.generation && state.settled[portal.toPolygon]) continue;
             const Point3 entry = towardsOnSegment(toPoint3(portal.right), toPoint3(portal.left), here, goalPoint);
-            const double cost = costHere + router.travelTime(firstTriangle, distance3(here, entry), profile);
+            const double cost = costHere + pace * distance3(here, entry);
             relax(p, portal.toPolygon, entry, cost);
         }
         for (std::uint32_t k = graph.firstLink[p]; k < graph.firstLink[p + 1]; ++k) {
