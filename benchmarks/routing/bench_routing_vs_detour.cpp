@@ -8,6 +8,8 @@
 // start/goal pairs (sampled by area on our mesh), and how many cross-floor pairs were connected.
 // Our router runs twice: on its search graph of convex polygons (what Router uses) and on the
 // former search over the triangles (RouteSearchGraph::Triangles), so old and new come from one run.
+// Query times are the thread's CPU time (CLOCK_THREAD_CPUTIME_ID): on a machine shared with
+// builds, wall time puts the scheduler's time slices into the p95. Build times are wall time.
 //
 // Usage: bench_routing_vs_detour [PAIRS]   (default 1000)
 #include "detour_reference.hpp"
@@ -30,12 +32,19 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace libfloor;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
 double uniform(std::mt19937_64& random) { return static_cast<double>(random() >> 11) * 0x1.0p-53; }
 
 double percentile(std::vector<double> values, double q) {
@@ -70,9 +79,9 @@ QueryFigures routeOurs(const rt::Router& router, const std::vector<Pair>& pairs)
         rt::RouteQuery q;
         q.from = {p.from.position.x, p.from.position.y, p.fromFloor, p.from.position.z};
         q.to = {p.to.position.x, p.to.position.y, p.toFloor, p.to.position.z};
-        const auto t0 = Clock::now();
+        const double t0 = threadCpuSeconds();
         const rt::RouteResult r = router.route(q);
-        figures.milliseconds.push_back(secondsSince(t0) * 1e3);
+        figures.milliseconds.push_back((threadCpuSeconds() - t0) * 1e3);
         figures.crossFloor += p.crossFloor() ? 1 : 0;
         if (!r.ok()) continue;
         ++figures.connected;
@@ -85,10 +94,10 @@ QueryFigures routeOurs(const rt::Router& router, const std::vector<Pair>& pairs)
 QueryFigures routeDetour(bench::DetourReference& detour, const std::vector<Pair>& pairs) {
     QueryFigures figures;
     for (const Pair& p : pairs) {
-        const auto t0 = Clock::now();
+        const double t0 = threadCpuSeconds();
         const bench::DetourPath path = detour.findPath(p.from.position.x, p.from.position.y, p.from.position.z, p.to.position.x,
                                                        p.to.position.y, p.to.position.z);
-        figures.milliseconds.push_back(secondsSince(t0) * 1e3);
+        figures.milliseconds.push_back((threadCpuSeconds() - t0) * 1e3);
         figures.crossFloor += p.crossFloor() ? 1 : 0;
         if (!path.found) continue;
         ++figures.connected;
