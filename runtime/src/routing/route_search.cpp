@@ -81,7 +81,7 @@ Point3 towardsOnSegment(Point3 a, Point3 b, Point3 p, Point3 g) {
         const double t = ((p.x - a.x) * ey - (p.y - a.y) * ex) / denominator;
         if (s >= 0.0 && s <= 1.0 && t >= 0.0) return {a.x + s * ex, a.y + s * ey, a.z + s * (b.z - a.z)};
     }
-    auto length = [](double dx, double dy) { return std::sqrt(dx * dx + dy * dy); };  // hypot is slow
+    auto length = [](double u, double v) { return std::sqrt(u * u + v * v); };  // hypot is slow
     auto detour = [&](Point3 x) { return length(x.x - p.x, x.y - p.y) + length(g.x - x.x, g.y - x.y); };
     return detour(a) <= detour(b) ? a : b;
 }
@@ -187,40 +187,67 @@ ChannelSearch searchPolygons(const Router& router, const std::vector<bool>& allo
     const Point3 goalPoint{goal.position.x, goal.position.y, goal.position.z};
     const std::uint32_t goalPolygon = graph.polygonOf[goal.triangle], startPolygon = graph.polygonOf[start.triangle];
     const double inverseSpeed = 1.0 / maxSpeed(settings, profile);
-    // Admissible and consistent: from another floor the way passes some floor change first.
+    // Admissible and consistent: from another floor the way passes some floor change, walking on
+    // this floor to its nearest floor change first and on the destination's floor from its last.
     const std::uint16_t goalFloor = graph.polygonFloor[goalPolygon];
     thread_local std::vector<double> boxToGoal;
     boxToGoal.clear();
     for (const FloorChangeBox& box : graph.floorChanges) boxToGoal.push_back(box.distance(goalPoint.x, goalPoint.y));
-    auto heuristic = [&](Point3 p, std::uint32_t polygon) {
+    // On the destination's floor, the way from its nearest floor change to the destination: out
+    // of its polygon by a portal, or straight to an elevator anchor in the polygon itself.
+    double goalFromChange = kInfinity;
+    for (std::uint32_t k = graph.firstPortal[goalPolygon]; k < graph.firstPortal[goalPolygon + 1]; ++k) {
+        const SearchPortal& portal = graph.portals[k];
+        const Point3 near = nearestOnSegment(toPoint3(portal.right), toPoint3(portal.left), goalPoint);
+        goalFromChange = std::min(goalFromChange, std::sqrt((near.x - goalPoint.x) * (near.x - goalPoint.x) + (near.y - goalPoint.y) * (near.y - goalPoint.y)) +
+                                                      static_cast<double>(graph.toFloorChange[k]));
+    }
+    for (std::uint32_t k = graph.firstLink[goalPolygon]; k < graph.firstLink[goalPolygon + 1]; ++k) {
+        const SearchElevatorLink& searchLink = graph.links[k];
+        const NavLocation anchor = router.stopAnchor(router.elevatorLinks(searchLink.fromTriangle)[searchLink.link].fromStop);
+        goalFromChange = std::min(goalFromChange, std::sqrt((anchor.position.x - goalPoint.x) * (anchor.position.x - goalPoint.x) +
+                                                            (anchor.position.y - goalPoint.y) * (anchor.position.y - goalPoint.y)));
+    }
+    // `portal`: the one the polygon was entered by, or -1 (the start, an elevator's arrival).
+    auto heuristic = [&](Point3 p, std::uint32_t polygon, std::int32_t portal) {
         const double dx = p.x - goalPoint.x, dy = p.y - goalPoint.y;
         double horizontal = std::sqrt(dx * dx + dy * dy);
-        if (graph.polygonFloor[polygon] != goalFloor && !boxToGoal.empty()) {
-            double viaChange = kInfinity;
-            for (std::size_t b = 0; b < boxToGoal.size(); ++b)
-                viaChange = std::min(viaChange, graph.floorChanges[b].distance(p.x, p.y) + boxToGoal[b]);
-            horizontal = std::max(horizontal, viaChange);
-        }
         const double rise = goalPoint.z - p.z;
-        return std::max({horizontal * inverseSpeed, router.verticalTimeBound(rise, profile), router.travelTimeBound(horizontal, rise, profile)});
+        double onFloor = 0.0;  // the ways on this floor and on the destination's to a floor change
+        if (graph.polygonFloor[polygon] != goalFloor && !boxToGoal.empty()) {
+            double viaChange = kInfinity, fromChange = kInfinity;
+            for (std::size_t b = 0; b < boxToGoal.size(); ++b) {
+                viaChange = std::min(viaChange, graph.floorChanges[b].distance(p.x, p.y) + boxToGoal[b]);
+                fromChange = std::min(fromChange, boxToGoal[b]);
+            }
+            horizontal = std::max(horizontal, viaChange);
+            // Walked here to the first floor change, and from it at least the farther of the
+            // destination floor's own way and the straight line.
+            if (portal >= 0 && std::isfinite(goalFromChange))
+                onFloor = router.travelTimeBound(static_cast<double>(graph.toFloorChange[static_cast<std::size_t>(portal)]) +
+                                                     std::max(goalFromChange, fromChange),
+                                                 rise, profile);
+        }
+        return std::max({horizontal * inverseSpeed, router.verticalTimeBound(rise, profile), router.travelTimeBound(horizontal, rise, profile),
+                         onFloor});
     };
 
     state.touch(startPolygon);
     state.cost[startPolygon] = 0.0;
     state.entry[startPolygon] = {start.position.x, start.position.y, start.position.z};
-    state.push(heuristic(state.entry[startPolygon], startPolygon), startPolygon);
+    state.push(heuristic(state.entry[startPolygon], startPolygon, -1), startPolygon);
     double bestGoalCost = kInfinity;
     // The polygon is convex: the straight line to the goal stays on the ground of one kind.
     if (startPolygon == goalPolygon) bestGoalCost = router.travelTime(goal.triangle, distance3(state.entry[startPolygon], goalPoint), profile);
 
-    auto relax = [&](std::uint32_t from, std::uint32_t to, Point3 entry, double cost) {
+    auto relax = [&](std::uint32_t from, std::uint32_t to, Point3 entry, double cost, std::int32_t portal) {
         state.touch(to);
         if (state.settled[to] || cost >= state.cost[to]) return;
         state.cost[to] = cost;
         state.entry[to] = entry;
         state.parent[to] = static_cast<std::int32_t>(from);
         if (to == goalPolygon) bestGoalCost = std::min(bestGoalCost, cost + router.travelTime(goal.triangle, distance3(entry, goalPoint), profile));
-        state.push(cost + heuristic(entry, to), to);
+        state.push(cost + heuristic(entry, to, portal), to);
     };
 
     std::vector<std::uint32_t> settledPolygons;
@@ -240,7 +267,7 @@ ChannelSearch searchPolygons(const Router& router, const std::vector<bool>& allo
             if (state.stamp[portal.toPolygon] == state.generation && state.settled[portal.toPolygon]) continue;
             const Point3 entry = towardsOnSegment(toPoint3(portal.right), toPoint3(portal.left), here, goalPoint);
             const double cost = costHere + pace * distance3(here, entry);
-            relax(p, portal.toPolygon, entry, cost);
+            relax(p, portal.toPolygon, entry, cost, static_cast<std::int32_t>(k));
         }
         for (std::uint32_t k = graph.firstLink[p]; k < graph.firstLink[p + 1]; ++k) {
             const SearchElevatorLink& searchLink = graph.links[k];
@@ -250,7 +277,7 @@ ChannelSearch searchPolygons(const Router& router, const std::vector<bool>& allo
             const Point3 boarding{from.position.x, from.position.y, from.position.z};
             const double cost = costHere + router.travelTime(firstTriangle, distance3(here, boarding), profile) +
                                 router.elevatorTime(link.fromStop, link.toStop);
-            relax(p, graph.polygonOf[link.toTriangle], {to.position.x, to.position.y, to.position.z}, cost);
+            relax(p, graph.polygonOf[link.toTriangle], {to.position.x, to.position.y, to.position.z}, cost, -1);
         }
     }
     if (bestGoalCost == kInfinity || state.stamp[goalPolygon] != state.generation) {

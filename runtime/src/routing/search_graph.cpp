@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <limits>
 #include <numeric>
+#include <queue>
 #include <tuple>
 
 namespace libfloor::rt::detail {
@@ -93,6 +95,70 @@ std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t t) {
         t = parent[t];
     }
     return t;
+}
+
+double pointToSegment2(double px, double py, const SearchPoint& a, const SearchPoint& b) {
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const double s = len2 > 0.0 ? std::clamp(((px - a.x) * dx + (py - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    const double ex = a.x + s * dx - px, ey = a.y + s * dy - py;
+    return std::sqrt(ex * ex + ey * ey);
+}
+
+// The 2D distance between two segments (0 when they cross).
+double segmentToSegment(const SearchPoint& a, const SearchPoint& b, const SearchPoint& c, const SearchPoint& d) {
+    auto orient = [](const SearchPoint& p, const SearchPoint& q, const SearchPoint& r) {
+        return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+    };
+    const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+    if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return 0.0;
+    return std::min({pointToSegment2(a.x, a.y, c, d), pointToSegment2(b.x, b.y, c, d), pointToSegment2(c.x, c.y, a, b),
+                     pointToSegment2(d.x, d.y, a, b)});
+}
+
+// Nodes are the portals; a portal into polygon Q leads to every portal out of Q at the distance
+// between the two segments (a lower bound of any way across the convex Q), and the portals
+// back from Q sit on the same edge. Shrunk portals: the searches cross only those.
+std::vector<float> distancesToFloorChanges(const Router& router, const SearchGraph& graph) {
+    const NavMeshView& mesh = router.map().mesh;
+    const std::size_t n = graph.portals.size();
+    std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    auto offer = [&](std::uint32_t k, double d) {
+        if (d < distance[k]) {
+            distance[k] = d;
+            open.push({d, k});
+        }
+    };
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const SearchPortal& portal = graph.portals[k];
+        if (mesh.triangles[portal.fromTriangle].floor != mesh.triangles[portal.toTriangle].floor) offer(k, 0.0);
+    }
+    for (const SearchElevatorLink& searchLink : graph.links) {
+        const Router::ElevatorLink& link = router.elevatorLinks(searchLink.fromTriangle)[searchLink.link];
+        for (std::uint32_t stop : {link.fromStop, link.toStop}) {
+            const NavLocation anchor = router.stopAnchor(stop);
+            const std::uint32_t polygon = graph.polygonOf[anchor.triangle];
+            for (std::uint32_t k = graph.firstPortal[polygon]; k < graph.firstPortal[polygon + 1]; ++k)
+                offer(k, pointToSegment2(anchor.position.x, anchor.position.y, graph.portals[k].right, graph.portals[k].left));
+        }
+    }
+    while (!open.empty()) {
+        const auto [d, k] = open.top();
+        open.pop();
+        if (d > distance[k]) continue;
+        const SearchPortal& in = graph.portals[k];
+        const std::uint32_t q = in.toPolygon;
+        for (std::uint32_t j = graph.firstPortal[q]; j < graph.firstPortal[q + 1]; ++j) {
+            const SearchPortal& out = graph.portals[j];
+            offer(j, d + segmentToSegment(in.right, in.left, out.right, out.left));
+        }
+    }
+    std::vector<float> result(n);
+    // Rounded down to float, so the bound stays a bound.
+    for (std::size_t k = 0; k < n; ++k)
+        result[k] = std::isfinite(distance[k]) ? std::nextafter(static_cast<float>(distance[k]), 0.0f) : std::numeric_limits<float>::infinity();
+    return result;
 }
 
 }  // namespace
@@ -239,6 +305,7 @@ SearchGraph buildSearchGraph(const Router& router) {
         }
     }
     for (const auto& [key, box] : boxes) graph.floorChanges.push_back(box);
+    graph.toFloorChange = distancesToFloorChanges(router, graph);
     return graph;
 }
 

@@ -64,6 +64,10 @@ struct SearchGraph {
     std::vector<SearchElevatorLink> links;
     std::vector<std::uint16_t> polygonFloor;   // per polygon
     std::vector<FloorChangeBox> floorChanges;
+    // Per portal: the shortest way on its floor (metres seen from above, never more) from it to
+    // the nearest floor change (an edge between floors or an elevator stop's anchor). A way to
+    // another floor walks at least that far first; Dijkstra over the portals at set-up.
+    std::vector<float> toFloorChange;
 
     std::size_t polygonCount() const { return firstTriangle.empty() ? 0 : firstTriangle.size() - 1; }
 };
