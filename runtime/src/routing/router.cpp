@@ -299,6 +299,8 @@ double Router::verticalTimeBound(double rise, RouteProfile profile) const noexce
     return std::isfinite(bound) ? bound : 0.0;
 }
 
+namespace {
+
 // The largest seconds per metre of height mu with lambda * h + mu * c <= 1 for a way of moving
 // at `speed` along slopes up to asin(maxSine): h = speed cos(a), c = speed sin(a).
 double risePace(double speed, double maxSine, double lambda) {
@@ -316,6 +318,8 @@ double risePace(double speed, double maxSine, double lambda) {
     }
     return low;
 }
+
+}  // namespace
 
 Router::TimeBound Router::timeBoundOf(RouteProfile profile, double maxRideRise) const noexcept {
     const bool stepFree = profile == RouteProfile::StepFree;

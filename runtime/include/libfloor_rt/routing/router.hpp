@@ -2,11 +2,11 @@
 #pragma once
 
 // Routes on the navigation mesh (thesis 3.6.3): A* over convex polygons merged from the
-// triangles at set-up, crossing their shared edges (portals), across floors on stairs, ramps
-// and escalators (shared edges) and elevators (links between the cabin triangles of their
-// stops); then string pulling (the funnel algorithm) over the channel of triangles inside those
-// polygons, with every portal shrunk by a clearance at its wall ends so that the path keeps off
-// walls and corners. Costs are travel times: walking speed on floors, slower on stairs, riding
+// triangles at set-up finds a corridor, A* over the corridor's triangles the channel, crossing
+// shared edges (portals), across floors on stairs, ramps and escalators (shared edges) and
+// elevators (links between the cabin triangles of their stops); then string pulling (the funnel
+// algorithm) over the channel, with every portal shrunk by a clearance at its wall ends so that
+// the path keeps off walls and corners. Costs are travel times: walking speed on floors, slower on stairs, riding
 // speed on escalators, waiting plus ride time in elevators.
 //
 // The router works on a NavMeshView plus the element table (what each NavTriangle::element is),
@@ -55,10 +55,10 @@ RoutingMap routingMapOf(const MapBundle& bundle);
 
 // What A* searches for the channel of triangles the path is pulled through.
 enum class RouteSearchGraph : std::uint8_t {
-    // Convex polygons merged from the triangles at set-up (routing/search_graph.hpp): about a
-    // quarter of the nodes, each crossed in one straight line.
+    // Convex polygons merged from the triangles at set-up (routing/search_graph.hpp), under a
+    // third of the nodes, for the corridor; then the triangles inside it for the channel.
     ConvexPolygons = 0,
-    // The triangles themselves, the former search; kept for benchmarks/routing to compare with.
+    // All triangles, the former search; kept for benchmarks/routing to compare with.
     Triangles = 1,
 };
 
