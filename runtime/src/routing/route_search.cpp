@@ -215,16 +215,19 @@ ChannelSearch searchPolygons(const Router& router, const std::vector<bool>& allo
         const double rise = goalPoint.z - p.z;
         double onFloor = 0.0;  // the ways on this floor and on the destination's to a floor change
         if (graph.polygonFloor[polygon] != goalFloor && !boxToGoal.empty()) {
-            double viaChange = kInfinity, fromChange = kInfinity;
+            double viaChange = kInfinity, toChange = kInfinity, fromChange = kInfinity;
             for (std::size_t b = 0; b < boxToGoal.size(); ++b) {
-                viaChange = std::min(viaChange, graph.floorChanges[b].distance(p.x, p.y) + boxToGoal[b]);
+                const double here = graph.floorChanges[b].distance(p.x, p.y);
+                viaChange = std::min(viaChange, here + boxToGoal[b]);
+                toChange = std::min(toChange, here);
                 fromChange = std::min(fromChange, boxToGoal[b]);
             }
             horizontal = std::max(horizontal, viaChange);
-            // Walked here to the first floor change, and from it at least the farther of the
-            // destination floor's own way and the straight line.
+            // Walked here to the first floor change (the portal Dijkstra's way, or the straight
+            // line where that is longer), and from it at least the farther of the destination
+            // floor's own way and the straight line.
             if (portal >= 0 && std::isfinite(goalFromChange))
-                onFloor = router.travelTimeBound(static_cast<double>(graph.toFloorChange[static_cast<std::size_t>(portal)]) +
+                onFloor = router.travelTimeBound(std::max(static_cast<double>(graph.toFloorChange[static_cast<std::size_t>(portal)]), toChange) +
                                                      std::max(goalFromChange, fromChange),
                                                  rise, profile);
         }
