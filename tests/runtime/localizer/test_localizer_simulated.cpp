@@ -25,7 +25,7 @@ struct MeasuredFigures {
     std::size_t followed, changes;
 };
 constexpr MeasuredFigures kOffice{4.18, 7.27, 10.39, 91.1, 6, 6};
-constexpr MeasuredFigures kMuseum{8.29, 10.47, 13.61, 74.9, 8, 12};
+constexpr MeasuredFigures kMuseum{8.11, 10.16, 13.64, 76.7, 8, 12};
 
 struct SimulatedRun {
     test::ReplayRun run;

@@ -26,8 +26,8 @@ namespace {
 // than the real-time track's, on the office the median neither, and these figures.
 constexpr double kOfficeSmoothedMedianM = 3.54;
 constexpr double kOfficeSmoothedFloor = 0.951;
-constexpr double kMuseumSmoothedMedianM = 8.52;
-constexpr double kMuseumSmoothedFloor = 0.730;
+constexpr double kMuseumSmoothedMedianM = 8.53;
+constexpr double kMuseumSmoothedFloor = 0.756;
 
 struct SmoothingRun {
     std::vector<TrackPoint> realTime, smoothed;
