@@ -130,9 +130,10 @@ void measureManyAccessPoints() {
     generator.depth = 130.0;
     generator.accessPoints = 2300;
     const libfloor::Building building = libfloor::generateBuilding(generator);
-    const libfloor::MapBuildOptions defaults;
+    libfloor::MapBuildOptions budgeted;  // the default keeps every value; the phone-sized option
+    budgeted.predictionBudgetBytes = std::size_t{12} << 20;
     const auto t0 = Clock::now();
-    const libfloor::MapBuildResult result = libfloor::buildMapBundle(building, defaults);
+    const libfloor::MapBuildResult result = libfloor::buildMapBundle(building, budgeted);
     const double seconds = secondsSince(t0);
     if (!result.ok) {
         std::printf("generated-3x150x130-2300aps: build FAILED\n");

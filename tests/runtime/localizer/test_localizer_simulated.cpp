@@ -33,7 +33,7 @@ struct PhoneOffsetFigures {
     double withEstimateM, withoutEstimateM;
 };
 constexpr PhoneOffsetFigures kOfficePhoneHigh{4.5, 1.40, 1.47};
-constexpr MeasuredFigures kMuseum{8.07, 9.99, 13.57, 77.9, 9, 12};
+constexpr MeasuredFigures kMuseum{8.02, 10.07, 13.41, 76.8, 9, 12};
 
 struct SimulatedRun {
     test::ReplayRun run;
