@@ -161,15 +161,7 @@ private:
         return false;
     }
 
-    WallMaterial materialOf(const SourceFeature& f) {
-        const std::string name = textProperty(f.properties, "material");
-        if (name.empty()) return m_ctx.options.wallMaterial;
-        if (const std::optional<WallMaterial> material = enumFromString<WallMaterial>(name)) return *material;
-        m_log.feature(Severity::Warning, "geojson-wall-material", f, f.pointer + "/properties/material",
-                      "material '" + name + "' is not a wall material of the format; " +
-                          std::string(toString(m_ctx.options.wallMaterial)) + " is used");
-        return m_ctx.options.wallMaterial;
-    }
+    WallMaterial materialOf(const SourceFeature& f) { return wallMaterialOf(f, m_ctx); }
 
     void mapFeature(const SourceFeature& f, std::size_t floorIndex) {
         if (!f.geometryValid) return;

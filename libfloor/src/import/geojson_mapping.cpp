@@ -1,7 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geojson_mapping.hpp"
 
+#include <libfloor/model/enum_names.hpp>
+
 namespace libfloor::geojson {
+
+WallMaterial wallMaterialOf(const SourceFeature& f, const MappingContext& context) {
+    const std::string name = textProperty(f.properties, "material");
+    if (name.empty()) return context.options.wallMaterial;
+    if (const std::optional<WallMaterial> material = enumFromString<WallMaterial>(name)) return *material;
+    context.log.feature(Severity::Warning, "geojson-wall-material", f, f.pointer + "/properties/material",
+                        "material '" + name + "' is not a wall material of the format; " +
+                            std::string(toString(context.options.wallMaterial)) + " is used");
+    return context.options.wallMaterial;
+}
 
 void addOutline(const std::vector<std::vector<std::vector<Vec2>>>& polygons, const std::string& name, Floor& floor,
                 int& outlineNumber) {

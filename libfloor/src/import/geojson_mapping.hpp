@@ -41,6 +41,10 @@ void addOutline(const std::vector<std::vector<std::vector<Vec2>>>& polygons, con
 // One segment per edge of the ring, the closing edge included.
 void appendRingSegments(const std::vector<Vec2>& ring, WallMaterial material, std::vector<WallSegment>& segments);
 
+// The feature's `material` property as a wall material; none: the import's default; an unknown
+// name: the default, with a warning naming the feature.
+WallMaterial wallMaterialOf(const SourceFeature& feature, const MappingContext& context);
+
 // The first Point of the feature's geometry, in building-frame metres.
 std::optional<Vec2> firstPoint(const SourceFeature& feature, const Frame& frame);
 

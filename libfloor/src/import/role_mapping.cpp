@@ -23,15 +23,7 @@ std::string percent(double share) { return std::to_string(static_cast<int>(std::
 
 std::string RoleMapper::nextId(const std::string& prefix) { return prefix + "-" + std::to_string(++m_numbers[prefix]); }
 
-WallMaterial RoleMapper::materialOf(const SourceFeature& f) {
-    const std::string name = textProperty(f.properties, "material");
-    if (name.empty()) return m_ctx.options.wallMaterial;
-    if (const std::optional<WallMaterial> material = enumFromString<WallMaterial>(name)) return *material;
-    m_log.feature(Severity::Warning, "geojson-wall-material", f, f.pointer + "/properties/material",
-                  "material '" + name + "' is not a wall material of the format; " +
-                      std::string(toString(m_ctx.options.wallMaterial)) + " is used");
-    return m_ctx.options.wallMaterial;
-}
+WallMaterial RoleMapper::materialOf(const SourceFeature& f) { return wallMaterialOf(f, m_ctx); }
 
 std::vector<std::vector<std::vector<Vec2>>> RoleMapper::planPolygons(const SourceFeature& f) {
     std::vector<std::vector<std::vector<Vec2>>> polygons;

@@ -30,6 +30,14 @@ std::vector<const Diagnostic*> withCode(const std::vector<Diagnostic>& diagnosti
     return found;
 }
 
+// A fresh scratch folder `dir` and the path of `name` in it.
+fs::path scratchFile(const std::string& dir, const std::string& name) {
+    const fs::path folder = fs::path(FLOOR_BINARY_DIR) / "test-scratch" / "import" / dir;
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    return folder / name;
+}
+
 TEST(IlcWalkImport, AddsWalksWithScansAndTheFloorShift) {
     IlcWalkOptions options;
     options.phoneHeight = 1.35;
@@ -124,10 +132,7 @@ TEST(IlcWalkImport, SortsWaypointsThatAreOutOfOrder) {
 }
 
 TEST(IlcWalkImport, ReadingsAtLastSeenSitWhenTheyWereHeardAndCachedCopiesAreDropped) {
-    const fs::path dir = fs::path(FLOOR_BINARY_DIR) / "test-scratch" / "import" / "last-seen";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const fs::path file = dir / "walk_cached.txt";
+    const fs::path file = scratchFile("last-seen", "walk_cached.txt");
     // Scan 1 at 10 000 ms: AP 1 fresh, AP 2 heard 2.4 s before. Scan 2 at 13 000 ms lists AP 2's
     // cached reading again (same last-seen) and AP 1 freshly; one AP 3 line has no last-seen.
     std::ofstream(file) << "#\tFloorName:F1\n"
@@ -160,10 +165,7 @@ TEST(IlcWalkImport, ReadingsAtLastSeenSitWhenTheyWereHeardAndCachedCopiesAreDrop
 }
 
 TEST(IlcWalkImport, ReadingsHeardLongBeforeTheirScanAreDroppedAsCachedCopies) {
-    const fs::path dir = fs::path(FLOOR_BINARY_DIR) / "test-scratch" / "import" / "stale";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const fs::path file = dir / "walk_stale.txt";
+    const fs::path file = scratchFile("stale", "walk_stale.txt");
     // Scan 1 at 10 000 ms: AP 1 heard 1.5 s before (fresh), AP 2 2.4 s before (cached). Scan 2 at
     // 13 000 ms: AP 1 fresh, AP 2's cached copy again, AP 3 without a last-seen time.
     std::ofstream(file) << "#\tFloorName:F1\n"
