@@ -21,24 +21,24 @@ struct Point3 {
 
 double distance3(Point3 a, Point3 b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)); }
 
-// Per-triangle search state, reused between queries on one thread (a generation stamp marks
-// what belongs to the current query, so nothing is cleared per query).
-struct SearchState {
+// Per-node (triangle or polygon) search state, reused between queries on one thread (a
+// generation stamp marks what belongs to the current query, so nothing is cleared per query).
+struct NodeSearchState {
     std::vector<std::uint32_t> stamp;
     std::vector<double> cost;
     std::vector<Point3> entry;
     std::vector<std::int32_t> parent;
-    std::vector<std::int32_t> viaLink;  // -1 by portal, else index into the parent's links
     std::vector<std::uint8_t> settled;
     std::uint32_t generation = 0;
 
-    void begin(std::size_t n) {
-        if (stamp.size() != n) {
+    // Returns true when the arrays were (re)sized for n nodes.
+    bool beginNodes(std::size_t n) {
+        const bool resized = stamp.size() != n;
+        if (resized) {
             stamp.assign(n, 0);
             cost.resize(n);
             entry.resize(n);
             parent.resize(n);
-            viaLink.resize(n);
             settled.resize(n);
             generation = 0;
         }
@@ -46,15 +46,29 @@ struct SearchState {
             std::fill(stamp.begin(), stamp.end(), 0);
             generation = 1;
         }
+        return resized;
     }
     bool seen(std::uint32_t t) const { return stamp[t] == generation; }
-    void touch(std::uint32_t t) {
-        if (seen(t)) return;
+    // Returns false when t was already touched in this query.
+    bool touchNode(std::uint32_t t) {
+        if (seen(t)) return false;
         stamp[t] = generation;
         cost[t] = kInfinity;
         settled[t] = 0;
         parent[t] = -1;
-        viaLink[t] = -1;
+        return true;
+    }
+};
+
+// Per-triangle search state.
+struct SearchState : NodeSearchState {
+    std::vector<std::int32_t> viaLink;  // -1 by portal, else index into the parent's links
+
+    void begin(std::size_t n) {
+        if (beginNodes(n)) viaLink.resize(n);
+    }
+    void touch(std::uint32_t t) {
+        if (touchNode(t)) viaLink[t] = -1;
     }
 };
 
@@ -125,38 +139,15 @@ namespace {
 ChannelSearch searchTriangles(const Router& router, const std::vector<bool>& allowed, RouteProfile profile, const NavLocation& start,
                               const NavLocation& goal);
 
-// Per-polygon search state, reused like SearchState.
-struct PolygonSearchState {
-    std::vector<std::uint32_t> stamp;
-    std::vector<double> cost;
-    std::vector<Point3> entry;
-    std::vector<std::int32_t> parent;
-    std::vector<std::uint8_t> settled;
+// Per-polygon search state, with its open list.
+struct PolygonSearchState : NodeSearchState {
     std::vector<std::pair<double, std::uint32_t>> open;  // a binary heap, smallest first
-    std::uint32_t generation = 0;
 
     void begin(std::size_t n) {
-        if (stamp.size() != n) {
-            stamp.assign(n, 0);
-            cost.resize(n);
-            entry.resize(n);
-            parent.resize(n);
-            settled.resize(n);
-            generation = 0;
-        }
-        if (++generation == 0) {
-            std::fill(stamp.begin(), stamp.end(), 0);
-            generation = 1;
-        }
+        beginNodes(n);
         open.clear();
     }
-    void touch(std::uint32_t p) {
-        if (stamp[p] == generation) return;
-        stamp[p] = generation;
-        cost[p] = kInfinity;
-        settled[p] = 0;
-        parent[p] = -1;
-    }
+    void touch(std::uint32_t p) { touchNode(p); }
     void push(double estimate, std::uint32_t p) {
         open.emplace_back(estimate, p);
         std::push_heap(open.begin(), open.end(), std::greater<>());
