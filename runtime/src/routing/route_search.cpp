@@ -72,11 +72,6 @@ struct SearchState : NodeSearchState {
     }
 };
 
-Point3 meshPoint(const NavMeshView& mesh, std::uint32_t v) {
-    const MeshPoint p = vertexPoint(mesh, v);
-    return {p.x, p.y, p.z};
-}
-
 // The point of segment [a, b] nearest to p in 2D, with z interpolated along the segment.
 Point3 nearestOnSegment(Point3 a, Point3 b, Point3 p) {
     const double dx = b.x - a.x, dy = b.y - a.y;
@@ -106,6 +101,19 @@ double maxSpeed(const RouterSettings& s, RouteProfile profile) {
 }
 
 }  // namespace
+
+ShrunkPortal shrunkPortal(const Router& router, std::uint32_t leftVertex, std::uint32_t rightVertex, double clearance) {
+    const NavMeshView& mesh = router.map().mesh;
+    const MeshPoint l = vertexPoint(mesh, leftVertex), r = vertexPoint(mesh, rightVertex);
+    const Portal shrunk = shrinkPortal({{l.x, l.y}, {r.x, r.y}}, router.isBoundaryVertex(leftVertex),
+                                       router.isBoundaryVertex(rightVertex), clearance);
+    const double width = std::sqrt((l.x - r.x) * (l.x - r.x) + (l.y - r.y) * (l.y - r.y));
+    auto zAt = [&](Point2 p) {
+        const double s = width > 0.0 ? std::sqrt((p.x - r.x) * (p.x - r.x) + (p.y - r.y) * (p.y - r.y)) / width : 0.0;
+        return r.z + s * (l.z - r.z);
+    };
+    return {{shrunk.right.x, shrunk.right.y, zAt(shrunk.right)}, {shrunk.left.x, shrunk.left.y, zAt(shrunk.left)}};
+}
 
 PortalEnds portalBetween(const NavMeshView& mesh, std::uint32_t from, std::uint32_t to) {
     const NavTriangle& t = mesh.triangles[from];
@@ -361,17 +369,8 @@ ChannelSearch searchTriangles(const Router& router, const std::vector<bool>& all
             if (n < 0 || !allowed[static_cast<std::size_t>(n)]) continue;
             const auto next = static_cast<std::uint32_t>(n);
             if (!directionAllows(router, t, next)) continue;
-            const std::uint32_t leftVertex = tri.v[(i + 1) % 3], rightVertex = tri.v[i];
-            const Point3 l = meshPoint(mesh, leftVertex), r = meshPoint(mesh, rightVertex);
-            const Portal shrunk = shrinkPortal({{l.x, l.y}, {r.x, r.y}}, router.isBoundaryVertex(leftVertex),
-                                               router.isBoundaryVertex(rightVertex), clearance);
-            // z along the original edge at the shrunk ends.
-            const double width = std::sqrt((l.x - r.x) * (l.x - r.x) + (l.y - r.y) * (l.y - r.y));
-            auto zAt = [&](Point2 p) {
-                const double s = width > 0.0 ? std::sqrt((p.x - r.x) * (p.x - r.x) + (p.y - r.y) * (p.y - r.y)) / width : 0.0;
-                return r.z + s * (l.z - r.z);
-            };
-            const Point3 a{shrunk.right.x, shrunk.right.y, zAt(shrunk.right)}, b{shrunk.left.x, shrunk.left.y, zAt(shrunk.left)};
+            const ShrunkPortal shrunk = shrunkPortal(router, tri.v[(i + 1) % 3], tri.v[i], clearance);
+            const Point3 a{shrunk.right.x, shrunk.right.y, shrunk.right.z}, b{shrunk.left.x, shrunk.left.y, shrunk.left.z};
             const Point3 entry = nearestOnSegment(a, b, here);
             relax(t, next, entry, state.cost[t] + router.travelTime(t, distance3(here, entry), profile), -1);
         }

@@ -7,6 +7,8 @@
 // first A* over the router's convex polygons (search_graph.hpp) finds the corridor, and the
 // triangle search runs inside it; RouteSearchGraph::Triangles searches all triangles.
 
+#include "mesh_points.hpp"
+
 #include <libfloor_rt/routing/router.hpp>
 
 #include <cstdint>
@@ -37,5 +39,12 @@ struct PortalEnds {
     std::uint32_t left = 0, right = 0;  // vertex ids
 };
 PortalEnds portalBetween(const NavMeshView& mesh, std::uint32_t from, std::uint32_t to);
+
+// The edge from rightVertex to leftVertex shrunk by the clearance at its ends that are corners
+// of the walkable boundary, each end's z taken along the original edge.
+struct ShrunkPortal {
+    MeshPoint right, left;
+};
+ShrunkPortal shrunkPortal(const Router& router, std::uint32_t leftVertex, std::uint32_t rightVertex, double clearance);
 
 }  // namespace libfloor::rt::detail

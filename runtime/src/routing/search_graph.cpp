@@ -249,22 +249,14 @@ SearchGraph buildSearchGraph(const Router& router) {
                 const std::int32_t nb = tri.neighbour[i];
                 if (nb < 0 || static_cast<std::uint32_t>(nb) >= n || graph.polygonOf[static_cast<std::uint32_t>(nb)] == p) continue;
                 const auto next = static_cast<std::uint32_t>(nb);
-                // As the triangle search shrinks it: ends moved along the edge, z along the edge.
-                const std::uint32_t leftVertex = tri.v[(i + 1) % 3], rightVertex = tri.v[i];
-                const MeshPoint l = vertexPoint(mesh, leftVertex), r = vertexPoint(mesh, rightVertex);
-                const Portal shrunk = shrinkPortal({{l.x, l.y}, {r.x, r.y}}, router.isBoundaryVertex(leftVertex),
-                                                   router.isBoundaryVertex(rightVertex), clearance);
-                const double width = std::sqrt((l.x - r.x) * (l.x - r.x) + (l.y - r.y) * (l.y - r.y));
-                auto zAt = [&](Point2 q) {
-                    const double s = width > 0.0 ? std::sqrt((q.x - r.x) * (q.x - r.x) + (q.y - r.y) * (q.y - r.y)) / width : 0.0;
-                    return r.z + s * (l.z - r.z);
-                };
+                // As the triangle search shrinks it.
+                const ShrunkPortal shrunk = shrunkPortal(router, tri.v[(i + 1) % 3], tri.v[i], clearance);
                 SearchPortal portal;
                 portal.toPolygon = graph.polygonOf[next];
                 portal.fromTriangle = t;
                 portal.toTriangle = next;
-                portal.right = {shrunk.right.x, shrunk.right.y, zAt(shrunk.right)};
-                portal.left = {shrunk.left.x, shrunk.left.y, zAt(shrunk.left)};
+                portal.right = {shrunk.right.x, shrunk.right.y, shrunk.right.z};
+                portal.left = {shrunk.left.x, shrunk.left.y, shrunk.left.z};
                 portal.directionAllows = directionAllows(router, t, next);
                 graph.portals.push_back(portal);
             }
