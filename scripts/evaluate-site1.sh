@@ -6,12 +6,23 @@
 # start on an unknown floor and scored at their waypoints. Nothing is tuned to this site.
 # Outputs in build/site1/: the floorplan, the bundle, evaluate.json and plots/.
 # Usage: scripts/evaluate-site1.sh [extra floor-localize evaluate options, e.g. --particles 2000]
+# SITE1_SPLIT=validation: a split inside the training walks only (fit on index 0, 4, 8, ...,
+# replay 2, 6, 10, ...), for choosing defaults without looking at the test walks.
+# SITE1_WALK_IMPORT_ARGS: extra `import ilc-walks` options (e.g. "--max-reading-age 0").
+# With either set, outputs go to build/site1-<split>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/default/bin
 shared="${FLOOR_SHARED_DIR:-../shared}"
 data="$shared/data/msilc-site1"
+split="${SITE1_SPLIT:-test}"
+if [[ "$split" != test && "$split" != validation ]]; then
+    echo "evaluate-site1: SITE1_SPLIT must be test or validation, not '$split'" >&2
+    exit 2
+fi
+read -r -a walkImportArgs <<< "${SITE1_WALK_IMPORT_ARGS:-}"
 out=build/site1
+if [[ "$split" != test || ${#walkImportArgs[@]} -gt 0 ]]; then out="build/site1-$split"; fi
 
 if [[ ! -d "$data/F1/path_data_files" || ! -d "$data/F2/path_data_files" ]]; then
     echo "evaluate-site1: the ILC site-1 data is absent: $data/F1/path_data_files and F2/path_data_files not found" >&2
@@ -31,7 +42,11 @@ test=()
 for floor in F1 F2; do
     i=0
     while IFS= read -r walk; do
-        if (( i % 2 == 0 )); then training+=("$walk"); else test+=("$walk"); fi
+        if [[ "$split" == test ]]; then
+            if (( i % 2 == 0 )); then training+=("$walk"); else test+=("$walk"); fi
+        else
+            if (( i % 4 == 0 )); then training+=("$walk"); elif (( i % 4 == 2 )); then test+=("$walk"); fi
+        fi
         i=$((i + 1))
     done < <(find "$data/$floor/path_data_files" -maxdepth 1 -name '*.txt' | LC_ALL=C sort)
 done
@@ -49,7 +64,7 @@ echo "== mapcompiler import ilc (all five floors) -> $plan"
 "$bin/mapcompiler" import ilc "$data/B1" "$data/F1" "$data/F2" "$data/F3" "$data/F4" -o "$plan" --name "ILC site 1" 2> "$out/import.log" \
     || { cat "$out/import.log" >&2; exit 1; }
 echo "== mapcompiler import ilc-walks (the ${#training[@]} training walks) -> $plan"
-"$bin/mapcompiler" import ilc-walks "$plan" "${training[@]}" -o "$plan" 2>> "$out/import.log" \
+"$bin/mapcompiler" import ilc-walks "$plan" "${training[@]}" -o "$plan" "${walkImportArgs[@]}" 2>> "$out/import.log" \
     || { cat "$out/import.log" >&2; exit 1; }
 echo "== mapcompiler fit-wifi (oLDCPFi on the training walks; an access point per BSSID seen >= 8 times) -> $fitted"
 "$bin/mapcompiler" fit-wifi "$plan" --model ldc-per-floor-inside --split none --add-access-points 8 --prior-weight 10 \

@@ -14,7 +14,8 @@
 // The fitted building is kept in CACHE_DIR (default /tmp) and reused by later runs.
 // Experiments of docs/wifi-models.md: FLOOR_KRIGING_NO_CENSORING=1 leaves the non-detections
 // out, FLOOR_KRIGING_WEIGH=1 weighs them by the cross-validated ρ, FLOOR_KRIGING_LEVEL=-90 sets
-// the detection level.
+// the detection level, FLOOR_KRIGING_FRESH_ONLY=1 drops the walks' cached readings (the
+// import's default; docs/localizer.md "Real data").
 
 #include "common/process_memory.hpp"
 
@@ -82,7 +83,13 @@ int main(int argc, char** argv) {
     }
     ImportResult layout = importIlcLayout(floors);
     if (!layout.building) return 1;
-    ImportResult imported = importIlcWalks(std::move(*layout.building), walks);
+    // Every reading as the file lists it (the set-up of test_wifi_real_data and docs/wifi-models.md);
+    // FLOOR_KRIGING_FRESH_ONLY=1: the import's default, cached readings (heard > 2 s before their
+    // scan) dropped, as the localizer reads scans.
+    const bool freshOnly = std::getenv("FLOOR_KRIGING_FRESH_ONLY") != nullptr;
+    IlcWalkOptions walkOptions;
+    if (!freshOnly) walkOptions.maxReadingAgeMs = 0;
+    ImportResult imported = importIlcWalks(std::move(*layout.building), walks, walkOptions);
     if (!imported.building) return 1;
     Building building = std::move(*imported.building);
     ReferenceSplit split;
@@ -90,7 +97,8 @@ int main(int argc, char** argv) {
         (testWalks.contains(s.sourceId) ? split.test : split.training).push_back(std::move(s));
     split.testSources.assign(testWalks.begin(), testWalks.end());
 
-    const fs::path cache = cacheDir / ("kriging-site1-" + modelName + "-" + std::to_string(minReadings) + ".floorplan.json");
+    const fs::path cache = cacheDir / ("kriging-site1-" + modelName + "-" + std::to_string(minReadings) + (freshOnly ? "-fresh" : "") +
+                                       ".floorplan.json");
     if (fs::exists(cache)) {
         LoadResult loaded = loadFloorplan(cache.string());
         if (!loaded.building) return 1;

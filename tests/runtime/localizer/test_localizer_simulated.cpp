@@ -29,10 +29,10 @@ constexpr MeasuredFigures kOffice{3.82, 7.17, 10.10, 90.8, 6, 6};
 // online offset estimate (docs/localizer.md), and how close the estimate ends to the offset.
 constexpr double kPhoneHighDb = 8.0;
 struct PhoneOffsetFigures {
-    double minFoundDb;  // of the kPhoneHighDb, on every seed
+    double minFoundDb, maxFoundDb;  // of the kPhoneHighDb, on every seed (docs: 4.6-5.5 dB)
     double withEstimateM, withoutEstimateM;
 };
-constexpr PhoneOffsetFigures kOfficePhoneHigh{4.5, 1.40, 1.47};
+constexpr PhoneOffsetFigures kOfficePhoneHigh{4.55, 5.55, 1.40, 1.47};
 constexpr MeasuredFigures kMuseum{8.02, 10.07, 13.41, 76.8, 9, 12};
 
 struct SimulatedRun {
@@ -147,9 +147,9 @@ TEST(LocalizerSimulated, OfficeFromAnUnknownStartFollowingStairsAndElevator) {
 
 // A phone that reads 8 dB high. The simulator's radio world is not the bundle's map, so the
 // offset the localizer should find is not known; but it must find more for the same walk read
-// by that phone than by one without offset: at least minFoundDb of the 8 dB (part of the offset
-// goes into where the cloud is: readings that are too strong also fit places nearer the access
-// points). The pooled medians of the high phone with and without the estimate are those of
+// by that phone than by one without offset: between minFoundDb and maxFoundDb of the 8 dB (part
+// of the offset goes into where the cloud is: readings that are too strong also fit places
+// nearer the access points). The pooled medians of the high phone with and without the estimate are those of
 // docs/localizer.md.
 TEST(LocalizerSimulated, OfficeWithAPhoneThatReadsHigh) {
     const test::SampleBundle& sample = test::sampleBundle("office");
@@ -165,7 +165,7 @@ TEST(LocalizerSimulated, OfficeWithAPhoneThatReadsHigh) {
                     high.evaluation.medianM, ignoring.evaluation.medianM);
         const double found = high.run.rssiOffsetDb - plain.run.rssiOffsetDb;
         EXPECT_GE(found, kOfficePhoneHigh.minFoundDb) << "seed " << seed;
-        EXPECT_LE(found, kPhoneHighDb) << "seed " << seed;
+        EXPECT_LE(found, kOfficePhoneHigh.maxFoundDb) << "seed " << seed;
         EXPECT_EQ(ignoring.run.rssiOffsetDb, 0.0);
         for (const PointError& p : high.evaluation.points) estimated.push_back(p.errorM);
         for (const PointError& p : ignoring.evaluation.points) ignored.push_back(p.errorM);
