@@ -145,12 +145,12 @@ void ParticleFilter::prepareWifi(const WifiObservation& observation, std::span<c
     const bool grid = m_config.transition == TransitionModel::GridRandomWalk;
     const WifiPredictionView& view = grid ? m_map.gridPredictions : m_map.meshPredictions;
     if (particles.data() == m_particles.data()) {  // a new scan
+        ScanLevel level;
         if (m_config.estimateRssiOffset) {
             const double bias = m_config.rssiOffset.mapBiasSigmaDb;
             m_wifiModel.commonModeVarianceDb2 = m_rssiOffset.sigmaDb() * m_rssiOffset.sigmaDb() + bias * bias;
+            level = {m_rssiOffset.offsetDb(), m_config.rssiOffset.minPredictedDbm};
         }
-        ScanLevel level;
-        if (m_config.estimateRssiOffset) level = {m_rssiOffset.offsetDb(), m_config.rssiOffset.minPredictedDbm};
         m_wifi.begin(view, observation, m_wifiModel, level);
         m_wifiFilled = 0;
     }
