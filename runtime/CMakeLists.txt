@@ -19,6 +19,7 @@ add_library(floor_runtime STATIC
     src/localizer/rssi_offset.cpp
     src/localizer/smoothing_transition.cpp
     src/localizer/wifi_residuals.cpp
+    src/localizer/floor_evidence.cpp
     src/map_bundle.cpp
     src/map_bundle/decode_access_points.cpp
     src/map_bundle/decode_beacons.cpp

@@ -30,7 +30,7 @@ floor_add_test(test_runtime_localizer_real
     LIBS libfloor::core libfloor::runtime libfloor::runtime_tools)
 floor_add_test(test_runtime_localizer
     SOURCES localizer/test_c_api.cpp localizer/test_filter_core.cpp localizer/test_localizer_simulated.cpp
-            localizer/test_rssi_offset.cpp
+            localizer/test_rssi_offset.cpp localizer/test_floor_evidence.cpp
     LIBS libfloor::core libfloor::runtime libfloor::runtime_tools)
 floor_add_test(test_runtime_evaluation
     SOURCES localizer/test_walk_evaluation.cpp localizer/test_wifi_fix.cpp

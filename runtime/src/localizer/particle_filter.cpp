@@ -27,7 +27,7 @@ ParticleFilter::ParticleFilter(const LocalizerMap& map, const LocalizerConfig& c
       m_cluster(map, config.clusterCellM, config.clusterRadiusM), m_runner(config.threads), m_random(config.seed),
       m_smoother(config.smoothingLag),
       m_trackRecorder(config.recordForSmoothing ? config.smoothingParticles : 0, config.smoothingMaxUpdates, config.seed),
-      m_rssiOffset(config.rssiOffset), m_wifiModel(wifiLikelihoodModelOf(config)) {
+      m_rssiOffset(config.rssiOffset), m_floorEvidence(map, config.floorEvidence), m_wifiModel(wifiLikelihoodModelOf(config)) {
     if (m_config.particleCount == 0) m_config.particleCount = 1;
     if (m_config.transition == TransitionModel::GridRandomWalk && (!map.hasGrid || map.grid.vertices.empty()))
         m_config.transition = TransitionModel::Mesh;  // checkLocalizerMap reports it; never walk a missing grid
@@ -69,6 +69,7 @@ void ParticleFilter::initializeUniform() {
     }
     m_initialized = true;
     m_awaitingFirstScan = m_config.wifiInitialization;
+    m_floorEvidence.reset();
     m_baroReference.reset();
     m_smoother.clear();
     m_trackRecorder.markRestart();
@@ -153,6 +154,7 @@ void ParticleFilter::prepareWifi(const WifiObservation& observation, std::span<c
         }
         m_wifi.begin(view, observation, m_wifiModel, level);
         m_wifiFilled = 0;
+        m_scanLevel = level;
     }
     for (const Particle& p : particles) {
         if (grid) {
@@ -362,6 +364,12 @@ void ParticleFilter::update(const FilterObservations& obs) {
     m_blockedStreak = blockedShare >= m_config.lostZeroShare ? m_blockedStreak + 1 : 0;
     m_report.lost = m_blockedStreak >= 2 || m_wifiMisses >= m_config.lostWifiScans ||
                     m_barometerMisses >= m_config.lostBarometerUpdates;
+    if (useWifi && m_config.useFloorEvidence && !grid) {
+        m_floorEvidence.update(m_map.meshPredictions, *obs.wifi, m_wifiModel, m_scanLevel, obs.barometricAltitudeM, m_runner);
+        m_report.evidenceFloor = m_floorEvidence.mostLikelyFloor();
+        if (m_report.evidenceFloor >= 0)
+            m_report.evidenceFloorProbability = m_floorEvidence.probabilities()[static_cast<std::size_t>(m_report.evidenceFloor)];
+    }
     if (useWifi && m_awaitingFirstScan) {
         // Unknown start: the uniform cloud knew nothing, so the whole cloud is drawn from what
         // the first scan says, over every floor (the barometer has nothing to say yet).
@@ -379,6 +387,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
         reseed(count, forReseed, climb);
         m_report.reseeded = count;
     }
+    if (useWifi && m_config.useFloorEvidence && m_config.recover && !grid && m_report.reseeded == 0) followFloorEvidence(obs, climb);
     if (m_report.lost && m_config.recover) {
         FilterObservations forReseed;
         forReseed.compassHeading = obs.compassHeading;
@@ -408,7 +417,34 @@ void ParticleFilter::update(const FilterObservations& obs) {
     }
 }
 
-void ParticleFilter::reseed(std::size_t count, const FilterObservations& obs, std::optional<double> climb) {
+void ParticleFilter::followFloorEvidence(const FilterObservations& obs, std::optional<double> climb) {
+    // The cloud keeps its floor unless the evidence of the scans so far has all but ruled it out:
+    // then the whole cloud is drawn again on the floor the evidence names.
+    const int floor = m_report.evidenceFloor;
+    if (floor < 0 || m_report.evidenceFloorProbability < m_config.floorEvidenceMoveProbability) return;
+    double onFloor = 0.0, total = 0.0;
+    for (const Particle& p : m_particles) {
+        total += p.weight;
+        if (p.floor == floor) onFloor += p.weight;
+    }
+    if (!(total > 0.0) || onFloor / total >= m_config.floorEvidenceCloudShare) return;
+    FilterObservations forReseed;
+    forReseed.compassHeading = obs.compassHeading;
+    forReseed.wifi = obs.wifi;
+    reseed(m_particles.size(), forReseed, climb, floor);
+    m_report.reseeded = m_particles.size();
+    m_report.movedToEvidenceFloor = true;
+}
+
+Particle ParticleFilter::uniformParticleOnFloor(std::mt19937_64& random, int floor) const {
+    // Rejection from the uniform draw over the whole mesh: every floor holds a fair share of it.
+    constexpr int kAttempts = 64;
+    Particle p = uniformParticle(random);
+    for (int i = 1; i < kAttempts && p.floor != floor; ++i) p = uniformParticle(random);
+    return p;
+}
+
+void ParticleFilter::reseed(std::size_t count, const FilterObservations& obs, std::optional<double> climb, std::optional<int> onFloor) {
     const std::size_t n = m_particles.size();
     count = std::min(count, n);
     if (count == 0) return;
@@ -430,14 +466,15 @@ void ParticleFilter::reseed(std::size_t count, const FilterObservations& obs, st
     // the fresh Wi-Fi scan and the barometric height; without either they stay uniform.
     const std::size_t candidates = count * std::max<std::size_t>(1, m_config.reseedCandidatesPerParticle);
     std::vector<Particle> pool(candidates);
-    for (Particle& p : pool) p = uniformParticle(m_random);
+    for (Particle& p : pool) p = onFloor ? uniformParticleOnFloor(m_random, *onFloor) : uniformParticle(m_random);
     if (obs.wifi) prepareWifi(*obs.wifi, pool);
     std::vector<double> ll(candidates, 0.0);
     double maxLog = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < candidates; ++k) {
         double squared = 0.0;
         if (obs.wifi) ll[k] += wifiLogLikelihood(pool[k], squared);
-        if (climb && totalWeight > 0.0) ll[k] += gaussianLog(pool[k].z - (zReference + *climb), m_config.barometerSigmaM);
+        // Moved to another floor on the scans' evidence, the cloud's old height says nothing.
+        if (climb && totalWeight > 0.0 && !onFloor) ll[k] += gaussianLog(pool[k].z - (zReference + *climb), m_config.barometerSigmaM);
         maxLog = std::max(maxLog, ll[k]);
     }
     for (std::size_t k = 0; k < candidates; ++k) pool[k].weight = std::exp(ll[k] - maxLog);
@@ -462,7 +499,7 @@ void ParticleFilter::reseed(std::size_t count, const FilterObservations& obs, st
 
 std::size_t ParticleFilter::workingSetBytes() const noexcept {
     const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    return bytes(m_particles) + bytes(m_scratch) + bytes(m_previousZ) + bytes(m_previousDestination) + bytes(m_rode) + bytes(m_logLikelihood) +
+    return m_floorEvidence.workingSetBytes() + bytes(m_particles) + bytes(m_scratch) + bytes(m_previousZ) + bytes(m_previousDestination) + bytes(m_rode) + bytes(m_logLikelihood) +
            bytes(m_wifiRms) + bytes(m_offsetResidual) + bytes(m_offsetWeight) + bytes(m_baroResidual) + bytes(m_blocked) + bytes(m_ancestors) + bytes(m_destination) +
            m_wifi.workingSetBytes() + m_cluster.workingSetBytes() + m_smoother.workingSetBytes() + m_trackRecorder.workingSetBytes() +
            m_elevators.stopOfTriangle.capacity() * sizeof(std::int32_t);

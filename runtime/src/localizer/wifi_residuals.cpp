@@ -11,6 +11,7 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
     m_view = view;
     m_model = model;
     m_unheard = model.unheardDbm > static_cast<double>(view.threshold);
+    if (m_unheard) fillUnheardCosts();
     m_levelMinPredicted = level.minPredictedDbm;
     m_apIndex.clear();
     m_measured.clear();
@@ -31,6 +32,16 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
     m_marked.clear();
 }
 
+void WifiResiduals::fillUnheardCosts() {
+    m_unheardCost.assign(256, 0.0f);
+    const double scale = 0.5 / (m_model.sigmaDb * m_model.sigmaDb);
+    const double cap = m_model.outlierCap > 0.0 ? m_model.outlierCap : std::numeric_limits<double>::infinity();
+    for (int v = -128; v < 128; ++v) {
+        const double excess = static_cast<double>(v) - m_model.unheardDbm;
+        if (excess > 0.0) m_unheardCost[static_cast<std::size_t>(v + 128)] = static_cast<float>(std::min(excess * excess * scale, cap));
+    }
+}
+
 void WifiResiduals::markPoint(std::uint32_t point) {
     if (point >= m_stamp.size() || m_stamp[point] == m_scan) return;
     m_stamp[point] = m_scan;
@@ -42,13 +53,8 @@ void WifiResiduals::markPoint(std::uint32_t point) {
 void WifiResiduals::fillRow(std::size_t i) noexcept {
     const std::uint32_t p = m_marked[i];
     float* out = m_rows.data() + i * stride();
-    const double scale = 0.5 / (m_model.sigmaDb * m_model.sigmaDb);
-    const double cap = m_model.outlierCap > 0.0 ? m_model.outlierCap : std::numeric_limits<double>::infinity();
     double unheard = 0.0;
-    const auto addUnheard = [&](std::int8_t predicted) {
-        const double excess = static_cast<double>(predicted) - m_model.unheardDbm;
-        if (excess > 0.0) unheard += std::min(excess * excess * scale, cap);
-    };
+    const auto addUnheard = [&](std::int8_t predicted) { unheard += m_unheardCost[static_cast<std::size_t>(predicted + 128)]; };
     // Both the stored values of the point and the scan's APs ascend: one merge.
     std::uint32_t k = m_view.pointStart[p];
     const std::uint32_t end = m_view.pointStart[p + 1];

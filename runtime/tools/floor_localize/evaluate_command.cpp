@@ -45,6 +45,7 @@ struct EvaluateOptions {
     unsigned threads = 0;
     std::size_t particles = 5000;
     double wifiSigma = LocalizerConfig{}.wifiSigmaDb;
+    double wifiUnheard = LocalizerConfig{}.wifiUnheardDbm;
     std::uint64_t seed = 1;
     std::string start = "unknown";
     std::vector<std::string> disable;
@@ -236,6 +237,7 @@ ExitCode runEvaluateCommand(const EvaluateOptions& o) {
     c.config.particleCount = o.particles;
     c.config.seed = o.seed;
     c.config.wifiSigmaDb = o.wifiSigma;
+    c.config.wifiUnheardDbm = o.wifiUnheard;
     c.config.threads = 1;  // the workers run walks in parallel; each filter runs on one thread
     tool::applyDisable(o.disable, c.config);
     c.smoothing.mode = smoothingModeFromName(o.smooth).value_or(SmoothingMode::None);
@@ -303,6 +305,11 @@ void addEvaluateCommand(CLI::App& app) {
     cmd->add_option("--seed", options->seed, "Random seed (the same for every walk)");
     cmd->add_option("--wifi-sigma", options->wifiSigma, "σ of the Wi-Fi likelihood per access point, dB")
         ->check(CLI::Range(0.5, 50.0))
+        ->capture_default_str();
+    cmd->add_option("--wifi-unheard", options->wifiUnheard,
+                    "An access point the map predicts above this many dBm but the scan did not hear counts as a "
+                    "reading at it (-200: off)")
+        ->check(CLI::Range(-200.0, 0.0))
         ->capture_default_str();
     cmd->add_option("--disable", options->disable, tool::kDisableHelp)
         ->allow_extra_args(false)  // one comma-separated list, so that the logs after it stay logs

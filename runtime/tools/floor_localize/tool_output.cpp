@@ -112,7 +112,7 @@ ExitCode openBundle(const char* me, const std::string& path, BundleFile& file, M
 
 const std::vector<std::string>& disableChoices() {
     static const std::vector<std::string> choices{"compass", "activity", "barometer", "wifi", "ble", "gps", "recovery",
-                                                  "rotation-vector", "wifi-start", "rssi-offset"};
+                                                  "rotation-vector", "wifi-start", "rssi-offset", "floor-evidence"};
     return choices;
 }
 
@@ -128,6 +128,7 @@ void applyDisable(const std::vector<std::string>& disabled, LocalizerConfig& con
         if (d == "rotation-vector") config.useRotationVector = false;
         if (d == "wifi-start") config.wifiInitialization = false;
         if (d == "rssi-offset") config.estimateRssiOffset = false;
+        if (d == "floor-evidence") config.useFloorEvidence = false;
     }
 }
 

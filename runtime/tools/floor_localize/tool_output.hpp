@@ -32,7 +32,7 @@ ExitCode openBundle(const char* me, const std::string& path, BundleFile& file, M
 // The sensors and stages `--disable` can leave out, and turning them off in `config`.
 const std::vector<std::string>& disableChoices();
 inline constexpr const char* kDisableHelp =
-    "Leave sensors or stages out: compass, activity, barometer, wifi, ble, gps, recovery, rotation-vector, wifi-start, rssi-offset";
+    "Leave sensors or stages out: compass, activity, barometer, wifi, ble, gps, recovery, rotation-vector, wifi-start, rssi-offset, floor-evidence";
 void applyDisable(const std::vector<std::string>& disabled, LocalizerConfig& config);
 
 }  // namespace libfloor::rt::tool

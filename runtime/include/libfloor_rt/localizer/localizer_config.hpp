@@ -21,6 +21,14 @@ enum class EstimatorKind {
     BestCluster,   // ours: the densest 1 m cell neighbourhood (a discrete KDE maximum), weighted mean around it
 };
 
+// The floor evidence's hidden Markov model (floor_evidence.hpp).
+struct FloorEvidenceConfig {
+    double stayEpsilon = 1e-3;   // probability of a floor change between two scans
+    double climbEpsilon = 0.5;   // the same when the barometer moved by climbM or more
+    double climbM = 2.0;
+    double temperature = 0.3;    // each scan's evidence counts this much
+};
+
 struct LocalizerConfig {
     std::size_t particleCount = 5000;  // L12710
     std::uint64_t seed = 1;
@@ -83,7 +91,14 @@ struct LocalizerConfig {
     double wifiEffectiveAps = 0.0;
     // An AP the map predicts above this but the scan did not hear counts as a reading at this
     // level (ours; at or below the bundle's prediction threshold: off).
-    double wifiUnheardDbm = -200.0;
+    double wifiUnheardDbm = -70.0;
+    // Which floor the scans say, kept apart from the particles (ours, floor_evidence.hpp); when
+    // it names a floor with at least this probability and the cloud has less than this share of
+    // its weight there, the whole cloud is drawn again on that floor from the scan.
+    bool useFloorEvidence = true;
+    FloorEvidenceConfig floorEvidence;
+    double floorEvidenceMoveProbability = 0.95;
+    double floorEvidenceCloudShare = 0.05;
     // The phone's RSSI offset, estimated online and taken out of every reading (ours,
     // localizer/rssi_offset.hpp). Kept across re-initializations: it belongs to the phone.
     bool estimateRssiOffset = true;

@@ -16,6 +16,7 @@
 #include <libfloor_rt/localizer/backward_smoother.hpp>
 #include <libfloor_rt/localizer/estimators.hpp>
 #include <libfloor_rt/localizer/fixed_lag_smoother.hpp>
+#include <libfloor_rt/localizer/floor_evidence.hpp>
 #include <libfloor_rt/localizer/localizer_config.hpp>
 #include <libfloor_rt/localizer/localizer_map.hpp>
 #include <libfloor_rt/localizer/motion_models.hpp>
@@ -75,6 +76,11 @@ struct UpdateReport {
     bool resampled = false;
     bool lost = false;               // the deadlock detector fired
     std::size_t reseeded = 0;        // particles re-drawn by the recovery (or by the start from the first scan)
+    // The floor evidence (floor_evidence.hpp) after this update: its most likely floor (-1 before
+    // the first scan) and that floor's probability; whether the cloud was moved onto it.
+    int evidenceFloor = -1;
+    double evidenceFloorProbability = 0.0;
+    bool movedToEvidenceFloor = false;
     std::size_t elevatorRides = 0;
     double effectiveSampleSize = 0.0;
 };
@@ -121,7 +127,12 @@ private:
     void prepareWifi(const WifiObservation& observation, std::span<const Particle> particles);
     double wifiSquaredResidual(const Particle& p) const noexcept;
     double wifiLogLikelihood(const Particle& p, double& squared) const noexcept;
-    void reseed(std::size_t count, const FilterObservations& observations, std::optional<double> climb);
+    // Replaces the `count` least likely particles by draws from the observations' likelihood;
+    // on `onFloor` only when given.
+    void reseed(std::size_t count, const FilterObservations& observations, std::optional<double> climb,
+                std::optional<int> onFloor = std::nullopt);
+    Particle uniformParticleOnFloor(std::mt19937_64& random, int floor) const;
+    void followFloorEvidence(const FilterObservations& observations, std::optional<double> climb);
     void updateRssiOffset();
     void computeEstimate(std::int64_t tMs);
     double destinationAt(const Particle& p) const noexcept;
@@ -137,6 +148,8 @@ private:
     WifiResiduals m_wifi;
     std::size_t m_wifiFilled = 0;  // rows of m_wifi computed so far in this scan
     RssiOffsetEstimator m_rssiOffset;
+    ScanLevel m_scanLevel;  // the offset and AP selection of the current scan (prepareWifi)
+    FloorEvidence m_floorEvidence;
     FixedLagSmoother m_smoother;
     BackwardSmoother m_trackRecorder;
 

@@ -43,7 +43,12 @@ struct WifiLikelihoodModel {
 };
 
 inline WifiLikelihoodModel wifiLikelihoodModelOf(const LocalizerConfig& config) noexcept {
-    return {config.wifiSigmaDb, config.wifiOutlierCap, config.wifiEffectiveAps, config.wifiUnheardDbm};
+    WifiLikelihoodModel model;
+    model.sigmaDb = config.wifiSigmaDb;
+    model.outlierCap = config.wifiOutlierCap;
+    model.effectiveAps = config.wifiEffectiveAps;
+    model.unheardDbm = config.wifiUnheardDbm;
+    return model;
 }
 
 // The phone's offset (rssi_offset.hpp) taken out of every reading, and which APs the mean
@@ -104,9 +109,13 @@ private:
         return m_rows.data() + static_cast<std::size_t>(m_rowOf[point]) * stride();
     }
 
+    void fillUnheardCosts();
+
     WifiPredictionView m_view;
     WifiLikelihoodModel m_model;
     bool m_unheard = false;
+    // What an unheard AP predicted at v dBm costs, indexed v + 128 (predictions are whole dBm).
+    std::vector<float> m_unheardCost;
     double m_levelMinPredicted = -1000.0;
     std::vector<std::uint32_t> m_apIndex;  // the scan's APs, ascending
     std::vector<float> m_measured;
