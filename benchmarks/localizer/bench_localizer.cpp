@@ -56,10 +56,12 @@ struct Figures {
     std::size_t bytes = 0;
 };
 
-Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_t particles, unsigned threads) {
+Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_t particles, unsigned threads,
+                bool floorEvidence = true) {
     LocalizerConfig config;
     config.particleCount = particles;
     config.threads = threads;
+    config.useFloorEvidence = floorEvidence;
     ParticleFilter filter(map, config);
     filter.initializeUniform();
     constexpr int kWarmUp = 5, kUpdates = 60;
@@ -111,12 +113,16 @@ int main() {
     std::printf("scan: %zu visible APs; every update is a step with a turn, compass, activity, barometer%s\n",
                 scan.readings.size(), scan.readings.empty() ? " (no scan: the point is off the mesh)" : " and this scan");
     std::printf("hardware threads: %u; sizeof(Particle) = %zu B\n\n", hardware, sizeof(Particle));
-    std::printf("%10s  %8s  %16s  %16s  %14s\n", "particles", "threads", "ms/update Wi-Fi", "ms/update no Wi-Fi", "filter memory");
+    // The floor evidence (on by default) weighs every scan at every mesh vertex: its own column.
+    std::printf("%10s  %8s  %16s  %22s  %18s  %14s\n", "particles", "threads", "ms/update Wi-Fi", "Wi-Fi, no floor evidence",
+                "ms/update no Wi-Fi", "filter memory");
     for (const std::size_t n : {1000u, 5000u, 10000u}) {
         for (const unsigned threads : {1u, hardware}) {
             const Figures wifi = measure(map, &scan, n, threads);
+            const Figures withoutEvidence = measure(map, &scan, n, threads, false);
             const Figures none = measure(map, nullptr, n, threads);
-            std::printf("%10zu  %8u  %16.3f  %16.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate, none.msPerUpdate,
+            std::printf("%10zu  %8u  %16.3f  %22.3f  %18.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate,
+                        withoutEvidence.msPerUpdate, none.msPerUpdate,
                         static_cast<double>(wifi.bytes) / 1024.0);
             if (hardware == 1) break;
         }

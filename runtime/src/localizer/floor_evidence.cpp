@@ -44,9 +44,10 @@ void FloorEvidence::update(const WifiPredictionView& view, const WifiObservation
     if (view.pointCount != m_vertexFloor.size() || view.pointCount == 0) return;
     const std::size_t floors = m_floorArea.size();
 
-    // Transition since the previous scan.
+    // Transition since the previous scan. The climb is measured from the height of the last
+    // climb (or the first scan), not the previous scan: stairs take longer than a scan interval.
     const bool climbed = barometricAltitudeM && m_lastAltitudeM && std::abs(*barometricAltitudeM - *m_lastAltitudeM) >= m_config.climbM;
-    if (barometricAltitudeM) m_lastAltitudeM = barometricAltitudeM;
+    if (barometricAltitudeM && (climbed || !m_lastAltitudeM)) m_lastAltitudeM = barometricAltitudeM;
     const double epsilon = climbed ? m_config.climbEpsilon : m_config.stayEpsilon;
     std::size_t withMesh = 0;
     for (const double a : m_floorArea) withMesh += a > 0.0 ? 1 : 0;

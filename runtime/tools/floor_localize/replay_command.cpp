@@ -286,7 +286,8 @@ void addReplayCommand(CLI::App& app) {
                     "A scan counts as at most this many independent access points (0: all)")
         ->check(CLI::Range(0.0, 1000.0));
     cmd->add_option("--wifi-unheard", options->wifiUnheard,
-                    "An access point predicted above this many dBm but not heard counts as heard at it (default: off)")
+                    "An access point predicted above this many dBm but not heard counts as heard at it (-200: off)")
+        ->capture_default_str()
         ->check(CLI::Range(-200.0, 0.0));
     cmd->add_option("--wifi-reseed", options->wifiReseed, "Share of particles drawn from every Wi-Fi scan's likelihood (0: off)")
         ->check(CLI::Range(0.0, 0.5));

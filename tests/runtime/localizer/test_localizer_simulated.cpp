@@ -24,16 +24,16 @@ struct MeasuredFigures {
     double floorPercent;
     std::size_t followed, changes;
 };
-constexpr MeasuredFigures kOffice{3.82, 7.17, 10.10, 90.8, 6, 6};
+constexpr MeasuredFigures kOffice{4.20, 6.93, 11.41, 88.7, 6, 6};
 // The office with a phone reading kPhoneHighDb high: pooled medians with and without the
 // online offset estimate (docs/localizer.md), and how close the estimate ends to the offset.
 constexpr double kPhoneHighDb = 8.0;
 struct PhoneOffsetFigures {
-    double minFoundDb, maxFoundDb;  // of the kPhoneHighDb, on every seed (docs: 4.6-5.5 dB)
+    double minFoundDb, maxFoundDb;  // of the kPhoneHighDb, on every seed (docs: 5.8-6.5 dB)
     double withEstimateM, withoutEstimateM;
 };
-constexpr PhoneOffsetFigures kOfficePhoneHigh{4.55, 5.55, 1.40, 1.47};
-constexpr MeasuredFigures kMuseum{8.02, 10.07, 13.41, 76.8, 9, 12};
+constexpr PhoneOffsetFigures kOfficePhoneHigh{5.75, 6.55, 3.22, 1.69};
+constexpr MeasuredFigures kMuseum{8.09, 10.55, 13.94, 71.5, 7, 12};
 
 struct SimulatedRun {
     test::ReplayRun run;

@@ -21,13 +21,13 @@ namespace {
 
 // Pooled over seeds 1-3, 5000 particles, 1000 kept per update (docs/localizer.md, "Off-line
 // smoothing"), in the simulator's own radio world, measured (real time -> smoothed): office
-// median 3.82 -> 3.16 m, p90 10.10 -> 10.22 m, floor 90.8 -> 95.9 %; museum median 8.02 -> 8.26 m,
-// p90 13.41 -> 12.29 m, floor 76.8 -> 77.7 %. The bounds are the docs' claims: on the office the
+// median 4.20 -> 3.56 m, p90 11.41 -> 10.14 m, floor 88.7 -> 95.1 %; museum median 8.09 -> 8.59 m,
+// p90 13.94 -> 12.90 m, floor 71.5 -> 72.7 %. The bounds are the docs' claims: on the office the
 // median no worse than the real-time track's, on the museum the p90, and these figures.
-constexpr double kOfficeSmoothedMedianM = 3.16;
-constexpr double kOfficeSmoothedFloor = 0.959;
-constexpr double kMuseumSmoothedMedianM = 8.26;
-constexpr double kMuseumSmoothedFloor = 0.777;
+constexpr double kOfficeSmoothedMedianM = 3.56;
+constexpr double kOfficeSmoothedFloor = 0.951;
+constexpr double kMuseumSmoothedMedianM = 8.59;
+constexpr double kMuseumSmoothedFloor = 0.727;
 
 struct SmoothingRun {
     std::vector<TrackPoint> realTime, smoothed;
