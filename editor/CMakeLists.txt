@@ -12,6 +12,7 @@ add_library(floor_editor_core STATIC
     core/autosaver.cpp
     core/background_calibration.cpp
     core/change_elements_command.cpp
+    core/building_import.cpp
     core/building_properties.cpp
     core/change_building_command.cpp
     core/change_floor_command.cpp
@@ -28,6 +29,7 @@ add_library(floor_editor_core STATIC
     core/floor_references.cpp
     core/id_allocator.cpp
     core/ilc_site_import.cpp
+    core/import_issues.cpp
     core/recovery_store.cpp
     core/remove_elements_command.cpp
     core/wifi_model_text.cpp)
@@ -48,10 +50,12 @@ add_library(floor_editor_gui STATIC
     gui/floor_view.cpp
     gui/floors_panel.cpp
     gui/georeference_background_dialog.cpp
+    gui/import_dialog.cpp
     gui/issues_panel.cpp
     gui/label_placement.cpp
     gui/main_window.cpp
     gui/main_window_files.cpp
+    gui/main_window_import.cpp
     gui/opening_tool.cpp
     gui/plan_label.cpp
     gui/point_tool.cpp

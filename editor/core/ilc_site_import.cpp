@@ -8,7 +8,7 @@
 
 namespace libfloor::editor {
 
-IlcSiteImport importIlcSite(const QString& root) {
+IlcSiteImport importIlcSite(const QString& root, IlcLayoutOptions options) {
     IlcSiteImport result;
     for (const QFileInfo& info : QDir(root).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
         if (QFileInfo::exists(info.filePath() + QStringLiteral("/geojson_map.json")))
@@ -17,7 +17,6 @@ IlcSiteImport importIlcSite(const QString& root) {
         result.error = QStringLiteral("%1 holds no floor folders with a geojson_map.json.").arg(root);
         return result;
     }
-    IlcLayoutOptions options;
     options.outputDirectory = root.toStdString();
     ImportResult imported = importIlcLayout(result.floorFolders, options);
     result.diagnostics = std::move(imported.diagnostics);

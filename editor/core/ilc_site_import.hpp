@@ -7,6 +7,7 @@
 #include "core/document.hpp"
 
 #include <libfloor/diagnostics.hpp>
+#include <libfloor/import/ilc_import.hpp>
 
 #include <QString>
 
@@ -23,7 +24,8 @@ struct IlcSiteImport {
     QString error;                         // when the folder holds no floor folders at all
 };
 
-// Background images are referenced relative to `root`, where the editor offers to save.
-IlcSiteImport importIlcSite(const QString& root);
+// Background images are referenced relative to `root`, where the editor offers to save
+// (options.outputDirectory is replaced by it).
+IlcSiteImport importIlcSite(const QString& root, IlcLayoutOptions options = {});
 
 }  // namespace libfloor::editor

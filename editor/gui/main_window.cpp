@@ -2,6 +2,7 @@
 #include "gui/main_window.hpp"
 
 #include "core/autosaver.hpp"
+#include "core/building_import.hpp"
 #include "core/document.hpp"
 #include "core/element_store.hpp"
 #include "core/recovery_store.hpp"
@@ -150,9 +151,11 @@ void MainWindow::createActions() {
     file->addAction(QStringLiteral("&Save"), QKeySequence::Save, this, &MainWindow::save);
     file->addAction(QStringLiteral("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
     file->addSeparator();
-    file->addAction(QStringLiteral("&Import ILC layout…"), this, &MainWindow::importIlc);
-    file->addAction(QStringLiteral("Import GeoJSON / IM&DF…"), this, &MainWindow::importGeoJsonFile);
-    file->addAction(QStringLiteral("Import IMDF &folder…"), this, &MainWindow::importImdfFolder);
+    for (const ImporterInfo& importer : importers()) {
+        QAction* action = file->addAction(QStringLiteral("Import %1…").arg(QString::fromLatin1(importer.name)), this,
+                                          [this, format = importer.format] { importWithDialog(format); });
+        action->setObjectName(QString::fromLatin1(importer.objectName));
+    }
     file->addAction(QStringLiteral("Export &glTF…"), this, &MainWindow::exportGltf);
     file->addAction(QStringLiteral("Export &SVG of this floor…"), this, &MainWindow::exportSvg);
     file->addSeparator();
@@ -325,6 +328,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     m_3dStale = true;
     if (m_view3d) m_view3d->frameNextBuilding();
     if (m_tabs->currentIndex() == 1) update3d();
+    m_issues->setImportIssues({});  // an import sets its own after this
     m_issues->setDiagnostics(m_document->diagnostics());
     if (!m_currentTool) selectTool(QStringLiteral("Select"));
     else selectTool(m_currentTool->name());
@@ -507,8 +511,10 @@ void MainWindow::activateElement(const std::string& id) {
         for (QGraphicsItem* item : scene->items())
             if (item->data(FloorScene::kIdRole).toString().toStdString() == id) currentView()->ensureVisible(item);
     }
-    showStatus(placed ? QStringLiteral("Selected %1").arg(QString::fromStdString(id))
-                      : QStringLiteral("'%1' is not an element of the building").arg(QString::fromStdString(id)));
+    const QString name = QString::fromStdString(id);
+    showStatus(placed           ? QStringLiteral("Selected %1").arg(name)
+               : floor == id    ? QStringLiteral("Showing floor %1").arg(name)
+                                : QStringLiteral("'%1' is not an element of the building").arg(name));
 }
 
 void MainWindow::showStatus(const QString& message) {

@@ -38,6 +38,8 @@ class PropertyPanel;
 class Tool;
 struct BuiltMap;
 struct ChangeEvent;
+struct ImportRequest;
+enum class ImportFormat;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -70,9 +72,13 @@ public:
 
     void startBuild();
     void applyBuiltMap(std::shared_ptr<BuiltMap> map);
-    // File > Import GeoJSON / IMDF after its dialog: a GeoJSON file or an IMDF folder becomes a
-    // new unsaved document. On failure the importer's errors are shown and nothing changes.
+    // File > Import <format> after its dialog: the file or folder becomes a new unsaved document
+    // and the importer's notes go to the Issues panel, each linked to the element it concerns.
+    // On failure the importer's errors are shown and nothing changes.
+    bool importBuilding(const ImportRequest& request);
+    // The same for a GeoJSON file or an IMDF folder with the importer's default options.
     bool importGeoJsonPath(const QString& path);
+    IssuesPanel* issuesPanel() const { return m_issues; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -95,9 +101,7 @@ private:
     bool saveAs();
     void newDocument();
     void open();
-    void importIlc();
-    void importGeoJsonFile();
-    void importImdfFolder();
+    void importWithDialog(ImportFormat format);
     void exportGltf();
     void exportSvg();
     void setBackground();

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// MainWindow: files (open, save, recovery, import, export), the clipboard and screenshots.
+// MainWindow: files (open, save, recovery, export), the clipboard and screenshots; imports are in
+// main_window_import.cpp.
 #include "gui/main_window.hpp"
 
 #include "core/background_calibration.hpp"
@@ -7,7 +8,6 @@
 #include "core/document.hpp"
 #include "core/document_edits.hpp"
 #include "core/element_store.hpp"
-#include "core/ilc_site_import.hpp"
 #include "core/recovery_store.hpp"
 #include "gui/background_image.hpp"
 #include "gui/build_controller.hpp"
@@ -21,8 +21,6 @@
 #include <libfloor/export/floor_svg.hpp>
 #include <libfloor/export/mesh_export.hpp>
 #include <libfloor/geometry/building_mesh.hpp>
-#include <libfloor/import/geojson_import.hpp>
-#include <libfloor/import/ilc_import.hpp>
 #include <libfloor/io/atomic_file.hpp>
 #include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/model/georeference.hpp>
@@ -149,50 +147,6 @@ bool MainWindow::offerRecovery() {
         return true;
     }
     return false;
-}
-
-void MainWindow::importIlc() {
-    if (!maybeSave()) return;
-    const QString root = QFileDialog::getExistingDirectory(this, QStringLiteral("ILC site folder (holding one folder per floor)"));
-    if (root.isEmpty()) return;
-    IlcSiteImport result = importIlcSite(root);
-    if (!result.document) {
-        QMessageBox::critical(this, QStringLiteral("Import failed"),
-                              result.error.isEmpty() ? describe(result.diagnostics, root) : result.error);
-        return;
-    }
-    setDocument(std::move(result.document));
-    showStatus(QStringLiteral("Imported %1 floors from %2 (%3 warnings); save it as a floorplan")
-                   .arg(result.floorFolders.size()).arg(root).arg(result.diagnostics.size()));
-}
-
-void MainWindow::importGeoJsonFile() {
-    if (!maybeSave()) return;
-    const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Import GeoJSON or IMDF file"), QString(),
-                                                      QStringLiteral("GeoJSON (*.geojson *.json)"));
-    if (!path.isEmpty()) importGeoJsonPath(path);
-}
-
-void MainWindow::importImdfFolder() {
-    if (!maybeSave()) return;
-    const QString folder =
-        QFileDialog::getExistingDirectory(this, QStringLiteral("IMDF folder (holding level.geojson, unit.geojson, …)"));
-    if (!folder.isEmpty()) importGeoJsonPath(folder);
-}
-
-bool MainWindow::importGeoJsonPath(const QString& path) {
-    ImportResult result = importGeoJson(path.toStdString());
-    if (!result.building) {
-        QMessageBox::critical(this, QStringLiteral("Import failed"), describe(result.diagnostics, path));
-        return false;
-    }
-    const std::size_t floors = result.building->floors.size();
-    auto document = std::make_unique<Document>(std::move(*result.building));
-    document->markUnsaved();
-    setDocument(std::move(document));
-    showStatus(QStringLiteral("Imported %1 floors from %2 (%3 notes); save it as a floorplan")
-                   .arg(floors).arg(path).arg(result.diagnostics.size()));
-    return true;
 }
 
 void MainWindow::exportGltf() {

@@ -8,6 +8,8 @@ floor_add_test(test_editor_core
         test_recovery.cpp
         test_build_cancel.cpp
         test_ilc_site_import.cpp
+        test_building_import.cpp
+        test_import_issues.cpp
     LIBS floor_editor_core)
 
 # Widget tests: QTest, offscreen (no display needed). The 3D view needs OpenGL and is covered
@@ -24,4 +26,15 @@ if(TARGET floor_editor_gui)
     set_tests_properties(test_editor_widgets PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/editor/runtime"
         TIMEOUT 300)  # the real ILC site (when present) is opened and built: ~35 s on 2 busy cores
+
+    # File > Import: every importer on the fixtures, the dialog, the notes in the Issues panel.
+    add_executable(test_editor_import test_editor_import.cpp)
+    set_target_properties(test_editor_import PROPERTIES AUTOMOC ON)
+    target_link_libraries(test_editor_import PRIVATE floor_editor_gui Qt6::Test)
+    target_compile_features(test_editor_import PRIVATE cxx_std_20)
+    target_compile_definitions(test_editor_import PRIVATE
+        FLOOR_SOURCE_DIR="${FLOOR_SOURCE_DIR}" FLOOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_test(NAME test_editor_import COMMAND test_editor_import)
+    set_tests_properties(test_editor_import PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/editor/runtime")
 endif()

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// File > Import without its dialogs: the importers of libfloor (the ones the mapcompiler's
+// `import` subcommands run), each with the options of its subcommand, turning a file or folder
+// into a new, unsaved Document. The table of importers drives the menu and the import dialog.
+
+#include "core/document.hpp"
+
+#include <libfloor/diagnostics.hpp>
+#include <libfloor/import/geojson_import.hpp>
+#include <libfloor/import/ilc_import.hpp>
+#include <libfloor/import/indoorgml_import.hpp>
+#include <libfloor/import/osm_import.hpp>
+
+#include <QString>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace libfloor::editor {
+
+enum class ImportFormat {
+    IlcLayout,   // importIlcLayout: a site folder holding one folder per floor (mapcompiler import ilc)
+    GeoJson,     // importGeoJson: one GeoJSON or IMDF file (mapcompiler import geojson)
+    ImdfFolder,  // importGeoJson: an IMDF folder of level.geojson, unit.geojson, ... (import geojson)
+    Osm,         // importOsm: .osm or .osm.pbf (mapcompiler import osm)
+    IndoorGml,   // importIndoorGml: an IndoorGML 1.0 document (mapcompiler import indoorgml)
+};
+
+struct ImporterInfo {
+    ImportFormat format;
+    const char* name;        // in the menu: File > Import <name>…
+    const char* objectName;  // of the menu action, for tests and scripts: "import-osm"
+    bool pathIsFolder;
+    const char* fileFilter;  // for a file: the open dialog's filter
+    const char* command;     // the mapcompiler subcommand with the same options
+};
+
+// Every importer, in menu order.
+std::span<const ImporterInfo> importers();
+const ImporterInfo& importerInfo(ImportFormat format);
+
+// What to import and how; only the options of `format` are read.
+struct ImportRequest {
+    ImportFormat format = ImportFormat::GeoJson;
+    QString path;
+    IlcLayoutOptions ilc;           // outputDirectory is set to the site folder
+    GeoJsonImportOptions geoJson;   // GeoJson and ImdfFolder
+    OsmImportOptions osm;
+    IndoorGmlImportOptions indoorGml;
+};
+
+struct BuildingImport {
+    std::unique_ptr<Document> document;   // null when the import failed
+    std::vector<Diagnostic> diagnostics;  // the importer's warnings and notes, or its errors
+    QString error;                        // when the path is missing or holds nothing to import
+};
+
+BuildingImport importBuilding(const ImportRequest& request);
+
+}  // namespace libfloor::editor
