@@ -2,10 +2,12 @@
 #pragma once
 
 // File > Import without its dialogs: the importers of libfloor (the ones the mapcompiler's
-// `import` subcommands run), each with the options of its subcommand, turning a file or folder
-// into a new, unsaved Document. The table of importers drives the menu and the import dialog.
+// `import` subcommands run), each with the options of its subcommand. The building importers
+// turn a file or folder into a new, unsaved Document; the ILC walk importer adds survey walks to
+// the open building. The table of importers drives the menu and the import dialog.
 
 #include "core/document.hpp"
+#include "core/element_value.hpp"
 
 #include <libfloor/diagnostics.hpp>
 #include <libfloor/import/geojson_import.hpp>
@@ -27,13 +29,15 @@ enum class ImportFormat {
     ImdfFolder,  // importGeoJson: an IMDF folder of level.geojson, unit.geojson, ... (import geojson)
     Osm,         // importOsm: .osm or .osm.pbf (mapcompiler import osm)
     IndoorGml,   // importIndoorGml: an IndoorGML 1.0 document (mapcompiler import indoorgml)
+    IlcWalks,    // importIlcWalks: walk files added to the open building (mapcompiler import ilc-walks)
 };
 
 struct ImporterInfo {
     ImportFormat format;
     const char* name;        // in the menu: File > Import <name>…
     const char* objectName;  // of the menu action, for tests and scripts: "import-osm"
-    bool pathIsFolder;
+    bool pathIsFolder;       // ILC walks: a folder of *.txt walk files, or one walk file
+    bool addsToOpenBuilding; // false: the import makes a new building
     const char* fileFilter;  // for a file: the open dialog's filter
     const char* command;     // the mapcompiler subcommand with the same options
 };
@@ -50,6 +54,7 @@ struct ImportRequest {
     GeoJsonImportOptions geoJson;   // GeoJson and ImdfFolder
     OsmImportOptions osm;
     IndoorGmlImportOptions indoorGml;
+    IlcWalkOptions walks;
 };
 
 struct BuildingImport {
@@ -58,6 +63,20 @@ struct BuildingImport {
     QString error;                        // when the path is missing or holds nothing to import
 };
 
+// A building importer (not IlcWalks) on request.path.
 BuildingImport importBuilding(const ImportRequest& request);
+
+struct WalkImport {
+    std::vector<PlacedElement> walks;     // the walks to add, in file order; empty when the import failed
+    std::vector<Diagnostic> diagnostics;  // the importer's warnings and notes, or its errors
+    QString error;                        // when the path is missing or holds no walk files
+    bool failed() const;                  // an error, or an error among the diagnostics: nothing is added
+};
+
+// ILC walks (request.format IlcWalks) for `building`: request.path is a walk file or a folder of
+// *.txt walk files (taken in name order, as mapcompiler import ilc-walks does). As with the
+// subcommand, one error in any file fails the whole import; walks left out with a warning (no
+// waypoints, no Wi-Fi) do not.
+WalkImport importWalks(const Building& building, const ImportRequest& request);
 
 }  // namespace libfloor::editor

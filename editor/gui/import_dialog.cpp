@@ -29,6 +29,8 @@ constexpr double kAboveZero = 0.001;
 constexpr double kMaxLength = 5.0;
 constexpr double kMaxFloorHeight = 100.0;
 constexpr double kMaxSnap = 1.0;
+constexpr double kMaxPhoneHeight = 3.0;       // command_import_ilc_walks.cpp
+constexpr int kMaxReadingAgeMs = 3'600'000;   // the subcommand has no upper limit; an hour is far beyond any scan
 
 // Which CRS entry means what; the EPSG code box is enabled for the last.
 constexpr std::array<std::pair<const char*, GeoJsonCrs>, 4> kCrsChoices{{
@@ -45,9 +47,12 @@ ImportDialog::ImportDialog(ImportFormat format, QWidget* parent) : QDialog(paren
     setWindowTitle(QStringLiteral("Import %1").arg(QString::fromLatin1(info.name)));
     setObjectName(QString::fromLatin1(info.objectName));
     auto* layout = new QVBoxLayout(this);
-    auto* about = new QLabel(QStringLiteral("The options of <tt>mapcompiler %1</tt>; the building opens as a new, unsaved "
-                                            "floorplan and the importer's notes go to the Issues panel.")
-                                 .arg(QString::fromLatin1(info.command)));
+    const QString outcome = info.addsToOpenBuilding
+                                ? QStringLiteral("the walks are added to the open building (Undo removes them)")
+                                : QStringLiteral("the building opens as a new, unsaved floorplan");
+    auto* about = new QLabel(QStringLiteral("The options of <tt>mapcompiler %1</tt>; %2 and the importer's notes go to the "
+                                            "Issues panel.")
+                                 .arg(QString::fromLatin1(info.command), outcome));
     about->setWordWrap(true);
     layout->addWidget(about);
     m_form = new QFormLayout;
@@ -60,7 +65,10 @@ ImportDialog::ImportDialog(ImportFormat format, QWidget* parent) : QDialog(paren
     auto* pathRow = new QHBoxLayout;
     pathRow->addWidget(m_path, 1);
     pathRow->addWidget(browseButton);
-    m_form->addRow(info.pathIsFolder ? QStringLiteral("Folder") : QStringLiteral("File"), pathRow);
+    m_form->addRow(info.addsToOpenBuilding ? QStringLiteral("Walk folder or file")
+                   : info.pathIsFolder     ? QStringLiteral("Folder")
+                                           : QStringLiteral("File"),
+                   pathRow);
 
     switch (format) {
     case ImportFormat::IlcLayout: {
@@ -126,6 +134,16 @@ ImportDialog::ImportDialog(ImportFormat format, QWidget* parent) : QDialog(paren
                   "Corners closer than this become one point, metres (0: none)");
         break;
     }
+    case ImportFormat::IlcWalks: {
+        const IlcWalkOptions defaults;
+        addLength("--phone-height", "Phone height", defaults.phoneHeight, 0.0, kMaxPhoneHeight,
+                  "Height of the phone above the floor, metres");
+        addFlag("--readings-at-last-seen", "Readings at last seen", defaults.readingsAtLastSeen,
+                "Place every Wi-Fi reading at its own last-seen time and drop cached copies (default: at its scan's time)");
+        addMilliseconds("--max-reading-age", "Max reading age", defaults.maxReadingAgeMs,
+                        "Drop a reading last heard more than this many ms before its scan (a cached copy); 0 keeps all");
+        break;
+    }
     }
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
@@ -161,6 +179,19 @@ QDoubleSpinBox* ImportDialog::addLength(const char* option, const char* label, d
     box->setSingleStep(0.01);
     box->setSuffix(QStringLiteral(" m"));
     box->setValue(value);
+    box->setObjectName(QString::fromLatin1(option));
+    box->setToolTip(QStringLiteral("%1 (%2)").arg(QString::fromLatin1(help), QString::fromLatin1(option)));
+    m_form->addRow(QString::fromLatin1(label), box);
+    m_options[option] = box;
+    return box;
+}
+
+QSpinBox* ImportDialog::addMilliseconds(const char* option, const char* label, std::int64_t value, const char* help) {
+    auto* box = new QSpinBox;
+    box->setRange(0, kMaxReadingAgeMs);
+    box->setSingleStep(100);
+    box->setSuffix(QStringLiteral(" ms"));
+    box->setValue(int(value));
     box->setObjectName(QString::fromLatin1(option));
     box->setToolTip(QStringLiteral("%1 (%2)").arg(QString::fromLatin1(help), QString::fromLatin1(option)));
     m_form->addRow(QString::fromLatin1(label), box);
@@ -239,6 +270,10 @@ void ImportDialog::addCrs() {
 
 double ImportDialog::length(const char* option) const { return static_cast<QDoubleSpinBox*>(m_options.at(option))->value(); }
 
+std::int64_t ImportDialog::milliseconds(const char* option) const {
+    return static_cast<QSpinBox*>(m_options.at(option))->value();
+}
+
 WallMaterial ImportDialog::material(const char* option) const {
     const std::string name = static_cast<QComboBox*>(m_options.at(option))->currentText().toStdString();
     return enumFromString<WallMaterial>(name).value_or(WallMaterial::Drywall);  // the box lists only known names
@@ -293,6 +328,11 @@ ImportRequest ImportDialog::request() const {
         request.indoorGml.doorWidth = length("--door-width");
         request.indoorGml.storeyTolerance = length("--storey-tolerance");
         request.indoorGml.snapTolerance = length("--snap-tolerance");
+        break;
+    case ImportFormat::IlcWalks:
+        request.walks.phoneHeight = length("--phone-height");
+        request.walks.readingsAtLastSeen = flag("--readings-at-last-seen");
+        request.walks.maxReadingAgeMs = milliseconds("--max-reading-age");
         break;
     }
     return request;

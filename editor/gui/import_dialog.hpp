@@ -9,6 +9,7 @@
 
 #include <QDialog>
 
+#include <cstdint>
 #include <map>
 
 class QLineEdit;
@@ -35,12 +36,14 @@ private:
     QDoubleSpinBox* addLength(const char* option, const char* label, double value, double minimum, double maximum,
                               const char* help);
     QComboBox* addMaterial(const char* option, const char* label, WallMaterial value, const char* help);
+    QSpinBox* addMilliseconds(const char* option, const char* label, std::int64_t value, const char* help);
     QCheckBox* addFlag(const char* option, const char* label, bool value, const char* help);
     QLineEdit* addText(const char* option, const char* label, const char* placeholder, const char* help);
     QLineEdit* addFile(const char* option, const char* label, const char* filter, const char* help);
     void addCrs();
 
     double length(const char* option) const;
+    std::int64_t milliseconds(const char* option) const;
     WallMaterial material(const char* option) const;
     bool flag(const char* option) const;
     std::string text(const char* option) const;

@@ -75,6 +75,8 @@ public:
     // File > Import <format> after its dialog: the file or folder becomes a new unsaved document
     // and the importer's notes go to the Issues panel, each linked to the element it concerns.
     // On failure the importer's errors are shown and nothing changes.
+    // File > Import ILC walks goes the same way, but adds the walks to the open document as one
+    // undoable step.
     bool importBuilding(const ImportRequest& request);
     // The same for a GeoJSON file or an IMDF folder with the importer's default options.
     bool importGeoJsonPath(const QString& path);
@@ -102,6 +104,7 @@ private:
     void newDocument();
     void open();
     void importWithDialog(ImportFormat format);
+    bool importWalks(const ImportRequest& request);
     void exportGltf();
     void exportSvg();
     void setBackground();

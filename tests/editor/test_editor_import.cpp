@@ -59,6 +59,15 @@ QString wideDoorOsm(const QTemporaryDir& dir) {
     return path;
 }
 
+// FLOOR_EDITOR_IMPORT_GRABS=<folder>: the menu test saves what it shows there (dialog, window
+// with the Issues panel) as PNG files for a look; the checks are the same without it.
+void saveGrab(QWidget* widget, const char* name) {
+    const QString folder = qEnvironmentVariable("FLOOR_EDITOR_IMPORT_GRABS");
+    if (folder.isEmpty()) return;
+    QDir().mkpath(folder);
+    widget->grab().save(QDir(folder).filePath(QString::fromLatin1(name)));
+}
+
 }  // namespace
 
 class EditorImportTest : public QObject {
@@ -126,7 +135,7 @@ private slots:
         }
         QCOMPARE(names, (QStringList{QStringLiteral("Import ILC layout…"), QStringLiteral("Import GeoJSON / IMDF file…"),
                                      QStringLiteral("Import IMDF folder…"), QStringLiteral("Import OpenStreetMap indoor…"),
-                                     QStringLiteral("Import IndoorGML…")}));
+                                     QStringLiteral("Import IndoorGML…"), QStringLiteral("Import ILC walks…")}));
     }
 
     void ilcLayoutWithOptions() {
@@ -271,6 +280,50 @@ private slots:
         QVERIFY2(text.contains(QStringLiteral("element 'bowtie' at /features/1/geometry/coordinates/0")), qPrintable(text));
     }
 
+    // Walks go into the open building as one undoable step; their notes link to the walks.
+    void ilcWalksIntoTheOpenBuilding() {
+        const QString site = kData + QStringLiteral("/ilc/site");
+        ImportRequest layout;
+        layout.format = ImportFormat::IlcLayout;
+        layout.path = site;
+        QVERIFY(m_window->importBuilding(layout));
+        const Building before = building();
+        QVERIFY(before.walks.empty());
+        const int undoBefore = m_window->document()->undoStack()->count();
+
+        // One error (walk_empty.txt is empty) and nothing is added, as with the subcommand.
+        ImportRequest walks;
+        walks.format = ImportFormat::IlcWalks;
+        walks.path = site + QStringLiteral("/F1/path_data_files");
+        QString text;
+        QTimer::singleShot(0, [&text] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            QVERIFY(box);
+            text = box->text();
+            box->button(QMessageBox::Ok)->click();
+        });
+        QVERIFY(!m_window->importBuilding(walks));
+        QVERIFY(building() == before);
+        QVERIFY2(text.contains(QStringLiteral("error [io] element 'walk-walk_empty'")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("is empty")), qPrintable(text));
+        QCOMPARE(m_window->document()->undoStack()->count(), undoBefore);
+
+        // One damaged file: its walk is added with the importer's warning, which shows it.
+        walks.path = site + QStringLiteral("/F1/path_data_files/walk_damaged.txt");
+        QVERIFY(m_window->importBuilding(walks));
+        const ImportResult direct = importIlcWalks(before, {walks.path.toStdString()}, walks.walks);
+        QVERIFY(direct.building);
+        QVERIFY(building() == *direct.building);
+        QCOMPARE(building().walks.size(), std::size_t{1});
+        QCOMPARE(m_window->document()->undoStack()->count(), undoBefore + 1);
+        checkAllListed(direct.diagnostics);
+        checkLinkedIssue(QStringLiteral("ilc-walk-skipped-lines"), "walk-walk_damaged", "F1",
+                         QStringLiteral("walk_damaged.txt · walk-walk_damaged · line 16"));
+        // Undo takes the walks out again.
+        m_window->document()->undoStack()->undo();
+        QVERIFY(building() == before);
+    }
+
     // The dialog reads every option into the importer's options, as the subcommand's flags do.
     void dialogGivesTheOptionsOfItsSubcommand() {
         ImportDialog dialog(ImportFormat::GeoJson);
@@ -317,6 +370,39 @@ private slots:
         QCOMPARE(defaults.osm.snapTolerance, osm.snapTolerance);
     }
 
+    // File > Import ILC walks…: no save question (the open building stays), the options read.
+    void walkMenuDialogAndImport() {
+        ImportRequest layout;
+        layout.format = ImportFormat::IlcLayout;
+        layout.path = kData + QStringLiteral("/ilc/site");
+        QVERIFY(m_window->importBuilding(layout));
+        const Building before = building();
+        const QString folder = kData + QStringLiteral("/ilc/site/B1/path_data_files");
+        bool filled = false;
+        QTimer::singleShot(0, [&] {
+            auto* dialog = qobject_cast<ImportDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog);  // no save question first, though the building is unsaved: it stays open
+            QCOMPARE(dialog->windowTitle(), QStringLiteral("Import ILC walks"));
+            dialog->findChild<QLineEdit*>(QStringLiteral("path"))->setText(folder);
+            dialog->findChild<QDoubleSpinBox*>(QStringLiteral("--phone-height"))->setValue(1.5);
+            dialog->findChild<QSpinBox*>(QStringLiteral("--max-reading-age"))->setValue(10);
+            saveGrab(dialog, "import-ilc-walks-dialog.png");
+            filled = true;
+            dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        });
+        m_window->findChild<QAction*>(QStringLiteral("import-ilc-walks"))->trigger();
+        QVERIFY(filled);
+        IlcWalkOptions options;
+        options.phoneHeight = 1.5;
+        options.maxReadingAgeMs = 10;
+        const ImportResult direct = importIlcWalks(before, {folder.toStdString() + "/walk_b1.txt"}, options);
+        QVERIFY(direct.building);
+        QVERIFY(building() == *direct.building);
+        QCOMPARE(building().walks.front().phoneHeight, 1.5);
+        checkAllListed(direct.diagnostics);
+        checkLinkedIssue(QStringLiteral("ilc-walk-stale-readings"), "walk-walk_b1", "B1", QStringLiteral("import: path_data_files · walk-walk_b1"));
+    }
+
     // File > Import OpenStreetMap indoor…, its dialog filled in and accepted as a user would.
     void menuDialogAndImport() {
         QTemporaryDir dir;
@@ -330,6 +416,7 @@ private slots:
             dialog->findChild<QLineEdit*>(QStringLiteral("path"))->setText(path);
             dialog->findChild<QLineEdit*>(QStringLiteral("--building"))->setText(QStringLiteral("way/100"));
             dialog->findChild<QComboBox*>(QStringLiteral("--outer-wall-material"))->setCurrentText(QStringLiteral("brick"));
+            saveGrab(dialog, "import-osm-dialog.png");
             filled = true;
             dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
         });
@@ -342,6 +429,7 @@ private slots:
         QVERIFY(direct.building);
         QVERIFY(building() == *direct.building);
         checkLinkedIssue(QStringLiteral("osm-door-narrowed"), "L0-door-n1000", "L0", QStringLiteral("node/1000"));
+        saveGrab(m_window.get(), "import-osm-issues.png");
     }
 };
 
