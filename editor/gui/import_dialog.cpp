@@ -60,6 +60,7 @@ ImportDialog::ImportDialog(ImportFormat format, QWidget* parent) : QDialog(paren
 
     m_path = new QLineEdit;
     m_path->setObjectName(QStringLiteral("path"));
+    m_path->setMinimumWidth(320);  // room for a path, not just its end
     auto* browseButton = new QPushButton(QStringLiteral("Browse…"));
     connect(browseButton, &QPushButton::clicked, this, &ImportDialog::browse);
     auto* pathRow = new QHBoxLayout;
