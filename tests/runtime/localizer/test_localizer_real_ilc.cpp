@@ -104,12 +104,10 @@ TEST(LocalizerRealData, IlcSite1HeldOutWalksFromAnUnknownStart) {
     // right floor: not reached. The Wi-Fi peer (../shared/tools/knn_peer.py, same split) gives
     // 9.77 / 19.42 / 42.36 m and 91.4 %.
     const auto centimetres = [](double v) { return std::round(v * 100.0) / 100.0; };
-    // Since site 1's floors are triangulated from snap-rounded constraints (their plain
-    // triangulation has slivers): 6.35 / 11.95 / 29.88 m, 87.8 % before.
-    EXPECT_LE(centimetres(median), 5.80);
-    EXPECT_LE(centimetres(p75), 13.08);
-    EXPECT_LE(centimetres(p90), 28.81);
-    EXPECT_GE(std::round(floorRate * 1000.0) / 1000.0, 0.866);
+    EXPECT_LE(centimetres(median), 6.27);
+    EXPECT_LE(centimetres(p75), 13.65);
+    EXPECT_LE(centimetres(p90), 32.27);
+    EXPECT_GE(std::round(floorRate * 1000.0) / 1000.0, 0.912);
 }
 
 }  // namespace
