@@ -18,7 +18,7 @@ function(floor_component name)
     set_property(GLOBAL APPEND PROPERTY FLOOR_COMPONENTS floor_${name})
 endfunction()
 
-set(FLOOR_COMPONENT_DIRS model io validate import generate geometry wifi export bundle nav)
+set(FLOOR_COMPONENT_DIRS model io validate import generate geometry wifi export bundle nav plan)
 foreach(component ${FLOOR_COMPONENT_DIRS})
     add_subdirectory(src/${component})
 endforeach()

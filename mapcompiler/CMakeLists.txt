@@ -6,7 +6,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 set(FLOOR_MAPCOMPILER_NEEDS libfloor::model libfloor::io libfloor::validate libfloor::import libfloor::generate
-    libfloor::geometry libfloor::export libfloor::nav libfloor::wifi libfloor::bundle)
+    libfloor::geometry libfloor::export libfloor::nav libfloor::wifi libfloor::bundle libfloor::plan)
 
 add_library(floor_mapcompiler STATIC
     src/application.cpp
@@ -25,6 +25,7 @@ add_library(floor_mapcompiler STATIC
     src/command_import_indoorgml.cpp
     src/command_import_osm.cpp
     src/command_info.cpp
+    src/command_plan.cpp
     src/command_survey.cpp
     src/command_validate.cpp
     src/commands.cpp

@@ -19,7 +19,7 @@ function(floor_add_test name)
 endfunction()
 
 foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
-            libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav mapcompiler runtime docs)
+            libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav libfloor/plan mapcompiler runtime docs)
     add_subdirectory(${dir})
 endforeach()
 

@@ -34,6 +34,7 @@ std::vector<DeclaredCommand> declareCommands(CLI::App& root) {
     commands.push_back(declareOn(root, makeFitWifiCommand()));
     commands.push_back(declareOn(root, makeExportCommand()));
     commands.push_back(declareOn(root, makeBuildCommand()));
+    commands.push_back(declareOn(root, makePlanCommand()));
     return commands;
 }
 

@@ -35,5 +35,6 @@ std::unique_ptr<Command> makeSurveyCommand();
 std::unique_ptr<Command> makeFitWifiCommand();
 std::unique_ptr<Command> makeExportCommand();
 std::unique_ptr<Command> makeBuildCommand();
+std::unique_ptr<Command> makePlanCommand();
 
 }  // namespace libfloor::cli

@@ -493,6 +493,7 @@ void read(Reader& reader, const Json& value, const std::string& pointer, AccessP
     f.field("floor", out.floor);
     f.field("position", out.position);
     f.field("models", out.models);
+    f.field("proposed", out.proposed);
     f.rejectUnknownKeys();
 }
 
@@ -514,6 +515,7 @@ void read(Reader& reader, const Json& value, const std::string& pointer, Beacon&
     f.field("floor", out.floor, Need::RequiredName);
     f.field("position", out.position, Need::Required);
     f.field("txPower", out.txPower);
+    f.field("proposed", out.proposed);
     f.rejectUnknownKeys();
     readBeaconNumber(reader, pointer + "/major", out.major);
     readBeaconNumber(reader, pointer + "/minor", out.minor);

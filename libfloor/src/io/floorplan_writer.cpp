@@ -80,6 +80,10 @@ public:
         if (value) m_object[key] = toJson(*value);
         return *this;
     }
+    ObjectWriter& ifTrue(const char* key, bool value) {
+        if (value) m_object[key] = true;
+        return *this;
+    }
     template <typename Container>
     ObjectWriter& ifNotEmpty(const char* key, const Container& values) {
         if (!values.empty()) m_object[key] = toJson(values);
@@ -248,6 +252,7 @@ Json toJson(const AccessPoint& accessPoint) {
         .always("floor", accessPoint.floor)
         .ifSet("position", accessPoint.position)
         .ifNotEmpty("models", accessPoint.models)
+        .ifTrue("proposed", accessPoint.proposed)
         .take();
 }
 
@@ -262,6 +267,7 @@ Json toJson(const Beacon& beacon) {
         .always("floor", beacon.floor)
         .always("position", beacon.position)
         .always("txPower", beacon.txPower)
+        .ifTrue("proposed", beacon.proposed)
         .take();
 }
 

@@ -79,7 +79,7 @@ void checkAccessPoints(ValidationContext& context) {
         const AccessPoint& ap = accessPoints[a];
         const std::string pointer = "/accessPoints/" + std::to_string(a);
         const std::string owner = describe("access point", ap.id);
-        if (ap.bssids.empty()) {
+        if (ap.bssids.empty() && !ap.proposed) {
             context.sink().report("missing-bssid", ap.id, pointer + "/bssids",
                                   owner + " has no BSSID, so no scan can ever be matched to it.",
                                   "Add the BSSIDs its radio transmits, or delete the access point.");
@@ -147,7 +147,7 @@ void checkBeacons(ValidationContext& context) {
             }
         }
         const bool hasIBeaconIdentity = !beacon.uuid.empty() && beacon.major && beacon.minor;
-        if (!hasIBeaconIdentity && beacon.mac.empty()) {
+        if (!hasIBeaconIdentity && beacon.mac.empty() && !beacon.proposed) {
             context.sink().report("beacon-without-identity", beacon.id, pointer,
                                   owner + " has neither uuid, major and minor nor a mac, so it cannot be recognised.",
                                   "Enter the iBeacon uuid, major and minor, or the beacon's mac.");

@@ -245,6 +245,8 @@ struct AccessPoint {
     std::string floor;                // empty while the position is unknown
     std::optional<Vec3> position;     // known position (z floor-local); unset: to be estimated
     std::vector<WifiModelParams> models;
+    // Suggested by deployment planning (mapcompiler plan), not yet installed: may lack BSSIDs.
+    bool proposed = false;
     friend bool operator==(const AccessPoint&, const AccessPoint&) = default;
 };
 
@@ -258,6 +260,8 @@ struct Beacon {
     std::string floor;
     Vec3 position;                    // z floor-local
     double txPower = -59.0;           // RSSI at 1 m, dBm
+    // Suggested by deployment planning, not yet installed: may lack uuid/major/minor and mac.
+    bool proposed = false;
     friend bool operator==(const Beacon&, const Beacon&) = default;
 };
 

@@ -1,0 +1,7 @@
+floor_component(plan
+    SOURCES
+        accuracy_map.cpp
+        accuracy_svg.cpp
+        device_placement.cpp
+    DEPENDS libfloor::model libfloor::runtime
+    PRIVATE_DEPENDS libfloor::wifi)

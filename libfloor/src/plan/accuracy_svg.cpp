@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <libfloor/plan/accuracy_svg.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace libfloor {
+
+namespace {
+
+std::string num(double v, int decimals = 1) {
+    std::array<char, 64> buffer{};
+    if (!std::isfinite(v)) v = 0.0;
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v, std::chars_format::fixed, decimals);
+    return std::string(buffer.data(), result.ptr);
+}
+
+std::string escapeXml(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+// Green (accurate) → yellow → orange → red (poor), linear blends between four stops.
+std::string colour(double fraction) {
+    constexpr std::array<std::array<double, 3>, 4> stops{{{26, 150, 65}, {166, 217, 106}, {253, 174, 97}, {215, 25, 28}}};
+    const double f = std::clamp(std::isfinite(fraction) ? fraction : 1.0, 0.0, 1.0) * 3.0;
+    const auto i = std::min(static_cast<std::size_t>(f), std::size_t{2});
+    const double t = f - static_cast<double>(i);
+    std::array<int, 3> rgb{};
+    for (std::size_t k = 0; k < 3; ++k) rgb[k] = static_cast<int>(std::lround(stops[i][k] + t * (stops[i + 1][k] - stops[i][k])));
+    std::array<char, 8> hex{};
+    std::snprintf(hex.data(), hex.size(), "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
+    return hex.data();
+}
+
+}  // namespace
+
+std::string accuracySvg(const rt::MapBundle& bundle, const AccuracyModel& model, const AccuracyMap& map,
+                        std::uint16_t floor, const std::vector<PlannedDevice>& proposed, const AccuracySvgOptions& options) {
+    if (floor >= model.floorIds.size()) return {};
+    double minX = std::numeric_limits<double>::infinity(), minY = minX;
+    double maxX = -minX, maxY = -minX;
+    for (std::size_t t = 0; t < model.corners.size(); ++t) {
+        if (model.floor[t] != floor) continue;
+        for (std::uint32_t v : model.corners[t]) {
+            minX = std::min(minX, model.vertex[v].x);
+            maxX = std::max(maxX, model.vertex[v].x);
+            minY = std::min(minY, model.vertex[v].y);
+            maxY = std::max(maxY, model.vertex[v].y);
+        }
+    }
+    for (const rt::DisplayWall& w : bundle.display().walls) {
+        if (w.floor != floor) continue;
+        minX = std::min({minX, double{w.x0}, double{w.x1}});
+        maxX = std::max({maxX, double{w.x0}, double{w.x1}});
+        minY = std::min({minY, double{w.y0}, double{w.y1}});
+        maxY = std::max({maxY, double{w.y0}, double{w.y1}});
+    }
+    if (!std::isfinite(minX)) minX = minY = maxX = maxY = 0.0;
+    const double scale = options.pixelsPerMetre;
+    const double margin = 20.0;
+    const double header = 44.0;
+    const double legendHeight = 60.0;
+    const double width = std::max(360.0, (maxX - minX) * scale + 2 * margin);
+    const double height = (maxY - minY) * scale + 2 * margin + header + legendHeight;
+    auto px = [&](double x) { return num(margin + (x - minX) * scale); };
+    auto py = [&](double y) { return num(header + margin + (maxY - y) * scale); };
+
+    const FloorAccuracy& figures = map.floors[floor];
+    std::string svg;
+    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width, 0) + "\" height=\"" + num(height, 0) +
+           "\" viewBox=\"0 0 " + num(width, 0) + " " + num(height, 0) + "\">\n";
+    svg += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+    svg += "<text x=\"" + num(margin) + "\" y=\"18\" font-family=\"sans-serif\" font-size=\"13\">Expected accuracy, floor " +
+           escapeXml(model.floorIds[floor]) + " (Cramér–Rao bound, RMS horizontal error)</text>\n";
+    svg += "<text x=\"" + num(margin) + "\" y=\"36\" font-family=\"sans-serif\" font-size=\"11\">median " +
+           num(figures.medianM, 2) + " m, p90 " + num(figures.p90M, 2) + " m, " + num(100.0 * figures.shareUnderTarget, 1) +
+           " % of " + num(figures.areaM2, 0) + " m² within " + num(map.targetM, 1) + " m</text>\n";
+    svg += "<g stroke-width=\"0.4\">\n";
+    for (std::size_t t = 0; t < model.corners.size(); ++t) {
+        if (model.floor[t] != floor) continue;
+        const std::string fill = colour(map.boundM[t] / options.scaleMaxM);
+        svg += "<polygon points=\"";
+        for (int k = 0; k < 3; ++k) {
+            const Vec2 p = model.vertex[model.corners[t][k]];
+            svg += (k ? " " : "") + px(p.x) + "," + py(p.y);
+        }
+        svg += "\" fill=\"" + fill + "\" stroke=\"" + fill + "\"/>\n";
+    }
+    svg += "</g>\n<g stroke=\"#303030\" stroke-width=\"2\" stroke-linecap=\"round\">\n";
+    for (const rt::DisplayWall& w : bundle.display().walls) {
+        if (w.floor != floor) continue;
+        svg += "<line x1=\"" + px(w.x0) + "\" y1=\"" + py(w.y0) + "\" x2=\"" + px(w.x1) + "\" y2=\"" + py(w.y1) + "\"/>\n";
+    }
+    svg += "</g>\n<g fill=\"#1f3bb3\" stroke=\"#ffffff\" stroke-width=\"1\">\n";
+    for (const rt::BundleAccessPoint& ap : bundle.accessPoints())
+        if (ap.hasPosition && ap.floor == floor) svg += "<circle cx=\"" + px(ap.x) + "\" cy=\"" + py(ap.y) + "\" r=\"4\"/>\n";
+    for (const rt::BundleBeacon& b : bundle.beacons())
+        if (b.floor == floor)
+            svg += "<rect x=\"" + num(margin + (b.x - minX) * scale - 3.5) + "\" y=\"" + num(header + margin + (maxY - b.y) * scale - 3.5) +
+                   "\" width=\"7\" height=\"7\"/>\n";
+    svg += "</g>\n<g fill=\"#d400d4\" stroke=\"#ffffff\" stroke-width=\"1\" font-family=\"sans-serif\" font-size=\"10\">\n";
+    for (const PlannedDevice& d : proposed) {
+        if (d.floor != floor) continue;
+        if (d.beacon)
+            svg += "<rect x=\"" + num(margin + (d.position.x - minX) * scale - 5) + "\" y=\"" +
+                   num(header + margin + (maxY - d.position.y) * scale - 5) + "\" width=\"10\" height=\"10\"/>\n";
+        else
+            svg += "<circle cx=\"" + px(d.position.x) + "\" cy=\"" + py(d.position.y) + "\" r=\"6\"/>\n";
+        svg += "<text x=\"" + num(margin + (d.position.x - minX) * scale + 8) + "\" y=\"" +
+               num(header + margin + (maxY - d.position.y) * scale - 6) + "\" stroke=\"none\">" + escapeXml(d.id) + "</text>\n";
+    }
+    svg += "</g>\n";
+    // Legend: a bar of ten steps with ticks in metres.
+    const double legendTop = height - legendHeight + 10.0;
+    const double barWidth = 300.0;
+    const int steps = 20;
+    for (int i = 0; i < steps; ++i)
+        svg += "<rect x=\"" + num(margin + barWidth * i / steps) + "\" y=\"" + num(legendTop) + "\" width=\"" +
+               num(barWidth / steps + 0.5) + "\" height=\"12\" fill=\"" + colour((i + 0.5) / steps) + "\"/>\n";
+    for (int i = 0; i <= 4; ++i) {
+        const double value = options.scaleMaxM * i / 4.0;
+        svg += "<text x=\"" + num(margin + barWidth * i / 4.0) + "\" y=\"" + num(legendTop + 26) +
+               "\" font-family=\"sans-serif\" font-size=\"10\" text-anchor=\"middle\">" + (i == 4 ? "≥ " : "") +
+               num(value, 1) + " m</text>\n";
+    }
+    svg += "<text x=\"" + num(margin + barWidth + 16) + "\" y=\"" + num(legendTop + 10) +
+           "\" font-family=\"sans-serif\" font-size=\"10\">circles: access points, squares: beacons, magenta: proposed</text>\n";
+    svg += "</svg>\n";
+    return svg;
+}
+
+}  // namespace libfloor

@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `mapcompiler plan FILE [--accuracy-svg DIR] [--json]
+//                  [--add-beacons N] [--add-aps N] [--mount walls|ceiling] [-o OUT]`:
+// the expected-accuracy map of a building (libfloor/plan/accuracy_map.hpp), computed from the
+// bundle `build` would write: per floor the area-weighted median and p90 of the bound and the
+// share of area within the target, one SVG per floor. With --add-beacons/--add-aps, the greedy
+// placement (libfloor/plan/device_placement.hpp): OUT gets a copy of the building with the
+// devices tagged "proposed", the figures are printed before and after, the pictures show the map
+// with the devices.
+#include "building_files.hpp"
+#include "command_error.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "relative_paths.hpp"
+
+#include <libfloor/bundle/map_build.hpp>
+#include <libfloor/io/atomic_file.hpp>
+#include <libfloor/plan/accuracy_map.hpp>
+#include <libfloor/plan/accuracy_svg.hpp>
+#include <libfloor/plan/device_placement.hpp>
+
+#include <libfloor_rt/map_bundle.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace libfloor::cli {
+
+namespace {
+
+std::string metres(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", value);
+    return text;
+}
+
+std::string percent(double share) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", 100.0 * share);
+    return text;
+}
+
+// Floor ids become file names: anything but letters, digits, '.', '_' and '-' becomes '_'.
+std::string fileNameOf(const std::string& floorId) {
+    std::string name;
+    for (char c : floorId) {
+        const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+                          (c == '.' && !name.empty());
+        name += safe ? c : '_';
+    }
+    return name.empty() ? "_" : name;
+}
+
+class PlanCommand : public Command {
+public:
+    CLI::App* declare(CLI::App& parent) override {
+        CLI::App* app = parent.add_subcommand("plan", "Expected-accuracy map of a building (deployment planning)");
+        app->add_option("file", m_file, "The *.floorplan.json to plan for")->required();
+        app->add_option("--accuracy-svg", m_svgDir, "Folder to write one <floor>.accuracy.svg per floor into");
+        app->add_option("--target", m_options.targetM, "Accuracy target, metres (the share of area within it)")
+            ->capture_default_str();
+        app->add_option("--scan-sigma", m_options.scanSigmaDb, "Scan noise around the true mean, dB")->capture_default_str();
+        app->add_option("--model-sigma", m_options.modelSigmaDb,
+                        "The radio map's error where the bundle stores no sigma (no survey correction), dB")
+            ->capture_default_str();
+        app->add_option("--detection", m_options.detectionDbm, "Weakest Wi-Fi reading a phone reports, dBm")->capture_default_str();
+        app->add_option("--add-beacons", m_placement.beacons, "Beacons to propose (greedy, each most lowering its floor's p90)")
+            ->capture_default_str();
+        app->add_option("--add-aps", m_placement.accessPoints, "Access points to propose, after the beacons")
+            ->capture_default_str();
+        app->add_option("--mount", m_mount, "Where proposed devices go: along the walls or under the ceiling")
+            ->check(CLI::IsMember({"walls", "ceiling"}))
+            ->capture_default_str();
+        app->add_option("-o,--output", m_output, "The *.floorplan.json to write with the proposed devices (may be FILE)");
+        app->add_flag("--json", m_json, "Print the figures as one JSON object");
+        return app;
+    }
+
+    void setup() override {
+        std::string problem = checkAccuracyMapOptions(m_options);
+        if (!problem.empty()) throw UsageError("plan: " + problem);
+        m_placement.mount = m_mount == "ceiling" ? DeviceMount::Ceiling : DeviceMount::Walls;
+        problem = checkPlacementOptions(m_placement);
+        if (!problem.empty()) throw UsageError("plan: " + problem);
+        const bool placing = m_placement.beacons + m_placement.accessPoints > 0;
+        if (placing && m_output.empty()) throw UsageError("plan: --add-beacons and --add-aps need -o OUT.floorplan.json");
+        if (!placing && !m_output.empty()) throw UsageError("plan: -o needs --add-beacons or --add-aps");
+    }
+
+    ExitCode run(Streams& streams) override {
+        const Building building = loadBuildingOrFail(m_file, streams.err);
+        const MapBuildResult built = buildMapBundle(building);
+        printDiagnostics(streams.err, built.diagnostics, m_file);
+        if (!built.ok) {
+            const ExitCode code = exitCodeFor(built.diagnostics);
+            throw CommandFailure(code == ExitCode::Ok ? ExitCode::InvalidInput : code, "plan: the building does not compile");
+        }
+        rt::MapBundle bundle;
+        if (bundle.open(built.bundle) != rt::Status::Ok)
+            throw CommandFailure(ExitCode::InternalError, "plan: the compiled bundle does not open: " + bundle.detail());
+        const AccuracyModel model = prepareAccuracyModel(bundle, m_options);
+        std::vector<Diagnostic> diagnostics = radioDiagnostics(building, model);
+        if (m_output.empty()) {
+            printDiagnostics(streams.err, diagnostics, m_file);
+            const AccuracyMap map = evaluateAccuracy(model);
+            if (!m_svgDir.empty()) writePictures(bundle, model, map, {});
+            if (m_json) printJsonReport(streams.out, building, model, map, nullptr);
+            else printTextReport(streams.out, building, model, map, nullptr);
+            return ExitCode::Ok;
+        }
+        const PlacementResult placed = proposeDevices(building, model, m_placement);
+        diagnostics.insert(diagnostics.end(), placed.diagnostics.begin(), placed.diagnostics.end());
+        printDiagnostics(streams.err, diagnostics, m_file);
+        Building proposed = withProposedDevices(building, placed.devices, m_placement);
+        relocateBackgrounds(proposed, m_file, m_output);
+        saveBuildingOrFail(proposed, m_output);
+        std::vector<PlannedDevice> shown;
+        for (const ProposedDevice& d : placed.devices)
+            shown.push_back({d.id, d.beacon, static_cast<std::uint16_t>(d.floor), {d.position.x, d.position.y}});
+        if (!m_svgDir.empty()) writePictures(bundle, model, placed.after, shown);
+        if (m_json) printJsonReport(streams.out, building, model, placed.after, &placed);
+        else printTextReport(streams.out, building, model, placed.after, &placed);
+        return ExitCode::Ok;
+    }
+
+private:
+    // Warnings for a building or floor no transmitter is heard on: its bound is the geometry's alone.
+    static std::vector<Diagnostic> radioDiagnostics(const Building& building, const AccuracyModel& model) {
+        std::vector<Diagnostic> out;
+        if (model.accessPointsHeard + model.beaconsHeard == 0) {
+            Diagnostic d;
+            d.severity = Severity::Warning;
+            d.code = "plan-no-radio";
+            d.elementId = building.id;
+            d.pointer = "/accessPoints";
+            d.message = "no access point or beacon is heard anywhere in the building: the accuracy map is the walkable "
+                        "geometry's alone";
+            d.hint = "give the access points known positions (floor and x, y, z) or models, or add beacons";
+            out.push_back(std::move(d));
+            return out;
+        }
+        std::vector<bool> heard(model.floorIds.size(), false);
+        for (std::size_t t = 0; t < model.radio.size(); ++t)
+            if (model.radio[t][0] + model.radio[t][2] > 0.0) heard[model.floor[t]] = true;
+        for (std::size_t f = 0; f < heard.size(); ++f) {
+            if (heard[f]) continue;
+            Diagnostic d;
+            d.severity = Severity::Warning;
+            d.code = "plan-floor-unheard";
+            d.elementId = model.floorIds[f];
+            d.pointer = "/floors/" + std::to_string(f);
+            d.message = "no access point or beacon is heard on floor '" + model.floorIds[f] +
+                        "': its accuracy map is the walkable geometry's alone";
+            d.hint = "add access points or beacons on or near this floor (mapcompiler plan --add-aps/--add-beacons)";
+            out.push_back(std::move(d));
+        }
+        return out;
+    }
+
+    void writePictures(const rt::MapBundle& bundle, const AccuracyModel& model, const AccuracyMap& map,
+                       const std::vector<PlannedDevice>& proposed) const {
+        std::error_code error;
+        std::filesystem::create_directories(m_svgDir, error);
+        if (error) throw CommandFailure(ExitCode::IoError, "plan: cannot create the folder " + m_svgDir + ": " + error.message());
+        for (std::uint16_t f = 0; f < model.floorIds.size(); ++f) {
+            const std::string path = (std::filesystem::path(m_svgDir) / (fileNameOf(model.floorIds[f]) + ".accuracy.svg")).string();
+            std::string message;
+            if (!writeFileAtomically(path, accuracySvg(bundle, model, map, f, proposed), &message))
+                throw CommandFailure(ExitCode::IoError, "plan: " + message);
+        }
+    }
+
+    void printTextReport(std::ostream& out, const Building& building, const AccuracyModel& model, const AccuracyMap& map,
+                         const PlacementResult* placed) const {
+        out << "building: " << building.id << ", " << model.accessPointsHeard << " access points and " << model.beaconsHeard
+            << " beacons heard\n";
+        const auto printFloors = [&](const char* title, const AccuracyMap& figures) {
+            out << title << " (RMS horizontal bound, area-weighted), target " << metres(figures.targetM) << " m:\n";
+            for (const FloorAccuracy& f : figures.floors)
+                out << "  " << f.floorId << "  median " << metres(f.medianM) << " m, p90 " << metres(f.p90M) << " m, "
+                    << percent(f.shareUnderTarget) << " % within target (" << metres(f.areaM2) << " m2)\n";
+        };
+        if (!placed) {
+            printFloors("expected accuracy", map);
+            return;
+        }
+        printFloors("expected accuracy before", placed->before);
+        out << "proposed (" << placed->beaconCandidates << " beacon and " << placed->accessPointCandidates
+            << " access point candidates):\n";
+        for (const ProposedDevice& d : placed->devices)
+            out << "  " << d.id << "  " << (d.beacon ? "beacon" : "access point") << " on " << building.floors[d.floor].id
+                << " at (" << metres(d.position.x) << ", " << metres(d.position.y) << ", " << metres(d.position.z)
+                << "): p90 " << metres(d.p90BeforeM) << " -> " << metres(d.p90AfterM) << " m\n";
+        printFloors("expected accuracy after", map);
+        out << "wrote " << m_output << "\n";
+    }
+
+    void printJsonReport(std::ostream& out, const Building& building, const AccuracyModel& model, const AccuracyMap& map,
+                         const PlacementResult* placed) const {
+        nlohmann::ordered_json report;
+        report["file"] = m_file;
+        report["building"] = building.id;
+        report["accessPointsHeard"] = model.accessPointsHeard;
+        report["beaconsHeard"] = model.beaconsHeard;
+        report["targetM"] = map.targetM;
+        if (placed) {
+            report["before"] = floorsJson(placed->before);
+            nlohmann::ordered_json devices = nlohmann::ordered_json::array();
+            for (const ProposedDevice& d : placed->devices)
+                devices.push_back({{"id", d.id},
+                                   {"kind", d.beacon ? "beacon" : "accessPoint"},
+                                   {"floor", building.floors[d.floor].id},
+                                   {"position", {d.position.x, d.position.y, d.position.z}},
+                                   {"p90BeforeM", d.p90BeforeM},
+                                   {"p90AfterM", d.p90AfterM}});
+            report["proposed"] = devices;
+            report["output"] = m_output;
+        }
+        report["floors"] = floorsJson(map);
+        printJson(out, report);
+    }
+
+    static nlohmann::ordered_json floorsJson(const AccuracyMap& map) {
+        nlohmann::ordered_json floors = nlohmann::ordered_json::array();
+        for (const FloorAccuracy& f : map.floors)
+            floors.push_back({{"floor", f.floorId},
+                              {"areaM2", f.areaM2},
+                              {"medianM", f.medianM},
+                              {"p90M", f.p90M},
+                              {"shareUnderTarget", f.shareUnderTarget}});
+        return floors;
+    }
+
+    std::string m_file;
+    std::string m_svgDir;
+    std::string m_output;
+    AccuracyMapOptions m_options;
+    PlacementOptions m_placement;
+    std::string m_mount = "walls";
+    bool m_json = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makePlanCommand() { return std::make_unique<PlanCommand>(); }
+
+}  // namespace libfloor::cli
