@@ -12,6 +12,9 @@ namespace libfloor {
 
 namespace {
 
+// Wide enough for the title, the figures line and the legend on a small floor.
+constexpr double kMinWidthPx = 560.0;
+
 std::string num(double v, int decimals = 1) {
     std::array<char, 64> buffer{};
     if (!std::isfinite(v)) v = 0.0;
@@ -73,8 +76,8 @@ std::string accuracySvg(const rt::MapBundle& bundle, const AccuracyModel& model,
     const double scale = options.pixelsPerMetre;
     const double margin = 20.0;
     const double header = 44.0;
-    const double legendHeight = 60.0;
-    const double width = std::max(360.0, (maxX - minX) * scale + 2 * margin);
+    const double legendHeight = 74.0;
+    const double width = std::max(kMinWidthPx, (maxX - minX) * scale + 2 * margin);
     const double height = (maxY - minY) * scale + 2 * margin + header + legendHeight;
     auto px = [&](double x) { return num(margin + (x - minX) * scale); };
     auto py = [&](double y) { return num(header + margin + (maxY - y) * scale); };
@@ -137,7 +140,7 @@ std::string accuracySvg(const rt::MapBundle& bundle, const AccuracyModel& model,
                "\" font-family=\"sans-serif\" font-size=\"10\" text-anchor=\"middle\">" + (i == 4 ? "≥ " : "") +
                num(value, 1) + " m</text>\n";
     }
-    svg += "<text x=\"" + num(margin + barWidth + 16) + "\" y=\"" + num(legendTop + 10) +
+    svg += "<text x=\"" + num(margin) + "\" y=\"" + num(legendTop + 44) +
            "\" font-family=\"sans-serif\" font-size=\"10\">circles: access points, squares: beacons, magenta: proposed</text>\n";
     svg += "</svg>\n";
     return svg;

@@ -94,12 +94,16 @@ TEST(AccuracyMap, CorridorGeometryTermIsTheChordsOfItsRectangle) {
         EXPECT_DOUBLE_EQ(map.localM[t], std::sqrt((g[0] + g[2]) / (g[0] * g[2] - g[1] * g[1])));
         EXPECT_EQ(map.boundM[t], std::max(map.localM[t], map.ambiguityM[t]));
     }
-    // Across a 1.5 m walkable corridor the position is known to well within a metre, along it not.
+    // In the middle of a long corridor of walkable width w the term is 9/w² across and 3/w² along
+    // (over the 8 directions Σ sin⁴ = 3, Σ sin² cos² = 1; the chord along it, 40 m, adds ~0):
+    // the across term is three times the along term.
     const std::size_t middle = static_cast<std::size_t>(
         std::min_element(model.centroid.begin(), model.centroid.end(),
                          [](Vec2 a, Vec2 b) { return std::abs(a.x - 20.0) < std::abs(b.x - 20.0); }) -
         model.centroid.begin());
-    EXPECT_GT(model.geometry[middle][2], 10.0 * model.geometry[middle][0]);
+    EXPECT_GT(model.geometry[middle][2], 2.9 * model.geometry[middle][0]);
+    EXPECT_LT(model.geometry[middle][2], 3.0 * model.geometry[middle][0]);
+    EXPECT_NEAR(model.geometry[middle][1], 0.0, 1e-3 * model.geometry[middle][2]);
     EXPECT_EQ(model.accessPointsHeard + model.beaconsHeard, 0u);
     // Without readings the posterior over the corridor is its whole length: RMS distance from
     // the middle of a 40 m line is about 40/sqrt(12) = 11.5 m.
