@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds everything and runs every test: the README's second command, and what CI runs.
-# Usage: scripts/test.sh [preset]   (default: "default"; "asan" for the sanitizer build)
+# Usage: scripts/test.sh [preset]   (default: "default", which also runs the runtime-m32 preset;
+# "asan" for the sanitizer build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-default}"
@@ -9,3 +10,11 @@ bash scripts/install-deps.sh
 cmake --preset "$preset"
 cmake --build --preset "$preset" -j "$(nproc)"
 ctest --preset "$preset" -j "$(nproc)"
+
+# The runtime alone for 32-bit x86 (g++ -m32) and its tests, on bundles compiled by the
+# mapcompiler just built: catches size and alignment assumptions of 64-bit machines.
+if [ "$preset" = default ]; then
+  cmake --preset runtime-m32
+  cmake --build --preset runtime-m32 -j "$(nproc)"
+  ctest --preset runtime-m32 -j "$(nproc)"
+fi

@@ -1,4 +1,11 @@
-find_package(GTest 1.10 REQUIRED)
+if(FLOOR_GTEST_SOURCE_DIR)
+    # Built here with this build's flags (the installed libgtest.a is for the host's 64-bit ABI).
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+    add_subdirectory(${FLOOR_GTEST_SOURCE_DIR} ${PROJECT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+else()
+    find_package(GTest 1.10 REQUIRED)
+endif()
 include(GoogleTest)
 
 # Where tests find the repository's files and the optional real data beside the checkout.
@@ -18,10 +25,19 @@ function(floor_add_test name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
-            libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav mapcompiler runtime docs)
-    add_subdirectory(${dir})
-endforeach()
+if(FLOOR_RUNTIME_ONLY)
+    add_subdirectory(runtime)
+else()
+    foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
+                libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav mapcompiler runtime docs)
+        add_subdirectory(${dir})
+    endforeach()
+endif()
+
+# The Python module's tests exist only when the module is built (pybind11 and NumPy found).
+if(TARGET floor_python)
+    add_subdirectory(python)
+endif()
 
 # The editor's tests exist only when the editor is built (Qt 6 found).
 if(TARGET floor_editor_core)

@@ -37,7 +37,7 @@ Status BundleReader::open(std::span<const std::byte> bytes) noexcept {
     try {
         m_chunks.clear();
         m_detail.clear();
-        if (reinterpret_cast<std::uintptr_t>(bytes.data()) % alignof(std::uint64_t) != 0)
+        if (reinterpret_cast<std::uintptr_t>(bytes.data()) % kBundleAlignment != 0)
             return fail(Status::Misaligned, "bundle bytes do not start on an 8-byte boundary");
         if (bytes.size() < sizeof(FileHeader)) {
             if (bytes.size() >= sizeof kBundleMagic && std::memcmp(bytes.data(), kBundleMagic, sizeof kBundleMagic) != 0)
@@ -67,7 +67,7 @@ Status BundleReader::open(std::span<const std::byte> bytes) noexcept {
         if (header.chunkTableOffset < header.headerSize || header.chunkTableOffset > bytes.size() ||
             tableBytes > bytes.size() - header.chunkTableOffset)
             return fail(Status::Truncated, "chunk table of " + std::to_string(header.chunkCount) + " entries does not fit in the file");
-        if (header.chunkTableOffset % alignof(ChunkEntry) != 0)
+        if (header.chunkTableOffset % kBundleAlignment != 0)
             return fail(Status::Misaligned, "chunk table is not 8-byte aligned");
         const auto table = bytes.subspan(static_cast<std::size_t>(header.chunkTableOffset), static_cast<std::size_t>(tableBytes));
         const std::uint32_t tableCrc = crc32(table);

@@ -25,6 +25,9 @@ inline constexpr char kBundleMagic[8] = {'F', 'L', 'O', 'O', 'R', 'B', 'N', 'D'}
 inline constexpr std::uint16_t kBundleVersionMajor = 2;
 inline constexpr std::uint16_t kBundleVersionMinor = 0;
 inline constexpr std::size_t kChunkAlignment = 64;  // cache line; more than any record needs
+// Where a bundle's bytes and its chunk table must start. A figure of the format, not alignof:
+// 64-bit integers and doubles align to 4 on 32-bit x86, and every platform must accept the same files.
+inline constexpr std::size_t kBundleAlignment = 8;
 
 // A chunk id is four ASCII characters read as a little-endian 32-bit integer ("NMSH").
 constexpr std::uint32_t fourcc(const char (&id)[5]) noexcept {

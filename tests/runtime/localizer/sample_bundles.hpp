@@ -1,15 +1,17 @@
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// The office and museum samples compiled into map bundles once per test program (the bundle
-// writer is libfloor's; the localizer reads the bundle the way the phone does).
-
-#include <libfloor/bundle/map_build.hpp>
-#include <libfloor/io/floorplan_json.hpp>
+// The office and museum samples' map bundles (with the grid), which mapcompiler compiles at
+// build time into FLOOR_SAMPLE_BUNDLE_DIR (tests/runtime/CMakeLists.txt), read once per test
+// program the way an app reads them. Through a file, so that a runtime-only build (-m32)
+// tests the same bytes as the 64-bit one.
 
 #include <libfloor_rt/localizer/localizer_map.hpp>
 #include <libfloor_rt/map_bundle.hpp>
 
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -24,28 +26,31 @@ struct SampleBundle {
     LocalizerMap map;
 };
 
+inline std::string sampleBundlePath(const std::string& name) {
+    return std::string(FLOOR_SAMPLE_BUNDLE_DIR) + "/" + name + ".floorbundle";
+}
+
 inline const SampleBundle& sampleBundle(const std::string& name) {
     static std::map<std::string, std::unique_ptr<SampleBundle>> cache;
     auto& slot = cache[name];
     if (slot) return *slot;
     slot = std::make_unique<SampleBundle>();
     SampleBundle& s = *slot;
-    const std::string path = std::string(FLOOR_SOURCE_DIR) + "/samples/" + name + "/" + name + ".floorplan.json";
-    const LoadResult loaded = loadFloorplan(path);
-    if (!loaded.building) {
-        s.error = "cannot load " + path;
+    const std::string path = sampleBundlePath(name);
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<char> text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (!in.good() && !in.eof()) {
+        s.error = "cannot read " + path;
         return s;
     }
-    // With the grid (off by default): the grid filter's tests use it.
-    const MapBuildResult built = buildMapBundle(*loaded.building, MapBuildOptions{.includeGrid = true});
-    if (!built.ok) {
-        s.error = "cannot build the bundle of " + path;
-        for (const Diagnostic& d : built.diagnostics) s.error += "; " + d.message;
+    if (text.empty()) {
+        s.error = "cannot read " + path + " (empty or missing: the build compiles it with mapcompiler)";
         return s;
     }
-    s.bytes = built.bundle;
+    s.bytes.resize(text.size());
+    std::memcpy(s.bytes.data(), text.data(), text.size());
     if (s.bundle.open(s.bytes) != Status::Ok) {
-        s.error = "cannot open the bundle of " + name + ": " + s.bundle.detail();
+        s.error = "cannot open " + path + ": " + s.bundle.detail();
         return s;
     }
     s.map = localizerMapOf(s.bundle);
