@@ -18,8 +18,9 @@ packages=(
   uuid-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  # the runtime and its tests for 32-bit x86 (preset runtime-m32)
-  g++-multilib
+  # the runtime and its tests for 32-bit x86 (preset runtime-m32); qemu-user runs them where the
+  # kernel does not run 32-bit programs
+  g++-multilib qemu-user
   # the Python module libfloor_rt, its tests and examples/evaluate.py
   python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
   # bench_routing_vs_detour only (zlib licence; never linked into the runtime)

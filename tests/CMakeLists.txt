@@ -8,6 +8,25 @@ else()
 endif()
 include(GoogleTest)
 
+# A 32-bit build's test programs run natively where the kernel runs 32-bit x86 programs, and
+# under qemu-user's qemu-i386 where it does not (ia32_emulation off, as on CI's machines).
+if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND NOT CMAKE_CROSSCOMPILING_EMULATOR)
+    set(native_check ${PROJECT_BINARY_DIR}/native-run-check)
+    file(WRITE ${native_check}/main.cpp "int main() { return 0; }\n")
+    try_run(floor_native_run floor_native_compile ${native_check}/build ${native_check}/main.cpp)
+    if(NOT floor_native_compile)
+        message(FATAL_ERROR "The compiler cannot link a ${CMAKE_SIZEOF_VOID_P}-byte-pointer program (for -m32: Debian g++-multilib)")
+    endif()
+    if(NOT floor_native_run EQUAL 0)
+        find_program(FLOOR_QEMU_I386 qemu-i386)
+        if(NOT FLOOR_QEMU_I386)
+            message(FATAL_ERROR "This kernel does not run 32-bit x86 programs and qemu-i386 (Debian qemu-user) is not installed")
+        endif()
+        set(CMAKE_CROSSCOMPILING_EMULATOR ${FLOOR_QEMU_I386})
+        message(STATUS "32-bit test programs run under ${FLOOR_QEMU_I386} (this kernel does not run them)")
+    endif()
+endif()
+
 # Where tests find the repository's files and the optional real data beside the checkout.
 set(FLOOR_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 get_filename_component(FLOOR_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)

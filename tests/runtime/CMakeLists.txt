@@ -83,6 +83,7 @@ add_test(NAME runtime.floor_localize_route
         -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
         -DMAPCOMPILER=${floor_mapcompiler}
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_route
         -P ${CMAKE_CURRENT_SOURCE_DIR}/routing/check_floor_localize_route.cmake)
 
@@ -91,6 +92,7 @@ add_test(NAME runtime.floor_localize_info
         -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
         -DMAPCOMPILER=${floor_mapcompiler}
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_info
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_floor_localize_info.cmake)
 add_test(NAME runtime.floor_localize_exit_codes
@@ -98,6 +100,7 @@ add_test(NAME runtime.floor_localize_exit_codes
         -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
         -DMAPCOMPILER=${floor_mapcompiler}
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_exit_codes
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_floor_localize_exit_codes.cmake)
 add_test(NAME runtime.floor_localize_simulate
@@ -105,6 +108,7 @@ add_test(NAME runtime.floor_localize_simulate
         -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
         -DMAPCOMPILER=${floor_mapcompiler}
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_simulate
         -P ${CMAKE_CURRENT_SOURCE_DIR}/simulation/check_floor_localize_simulate.cmake)
 add_test(NAME runtime.floor_localize_evaluate
@@ -112,6 +116,7 @@ add_test(NAME runtime.floor_localize_evaluate
         -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
         -DMAPCOMPILER=${floor_mapcompiler}
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_evaluate
         -P ${CMAKE_CURRENT_SOURCE_DIR}/localizer/check_floor_localize_evaluate.cmake)
 
@@ -125,6 +130,7 @@ add_test(NAME runtime.c_app
         -DC_APP=$<TARGET_FILE:floor_c_app>
         -DMAPCOMPILER=${floor_mapcompiler}
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/c_app
         -P ${CMAKE_CURRENT_SOURCE_DIR}/c_app/check_c_app.cmake)
 endif()

@@ -1,7 +1,9 @@
 # Every documented exit code of floor-localize (docs/floor-localize.md, "Exit codes") from a
 # command that must give it, on a freshly built office bundle (cmake -P). Code 5 (internal error)
 # has no input that triggers it.
-# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR.
+# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR; EMULATOR (optional: what runs the program, e.g. qemu-i386).
+
+set(FLOOR_LOCALIZE ${EMULATOR} ${FLOOR_LOCALIZE})
 
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})

@@ -1,6 +1,8 @@
 # floor-localize info --bundle on a freshly built bundle (exit 0, the counts printed) and on a
 # damaged one (non-zero exit naming the status) (cmake -P).
-# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR.
+# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR; EMULATOR (optional: what runs the program, e.g. qemu-i386).
+
+set(FLOOR_LOCALIZE ${EMULATOR} ${FLOOR_LOCALIZE})
 
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})

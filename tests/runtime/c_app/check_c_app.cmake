@@ -1,7 +1,9 @@
 # The C app on a freshly built office bundle: started in the ground-floor corridor and left lying
 # still for a second, it reports a valid estimate on floor 0 within 1 m of the start (the app's
 # exit code says so), and a missing bundle exits 1 (cmake -P).
-# Variables: C_APP, MAPCOMPILER, SOURCE_DIR, OUT_DIR.
+# Variables: C_APP, MAPCOMPILER, SOURCE_DIR, OUT_DIR; EMULATOR (optional: what runs the program, e.g. qemu-i386).
+
+set(C_APP ${EMULATOR} ${C_APP})
 
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})

@@ -2,7 +2,9 @@
 # the tables have a row per walk and track, the pooled rows and the error budget; the JSON parses
 # and agrees with itself; --threads 1 and 2 give the same bytes; the plots are written; a walk
 # without ground truth is listed as such; bad inputs fail naming the file.
-# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR.
+# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR; EMULATOR (optional: what runs the program, e.g. qemu-i386).
+
+set(FLOOR_LOCALIZE ${EMULATOR} ${FLOOR_LOCALIZE})
 
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})

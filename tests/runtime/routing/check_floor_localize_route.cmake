@@ -1,6 +1,8 @@
 # floor-localize route on a freshly built office bundle: by place names with instructions, JSON,
 # the SVG plot (identical on a second run), and clear failures (cmake -P).
-# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR.
+# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR; EMULATOR (optional: what runs the program, e.g. qemu-i386).
+
+set(FLOOR_LOCALIZE ${EMULATOR} ${FLOOR_LOCALIZE})
 
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})

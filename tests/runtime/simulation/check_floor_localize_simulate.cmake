@@ -2,7 +2,9 @@
 # same bytes, the header describes the radio world and another --world-seed changes only the
 # radio, `floor-localize pdr` reads the log back and scores it against its ground truth, and a
 # bad waypoint line or world option fails naming the file and line or the option.
-# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR.
+# Variables: FLOOR_LOCALIZE, MAPCOMPILER, SOURCE_DIR, OUT_DIR; EMULATOR (optional: what runs the program, e.g. qemu-i386).
+
+set(FLOOR_LOCALIZE ${EMULATOR} ${FLOOR_LOCALIZE})
 
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})
