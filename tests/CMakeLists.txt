@@ -1,5 +1,31 @@
-find_package(GTest 1.10 REQUIRED)
+if(FLOOR_GTEST_SOURCE_DIR)
+    # Built here with this build's flags (the installed libgtest.a is for the host's 64-bit ABI).
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+    add_subdirectory(${FLOOR_GTEST_SOURCE_DIR} ${PROJECT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+else()
+    find_package(GTest 1.10 REQUIRED)
+endif()
 include(GoogleTest)
+
+# A 32-bit build's test programs run natively where the kernel runs 32-bit x86 programs, and
+# under qemu-user's qemu-i386 where it does not (ia32_emulation off, as on CI's machines).
+if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND NOT CMAKE_CROSSCOMPILING_EMULATOR)
+    set(native_check ${PROJECT_BINARY_DIR}/native-run-check)
+    file(WRITE ${native_check}/main.cpp "int main() { return 0; }\n")
+    try_run(floor_native_run floor_native_compile ${native_check}/build ${native_check}/main.cpp)
+    if(NOT floor_native_compile)
+        message(FATAL_ERROR "The compiler cannot link a ${CMAKE_SIZEOF_VOID_P}-byte-pointer program (for -m32: Debian g++-multilib)")
+    endif()
+    if(NOT floor_native_run EQUAL 0)
+        find_program(FLOOR_QEMU_I386 qemu-i386)
+        if(NOT FLOOR_QEMU_I386)
+            message(FATAL_ERROR "This kernel does not run 32-bit x86 programs and qemu-i386 (Debian qemu-user) is not installed")
+        endif()
+        set(CMAKE_CROSSCOMPILING_EMULATOR ${FLOOR_QEMU_I386})
+        message(STATUS "32-bit test programs run under ${FLOOR_QEMU_I386} (this kernel does not run them)")
+    endif()
+endif()
 
 # Where tests find the repository's files and the optional real data beside the checkout.
 set(FLOOR_SOURCE_DIR ${PROJECT_SOURCE_DIR})
@@ -18,10 +44,19 @@ function(floor_add_test name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
-            libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav libfloor/plan mapcompiler runtime docs)
-    add_subdirectory(${dir})
-endforeach()
+if(FLOOR_RUNTIME_ONLY)
+    add_subdirectory(runtime)
+else()
+    foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
+                libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav libfloor/plan mapcompiler runtime docs)
+        add_subdirectory(${dir})
+    endforeach()
+endif()
+
+# The Python module's tests exist only when the module is built (pybind11 and NumPy found).
+if(TARGET floor_python)
+    add_subdirectory(python)
+endif()
 
 # The editor's tests exist only when the editor is built (Qt 6 found).
 if(TARGET floor_editor_core)
