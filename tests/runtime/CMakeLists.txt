@@ -42,6 +42,30 @@ floor_add_test(test_runtime_simulation_bundle
     SOURCES simulation/test_sim_bundle.cpp
     LIBS libfloor::bundle libfloor::io libfloor::runtime libfloor::runtime_tools)
 
+# Worker threads, labelled "threads": what scripts/test.sh also runs under ThreadSanitizer, in a
+# build of the runtime alone. Their bundle is made by FLOOR_TEST_MAPCOMPILER (tests/CMakeLists.txt).
+set(threads_data_dir ${CMAKE_CURRENT_BINARY_DIR}/out/threads)
+file(MAKE_DIRECTORY ${threads_data_dir})
+add_test(NAME runtime.threads_bundle
+    COMMAND ${FLOOR_TEST_MAPCOMPILER} build ${FLOOR_SOURCE_DIR}/samples/office/office.floorplan.json
+            -o ${threads_data_dir}/office.floorbundle --no-timings)
+set_tests_properties(runtime.threads_bundle PROPERTIES FIXTURES_SETUP threads_bundle LABELS threads)
+add_executable(test_runtime_threads localizer/test_localizer_threads.cpp)
+target_link_libraries(test_runtime_threads PRIVATE libfloor::runtime libfloor::runtime_tools GTest::gtest GTest::gtest_main)
+target_compile_features(test_runtime_threads PRIVATE cxx_std_20)
+target_compile_definitions(test_runtime_threads PRIVATE FLOOR_THREADS_DATA_DIR="${threads_data_dir}")
+gtest_discover_tests(test_runtime_threads DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 LABELS threads FIXTURES_REQUIRED threads_bundle)
+add_test(NAME runtime.floor_localize_evaluate_threads
+    COMMAND ${CMAKE_COMMAND}
+        -DFLOOR_LOCALIZE=$<TARGET_FILE:floor_localize>
+        -DBUNDLE=${threads_data_dir}/office.floorbundle
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_evaluate_threads
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/localizer/check_floor_localize_evaluate_threads.cmake)
+set_tests_properties(runtime.floor_localize_evaluate_threads PROPERTIES
+    LABELS threads FIXTURES_REQUIRED threads_bundle TIMEOUT 600)
+
 # The runtime's libFuzzer targets (runtime/fuzz) under ASan + UBSan for a bounded time each, in
 # their own small build of the runtime alone (one fixture builds them all); skipped without clang.
 set(fuzz_build_dir ${PROJECT_BINARY_DIR}/fuzz-runtime)

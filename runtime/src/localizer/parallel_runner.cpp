@@ -46,10 +46,19 @@ void ParallelRunner::run(std::size_t count, const std::function<void(std::size_t
     }
     m_wake.notify_all();
     const auto [begin, end] = chunkRange(count, chunks, 0);
-    body(begin, end);
+    std::exception_ptr failure;
+    try {
+        body(begin, end);
+    } catch (...) {
+        failure = std::current_exception();
+    }
     std::unique_lock lock(m_mutex);
     m_done.wait(lock, [this] { return m_pending == 0; });
     m_body = nullptr;
+    if (!failure) failure = m_failure;
+    m_failure = nullptr;
+    lock.unlock();
+    if (failure) std::rethrow_exception(failure);
 }
 
 void ParallelRunner::work(unsigned index) {
@@ -63,8 +72,14 @@ void ParallelRunner::work(unsigned index) {
         const auto* body = m_body;
         const auto [begin, end] = chunkRange(m_count, m_chunks, index);
         lock.unlock();
-        (*body)(begin, end);
+        std::exception_ptr failure;
+        try {
+            (*body)(begin, end);
+        } catch (...) {  // would end the process on this thread; the caller raises it instead
+            failure = std::current_exception();
+        }
         lock.lock();
+        if (failure && !m_failure) m_failure = failure;
         if (--m_pending == 0) m_done.notify_one();
     }
 }

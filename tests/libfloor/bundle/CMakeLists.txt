@@ -14,3 +14,9 @@ find_package(nlohmann_json 3.10 REQUIRED)  # to mutate the samples
 floor_add_test(test_mutated_samples
     SOURCES test_mutated_samples.cpp
     LIBS libfloor::bundle libfloor::io libfloor::nav libfloor::validate nlohmann_json::nlohmann_json)
+# The editor's build worker without the GUI, labelled "threads-build": scripts/test-threads.sh
+# --with-build also runs it under ThreadSanitizer (it needs all of libfloor instrumented).
+floor_add_test(test_map_build_worker
+    SOURCES test_map_build_worker.cpp
+    LIBS libfloor::bundle libfloor::generate
+    LABELS threads-build)

@@ -9,6 +9,7 @@
 
 #include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -27,7 +28,9 @@ public:
     unsigned threadCount() const noexcept { return m_threads; }
 
     // body(begin, end) over [0, count), in up to threadCount() chunks; returns when all are done.
-    // Chunks smaller than `minChunk` are not worth a thread.
+    // Chunks smaller than `minChunk` are not worth a thread. If a chunk throws, the others still
+    // run to their end before the first exception is raised again here: the workers hold the
+    // body and what it refers to until then.
     void run(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body, std::size_t minChunk = 256);
 
 private:
@@ -42,6 +45,7 @@ private:
     std::size_t m_count = 0;
     unsigned m_chunks = 0;
     unsigned m_pending = 0;
+    std::exception_ptr m_failure;  // the first a worker threw in the running loop
     std::size_t m_generation = 0;
     bool m_stop = false;
 };
