@@ -127,7 +127,7 @@ protected:
         }
         s_events = new std::vector<SensorEvent>;
         for (const SensorEvent& e : sim.walk.log.events)
-            if (e.time.tMs <= sim.walk.log.events.front().time.tMs + 60'000) s_events->push_back(e);
+            if (timeOf(e).tMs <= timeOf(sim.walk.log.events.front()).tMs + 60'000) s_events->push_back(e);
     }
     static void TearDownTestSuite() {
         delete s_events;
