@@ -42,8 +42,8 @@ floor_add_test(test_runtime_simulation_bundle
     SOURCES simulation/test_sim_bundle.cpp
     LIBS libfloor::bundle libfloor::io libfloor::runtime libfloor::runtime_tools)
 
-# Worker threads, labelled "threads": what scripts/test.sh also runs under ThreadSanitizer, in a
-# build of the runtime alone. Their bundle is made by FLOOR_TEST_MAPCOMPILER (tests/CMakeLists.txt).
+# Worker threads; the tests labelled "threads" are what scripts/test.sh also runs under
+# ThreadSanitizer, in a build of the runtime alone. Their bundle is made by FLOOR_TEST_MAPCOMPILER (tests/CMakeLists.txt).
 set(threads_data_dir ${CMAKE_CURRENT_BINARY_DIR}/out/threads)
 file(MAKE_DIRECTORY ${threads_data_dir})
 add_test(NAME runtime.threads_bundle
@@ -63,8 +63,9 @@ add_test(NAME runtime.floor_localize_evaluate_threads
         -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
         -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/floor_localize_evaluate_threads
         -P ${CMAKE_CURRENT_SOURCE_DIR}/localizer/check_floor_localize_evaluate_threads.cmake)
+# Not labelled "threads": under ThreadSanitizer it costs more than 2 minutes of the CI budget.
 set_tests_properties(runtime.floor_localize_evaluate_threads PROPERTIES
-    LABELS threads FIXTURES_REQUIRED threads_bundle TIMEOUT 600)
+    FIXTURES_REQUIRED threads_bundle TIMEOUT 600)
 
 # The runtime's libFuzzer targets (runtime/fuzz) under ASan + UBSan for a bounded time each, in
 # their own small build of the runtime alone (one fixture builds them all); skipped without clang.

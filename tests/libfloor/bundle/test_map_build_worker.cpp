@@ -2,7 +2,6 @@
 // The editor's build worker without its GUI (editor/gui/build_controller.cpp): the map build runs
 // on a worker thread, on its own copy of the building, while the thread that started it reads
 // the progress that the build and the Wi-Fi fit's TBB workers report, and asks it to stop.
-// Labelled "threads-build": scripts/test-threads.sh --with-build runs it under ThreadSanitizer.
 
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/generate/building_generator.hpp>

@@ -4,12 +4,11 @@ floor_add_test(test_wifi
     LIBS libfloor::wifi libfloor::generate libfloor::io libfloor::nav)
 
 # What runs on TBB's workers (predictions, the residual kriging, the fit's progress and stop),
-# with nothing but the Wi-Fi component: labelled "threads", so scripts/test.sh also runs it
-# under ThreadSanitizer.
+# with nothing but the Wi-Fi component. Not run under ThreadSanitizer: Debian's libtbb is not
+# instrumented, so TSan cannot see TBB's hand-offs and reports every loop (scripts/test-threads.sh).
 floor_add_test(test_wifi_parallel
     SOURCES test_precompute_heatmap.cpp test_residual_kriging.cpp test_parallel_fit.cpp
-    LIBS libfloor::wifi
-    LABELS threads)
+    LIBS libfloor::wifi)
 
 # On the real survey beside the checkout (skips when ../shared/data/msilc-site1 is absent).
 floor_add_test(test_wifi_real_data

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Wi-Fi fit on TBB's workers: progress reported from the workers one at a time, a stop
-// requested from inside a report, and results that do not depend on the scheduling. Part of the
-// "threads" label that scripts/test.sh also runs under ThreadSanitizer.
+// requested from inside a report, and results that do not depend on the scheduling.
 #include "synthetic_survey.hpp"
 
 #include <libfloor/model/references.hpp>
@@ -59,8 +58,7 @@ TEST(WifiParallelFit, ProgressComesFromTheWorkersOneAtATimeAndTheFitDoesNotDepen
     const Survey s;
     const WifiModelFit quiet = fitWifiModel(s.environment, s.building, s.observations, WifiModelKind::Ld, quickOptions());
 
-    // The report is not locked here: fitWifiModel promises one call at a time, which
-    // ThreadSanitizer checks when this runs under it.
+    // The report is not locked here: fitWifiModel promises one call at a time.
     std::vector<double> fractions;
     std::set<std::thread::id> threads;
     const WorkProgress progress(

@@ -1,7 +1,7 @@
 # floor-localize evaluate's walk workers (cmake -P): four simulated walks through the office
 # bundle of the fixture runtime.threads_bundle, evaluated on 1 and on 4 threads with the
 # smoothed track beside the real-time one; the tables and the JSON must be byte-identical, and
-# both runs must exit 0 (under ThreadSanitizer a race report makes the run exit 66).
+# both runs must exit 0.
 # Variables: FLOOR_LOCALIZE, BUNDLE, SOURCE_DIR, OUT_DIR.
 
 file(REMOVE_RECURSE ${OUT_DIR})
