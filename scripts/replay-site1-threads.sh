@@ -49,5 +49,6 @@ for ((r = 1; r <= rounds; r++)); do
         fi
         runs=$((runs + 1))
     done
+    echo "replay-site1-threads: round $r of $rounds: ${#test[@]} replays, all exited 0"
 done
 echo "replay-site1-threads: $rounds round(s), $runs replays of the ${#test[@]} test walks with 2 worker threads each: all exited 0"
