@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds everything and runs every test: the README's second command, and what CI runs.
-# Usage: scripts/test.sh [preset]   (default: "default", which also runs the runtime-m32 preset;
-# "asan" for the sanitizer build)
+# Builds everything and runs every test: the README's second command, and what CI runs. After the
+# default build, the runtime alone for 32-bit x86, and the tests labelled "threads" once more
+# under ThreadSanitizer (scripts/test-threads.sh).
+# Usage: scripts/test.sh [preset]   (default: "default"; "asan" for the sanitizer build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-default}"
@@ -17,4 +18,5 @@ if [ "$preset" = default ]; then
   cmake --preset runtime-m32
   cmake --build --preset runtime-m32 -j "$(nproc)"
   ctest --preset runtime-m32 -j "$(nproc)"
+  scripts/test-threads.sh build/default/bin/mapcompiler
 fi
