@@ -18,6 +18,7 @@ add_library(floor_mapcompiler STATIC
     src/command_fit_wifi.cpp
     src/command_format.cpp
     src/command_generate.cpp
+    src/command_import_dxf.cpp
     src/command_import_geojson.cpp
     src/command_import_ilc.cpp
     src/wall_material_option.cpp

@@ -14,6 +14,8 @@ packages=(
   libosmium2-dev libprotozero-dev libexpat1-dev zlib1g-dev libbz2-dev
   # IndoorGML 1.0 in the IndoorGML importer
   libpugixml-dev
+  # DXF (architects' CAD plans) in the DXF importer; GPL-2.0-or-later, libfloor only
+  libdxflib-dev
   # UUIDv5 ids in the IMDF export (util-linux libuuid: uuid_generate_sha1)
   uuid-dev
   # tests and benchmarks

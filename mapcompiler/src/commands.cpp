@@ -28,6 +28,7 @@ std::vector<DeclaredCommand> declareCommands(CLI::App& root) {
     commands.push_back(declareOn(*import, makeImportGeoJsonCommand()));
     commands.push_back(declareOn(*import, makeImportOsmCommand()));
     commands.push_back(declareOn(*import, makeImportIndoorGmlCommand()));
+    commands.push_back(declareOn(*import, makeImportDxfCommand()));
 
     commands.push_back(declareOn(root, makeGenerateCommand()));
     commands.push_back(declareOn(root, makeSurveyCommand()));

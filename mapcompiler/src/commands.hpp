@@ -30,6 +30,7 @@ std::unique_ptr<Command> makeImportIlcWalksCommand();
 std::unique_ptr<Command> makeImportGeoJsonCommand();
 std::unique_ptr<Command> makeImportOsmCommand();
 std::unique_ptr<Command> makeImportIndoorGmlCommand();
+std::unique_ptr<Command> makeImportDxfCommand();
 std::unique_ptr<Command> makeGenerateCommand();
 std::unique_ptr<Command> makeSurveyCommand();
 std::unique_ptr<Command> makeFitWifiCommand();

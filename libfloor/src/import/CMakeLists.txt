@@ -8,10 +8,15 @@ find_package(ZLIB REQUIRED)
 find_package(BZip2 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)  # IndoorGML
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)  # DXF (GPL-2.0-or-later; libfloor only, never the runtime)
 
 floor_component(import
     SOURCES
         bar_polygons.cpp
+        dxf_import.cpp
+        dxf_layers.cpp
+        dxf_source.cpp
         feature_mapping.cpp
         floor_walls.cpp
         generic_geojson_import.cpp
@@ -33,6 +38,7 @@ floor_component(import
         vertex_snapping.cpp
         web_mercator.cpp
     DEPENDS libfloor::model
-    PRIVATE_DEPENDS nlohmann_json::nlohmann_json libfloor::runtime_tools libfloor::io CGAL::CGAL PROJ::proj
-        EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Threads::Threads pugixml::pugixml)
+    PRIVATE_DEPENDS nlohmann_json::nlohmann_json libfloor::runtime_tools libfloor::io libfloor::validate CGAL::CGAL PROJ::proj
+        EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Threads::Threads pugixml::pugixml
+        PkgConfig::DXFLIB)
 target_include_directories(floor_import SYSTEM PRIVATE ${OSMIUM_INCLUDE_DIR} ${PROTOZERO_INCLUDE_DIR})

@@ -42,6 +42,15 @@ std::string pointerTo(const std::string& parent, const std::string& key) {
 
 }  // namespace
 
+std::optional<FeatureRole> roleNamed(std::string_view name) {
+    for (const auto& [n, role] : kRoles) {
+        if (n == name) return role;
+    }
+    return std::nullopt;
+}
+
+std::string roleNames() { return roleList(); }
+
 std::string_view roleName(FeatureRole role) {
     for (const auto& [name, r] : kRoles) {
         if (r == role) return name;

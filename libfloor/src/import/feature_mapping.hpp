@@ -28,4 +28,10 @@ std::optional<FeatureMapping> readFeatureMapping(const std::string& path, Import
 
 std::string_view roleName(FeatureRole role);
 
+// The role a mapping names ("wall", "door", ...); nullopt for any other text.
+std::optional<FeatureRole> roleNamed(std::string_view name);
+
+// "wall, door, window, room, corridor, stair, elevator, furniture, outline, ignore"
+std::string roleNames();
+
 }  // namespace libfloor::geojson

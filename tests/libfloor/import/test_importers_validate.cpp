@@ -2,6 +2,7 @@
 // No importer emits a building that fails validation: every importer fixture of the repository
 // (and the real ILC site 1 when it is beside the checkout) goes through validateBuilding. The
 // OSM .pbf path is checked against the XML one in test_osm_import.
+#include <libfloor/import/dxf_import.hpp>
 #include <libfloor/import/geojson_import.hpp>
 #include <libfloor/import/ilc_import.hpp>
 #include <libfloor/import/indoorgml_import.hpp>
@@ -92,6 +93,16 @@ TEST(ImportersValidate, EveryOsmFixture) {
     OsmImportOptions unsnapped;
     unsnapped.snapTolerance = 0.0;
     expectValid(importOsm(kData + "/osm/two-level-office.osm", unsnapped), "two-level-office.osm without snapping");
+}
+
+TEST(ImportersValidate, EveryDxfFixture) {
+    for (const char* plan : {"office-r2000", "plan-r12"}) {
+        DxfImportOptions options;
+        options.layersFile = kData + "/dxf/" + plan + "-layers.json";
+        expectValid(importDxf(kData + "/dxf/" + plan + ".dxf", options), plan);
+        options.snapTolerance = 0.0;
+        expectValid(importDxf(kData + "/dxf/" + plan + ".dxf", options), std::string(plan) + " without snapping");
+    }
 }
 
 TEST(ImportersValidate, EveryIndoorGmlFixture) {
