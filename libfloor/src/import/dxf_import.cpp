@@ -57,6 +57,7 @@ public:
 
     std::vector<SourceFeature> run() {
         for (const dxf::Entity& e : m_drawing.entities) convert(e);
+        for (const dxf::Entity& e : m_drawing.unread) notRead(e);
         report();
         return std::move(m_features);
     }
@@ -140,6 +141,20 @@ private:
         m_features.push_back(std::move(f));
     }
 
+    // TEXT, HATCH, DIMENSION, ...: counted with the unmapped layers, else reported once per type.
+    void notRead(const dxf::Entity& e) {
+        const auto known = m_layers.find(upper(e.layer));
+        if (known == m_layers.end()) {
+            Unmapped& unmapped = m_unmapped[e.layer];
+            if (unmapped.count++ == 0) unmapped.first = &e;
+            return;
+        }
+        m_used.insert(known->second);
+        if (m_mapping.values.at(known->second) == FeatureRole::Ignore) return;
+        Unmapped& unread = m_unread[e.type];
+        if (unread.count++ == 0) unread.first = &e;
+    }
+
     // The opening of a door or window block: its extent along the block's x axis at y = 0, as a
     // rectangle one wall thickness deep, placed by the INSERT.
     std::optional<std::vector<Position>> openingOf(const dxf::Entity& e) {
@@ -186,6 +201,12 @@ private:
                      m_mapping.file + " does not map, are left out (the first is this one)",
                  "add \"" + layer + "\": \"<role>\" to the mapping's layers (" + roleNames() + ")");
         }
+        for (const auto& [type, unread] : m_unread) {
+            warn("dxf-entity-not-read", *unread.first,
+                 std::to_string(unread.count) + " " + type + " entit" + (unread.count == 1 ? "y" : "ies") +
+                     " on mapped layers are not read (the first is this one)",
+                 "map its layer to ignore, or draw what it shows as lines, polylines or circles");
+        }
         std::string unmappedList;
         for (const auto& [layer, unmapped] : m_unmapped) {
             unmappedList += (unmappedList.empty() ? "" : ", ") + layer + " (" + std::to_string(unmapped.count) + ")";
@@ -212,6 +233,7 @@ private:
     ImportLog& m_log;
     std::map<std::string, std::string> m_layers;  // upper-case name → the mapping's spelling
     std::map<std::string, Unmapped> m_unmapped;   // by the drawing's spelling
+    std::map<std::string, Unmapped> m_unread;     // entity types not read, on mapped layers
     std::set<std::string> m_used;
     std::vector<SourceFeature> m_features;
 };

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <set>
 
 namespace libfloor::dxf {
 
@@ -27,6 +28,8 @@ struct Record {
     std::string type;  // as written: LWPOLYLINE or POLYLINE
     std::size_t line = 0;
     std::string handle;
+    std::string layer;
+    bool modelSpace = false;  // in ENTITIES, not in a block
 };
 
 struct Scan {
@@ -69,13 +72,15 @@ Scan scanFile(std::istream& in) {
             if ((section == "ENTITIES" || section == "BLOCKS") && v != "VERTEX" && v != "SEQEND" && v != "ATTRIB" &&
                 v != "BLOCK" && v != "ENDBLK") {
                 std::vector<Record>& list = scan.records[recordKey(v)];
-                list.push_back({v, lineNumber - 1, {}});
+                list.push_back({v, lineNumber - 1, {}, {}, section == "ENTITIES"});
                 current = &list;
             }
         } else if (c == "2" && expectSectionName) {
             section = v;
         } else if (c == "5" && current && current->back().handle.empty()) {
             current->back().handle = v;
+        } else if (c == "8" && current && current->back().layer.empty()) {
+            current->back().layer = v;
         }
         expectSectionName = false;
     }
@@ -174,8 +179,13 @@ public:
         e.rotationDeg = data.angle;
         store(std::move(e));
     }
-    void endEntity() override { flush(); }
-    void endSection() override { flush(); }
+    // An old-style POLYLINE ends at its SEQEND (endSequence), after its VERTEX entities; dxflib
+    // also calls endEntity between them.
+    void endEntity() override {
+        if (m_polyline && m_polyline->type != "POLYLINE") flush();
+    }
+    void endSequence() override { flush(); }
+    // (not endSection: dxflib calls it for more than the ends of sections)
 
     // The polyline being read, once its vertices are in.
     void flush() {
@@ -260,6 +270,21 @@ std::optional<Drawing> readDrawing(const std::string& path, geojson::ImportLog& 
         return std::nullopt;
     }
     reader.flush();
+    // Model-space entities of the types not read, for the report of what was left out.
+    static const std::set<std::string> read{"LINE", "ARC", "CIRCLE", "POLYLINE", "INSERT"};
+    for (const auto& [type, records] : scan.records) {
+        if (read.contains(type)) continue;
+        for (const Record& r : records) {
+            if (!r.modelSpace) continue;
+            Entity e;
+            e.type = r.type;
+            e.handle = r.handle;
+            e.layer = r.layer.empty() ? "0" : r.layer;
+            e.line = r.line;
+            drawing.unread.push_back(std::move(e));
+        }
+    }
+    std::sort(drawing.unread.begin(), drawing.unread.end(), [](const Entity& a, const Entity& b) { return a.line < b.line; });
     return drawing;
 }
 

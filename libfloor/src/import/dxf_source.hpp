@@ -42,6 +42,7 @@ struct Drawing {
     std::vector<std::string> layerTable;  // names in the LAYER table, in file order
     std::vector<Entity> entities;         // model space, in file order
     std::map<std::string, Block> blocks;
+    std::vector<Entity> unread;           // model-space entities of other types (TEXT, HATCH, ...), no geometry
 };
 
 // Angular step of flattened arcs and bulges, degrees.
