@@ -239,17 +239,11 @@ private:
 };
 
 bool optionsUsable(const DxfImportOptions& options, ImportLog& log) {
-    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-    const bool snapUsable = options.snapTolerance >= 0.0 && options.snapTolerance <= 1.0;
     if (options.layersFile.empty()) {
         log.file(Severity::Error, "invalid-option", "options", {}, "a DXF import needs a layers mapping (--layers FILE.json)");
         return false;
     }
-    if (positive(options.floorHeight) && positive(options.wallThickness) && positive(options.doorTolerance) && snapUsable) return true;
-    log.file(Severity::Error, "invalid-option", "options", {},
-             "the floor height, the wall thickness and the door tolerance must be positive numbers, the snap tolerance "
-             "from 0 to 1 m");
-    return false;
+    return sharedImportOptionsUsable(options.floorHeight, options.wallThickness, options.doorTolerance, options.snapTolerance, log);
 }
 
 }  // namespace

@@ -283,4 +283,15 @@ std::string slugOf(const std::string& text, const std::string& fallback) {
     return out.empty() ? fallback : out;
 }
 
+bool sharedImportOptionsUsable(double floorHeight, double wallThickness, double doorTolerance, double snapTolerance,
+                               ImportLog& log) {
+    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+    const bool snapUsable = snapTolerance >= 0.0 && snapTolerance <= 1.0;
+    if (positive(floorHeight) && positive(wallThickness) && positive(doorTolerance) && snapUsable) return true;
+    log.file(Severity::Error, "invalid-option", "options", {},
+             "the floor height, the wall thickness and the door tolerance must be positive numbers, the snap tolerance "
+             "from 0 to 1 m");
+    return false;
+}
+
 }  // namespace libfloor::geojson

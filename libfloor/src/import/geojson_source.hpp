@@ -99,4 +99,9 @@ bool isIdSafe(const std::string& text);
 // Lower-case words joined by '-' ("Main Hall" → "main-hall"); `fallback` when nothing is left.
 std::string slugOf(const std::string& text, const std::string& fallback);
 
+// The options every mapped import shares (GeoJSON, DXF): positive floor height, wall thickness
+// and door tolerance, a snap tolerance from 0 to 1 m; else an `invalid-option` error.
+bool sharedImportOptionsUsable(double floorHeight, double wallThickness, double doorTolerance, double snapTolerance,
+                               ImportLog& log);
+
 }  // namespace libfloor::geojson
