@@ -33,6 +33,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FloorWarnings)
+include(FloorBuildSpeed)
 
 # The runtime first: it must build with nothing but the standard library.
 add_subdirectory(runtime)

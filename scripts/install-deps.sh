@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
+  # quicker rebuilds, used by CMake when present (cmake/FloorBuildSpeed.cmake)
+  ccache mold
   # libfloor / mapcompiler
   libcgal-dev libgmp-dev libmpfr-dev libassimp-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev
