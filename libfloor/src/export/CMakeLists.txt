@@ -13,6 +13,5 @@ floor_component(export
         imdf_export.cpp
         mesh_export.cpp
         plan_symbols.cpp
-        svg_document.cpp
     DEPENDS libfloor::model libfloor::geometry
     PRIVATE_DEPENDS libfloor::io assimp::assimp nlohmann_json::nlohmann_json PkgConfig::UUID)

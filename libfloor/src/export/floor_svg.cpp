@@ -2,10 +2,11 @@
 #include <libfloor/export/floor_svg.hpp>
 
 #include "plan_symbols.hpp"
-#include "svg_document.hpp"
 
 #include <libfloor/export/display_palette.hpp>
 #include <libfloor/geometry/wall_footprints.hpp>
+#include <libfloor/io/number_format.hpp>
+#include <libfloor/io/svg_document.hpp>
 #include <libfloor/model/enum_names.hpp>
 
 #include <algorithm>
@@ -17,6 +18,9 @@
 
 namespace libfloor {
 namespace {
+
+// Plan coordinates to 0.01 px, without trailing zeros ("12.5", "3").
+std::string number(double value) { return formatNumber(value, 2, TrailingZeros::Trim); }
 
 constexpr std::string_view kIndoorFill = "#f3eee3";
 constexpr std::string_view kIndoorStroke = "#a59d89";
@@ -87,7 +91,7 @@ std::string pathData(const PlanView& view, const std::vector<Vec2>& points, bool
     for (std::size_t i = 0; i < points.size(); ++i) {
         const Vec2 s = view.toScreen(points[i]);
         d += (i == 0 ? "M" : " L");
-        d += formatNumber(s.x) + " " + formatNumber(s.y);
+        d += number(s.x) + " " + number(s.y);
     }
     if (closed && !points.empty()) d += " Z";
     return d;
@@ -141,10 +145,11 @@ public:
         const std::size_t legendRows = m_options.legend ? layoutLegend() : 0;
         const double height = m_planBottom + 44.0 + static_cast<double>(legendRows) * kLegendRowHeight;
 
-        SvgDocument svg(m_width, height);
+        const std::string w = number(m_width), h = number(height);
+        SvgDocument svg({{"width", w}, {"height", h}, {"viewBox", "0 0 " + w + " " + h}, {"font-family", "sans-serif"}});
         m_svg = &svg;
         writeDefinitions();
-        svg.element("rect", {{"width", formatNumber(m_width)}, {"height", formatNumber(height)},
+        svg.element("rect", {{"width", number(m_width)}, {"height", number(height)},
                              {"fill", std::string(kBackground)}});
         drawFloorPolygons();
         drawRooms();
@@ -314,9 +319,9 @@ private:
         const double size = 7.0;
         const Vec2 p1 = b - u * size + n * (size / 2.0);
         const Vec2 p2 = b - u * size - n * (size / 2.0);
-        m_svg->element("path", {{"d", "M" + formatNumber(b.x) + " " + formatNumber(b.y) + " L" + formatNumber(p1.x) +
-                                          " " + formatNumber(p1.y) + " L" + formatNumber(p2.x) + " " +
-                                          formatNumber(p2.y) + " Z"},
+        m_svg->element("path", {{"d", "M" + number(b.x) + " " + number(b.y) + " L" + number(p1.x) +
+                                          " " + number(p1.y) + " L" + number(p2.x) + " " +
+                                          number(p2.y) + " Z"},
                                 {"fill", std::string(colour)}});
     }
 
@@ -451,28 +456,28 @@ private:
             const Vec2 to = m_view.toScreen(arc.openTip);
             // SVG's positive sweep turns from +x towards +y (down): clockwise on screen.
             const int sweep = cross(from - centre, to - centre) > 0.0 ? 1 : 0;
-            const std::string r = formatNumber(arc.radius * m_view.scale);
+            const std::string r = number(arc.radius * m_view.scale);
             m_svg->element("path", {{"class", "door-arc"},
-                                    {"d", "M" + formatNumber(from.x) + " " + formatNumber(from.y) + " A" + r + " " + r +
-                                              " 0 0 " + std::to_string(sweep) + " " + formatNumber(to.x) + " " +
-                                              formatNumber(to.y)},
+                                    {"d", "M" + number(from.x) + " " + number(from.y) + " A" + r + " " + r +
+                                              " 0 0 " + std::to_string(sweep) + " " + number(to.x) + " " +
+                                              number(to.y)},
                                     {"stroke", std::string(kDoorInk)},
                                     {"stroke-width", "0.7"},
                                     {"stroke-dasharray", "3 2"}});
         }
         if (symbol.revolvingCentre) {
             const Vec2 c = m_view.toScreen(*symbol.revolvingCentre);
-            m_svg->element("circle", {{"class", "door-revolving"}, {"cx", formatNumber(c.x)}, {"cy", formatNumber(c.y)},
-                                      {"r", formatNumber(symbol.revolvingRadius * m_view.scale)},
+            m_svg->element("circle", {{"class", "door-revolving"}, {"cx", number(c.x)}, {"cy", number(c.y)},
+                                      {"r", number(symbol.revolvingRadius * m_view.scale)},
                                       {"stroke", std::string(kDoorInk)}, {"stroke-width", "0.9"}});
         }
         m_svg->endGroup();
     }
 
     void label(Vec2 screen, const std::string& text, double size, std::string_view anchor, bool bold = false) {
-        SvgAttributes attributes{{"x", formatNumber(screen.x)},
-                                 {"y", formatNumber(screen.y)},
-                                 {"font-size", formatNumber(size)},
+        SvgAttributes attributes{{"x", number(screen.x)},
+                                 {"y", number(screen.y)},
+                                 {"font-size", number(size)},
                                  {"text-anchor", std::string(anchor)},
                                  {"fill", std::string(kInk)},
                                  {"stroke", std::string(kBackground)},
@@ -488,7 +493,7 @@ private:
         for (const ReferenceMeasurement& reference : m_building.references) {
             if (reference.floor != m_floor.id || !isFinite(reference.position)) continue;
             const Vec2 s = m_view.toScreen(xy(reference.position));
-            m_svg->element("circle", {{"data-id", reference.id}, {"cx", formatNumber(s.x)}, {"cy", formatNumber(s.y)},
+            m_svg->element("circle", {{"data-id", reference.id}, {"cx", number(s.x)}, {"cy", number(s.y)},
                                       {"r", "1.6"}});
         }
         m_svg->endGroup();
@@ -503,8 +508,8 @@ private:
                 continue;
             }
             const Vec2 s = m_view.toScreen(poi.position);
-            m_svg->element("circle", {{"class", "poi"}, {"data-id", poi.id}, {"cx", formatNumber(s.x)},
-                                      {"cy", formatNumber(s.y)}, {"r", "4"}, {"fill", std::string(kPoiFill)},
+            m_svg->element("circle", {{"class", "poi"}, {"data-id", poi.id}, {"cx", number(s.x)},
+                                      {"cy", number(s.y)}, {"r", "4"}, {"fill", std::string(kPoiFill)},
                                       {"stroke", std::string(kBackground)}, {"stroke-width", "1"}});
             placeLabel(s, 6.0, poi.name.empty() ? poi.id : poi.name, 9.0);
         }
@@ -518,9 +523,9 @@ private:
             if (!isFinite(*ap.position)) continue;
             const Vec2 s = m_view.toScreen(xy(*ap.position));
             m_svg->beginGroup({{"class", "access-point"}, {"data-id", ap.id}});
-            m_svg->element("circle", {{"cx", formatNumber(s.x)}, {"cy", formatNumber(s.y)}, {"r", "3.5"},
+            m_svg->element("circle", {{"cx", number(s.x)}, {"cy", number(s.y)}, {"r", "3.5"},
                                       {"fill", std::string(kAccessPointFill)}});
-            m_svg->element("circle", {{"cx", formatNumber(s.x)}, {"cy", formatNumber(s.y)}, {"r", "6.5"},
+            m_svg->element("circle", {{"cx", number(s.x)}, {"cy", number(s.y)}, {"r", "6.5"},
                                       {"fill", "none"}, {"stroke", std::string(kAccessPointFill)}, {"stroke-width", "1"}});
             placeLabel(s, 8.0, ap.name.empty() ? ap.id : ap.name, 8.0);
             m_svg->endGroup();
@@ -529,9 +534,9 @@ private:
             if (beacon.floor != m_floor.id || !isFinite(beacon.position)) continue;
             const Vec2 s = m_view.toScreen(xy(beacon.position));
             m_svg->beginGroup({{"class", "beacon"}, {"data-id", beacon.id}});
-            m_svg->element("path", {{"d", "M" + formatNumber(s.x) + " " + formatNumber(s.y - 5.0) + " L" +
-                                              formatNumber(s.x + 4.5) + " " + formatNumber(s.y + 3.5) + " L" +
-                                              formatNumber(s.x - 4.5) + " " + formatNumber(s.y + 3.5) + " Z"},
+            m_svg->element("path", {{"d", "M" + number(s.x) + " " + number(s.y - 5.0) + " L" +
+                                              number(s.x + 4.5) + " " + number(s.y + 3.5) + " L" +
+                                              number(s.x - 4.5) + " " + number(s.y + 3.5) + " Z"},
                                     {"fill", std::string(kBeaconFill)}, {"stroke", std::string(kBackground)},
                                     {"stroke-width", "0.8"}});
             placeLabel(s, 7.0, beacon.name.empty() ? beacon.id : beacon.name, 8.0);
@@ -628,7 +633,7 @@ private:
         const double available = m_width - 12.0 - 56.0;
         const double estimated = 0.6 * 16.0 * static_cast<double>(utf8Length(title));
         const double size = estimated > available ? std::max(8.0, 16.0 * available / estimated) : 16.0;
-        m_svg->textElement("text", {{"class", "title"}, {"x", "12"}, {"y", "30"}, {"font-size", formatNumber(size)},
+        m_svg->textElement("text", {{"class", "title"}, {"x", "12"}, {"y", "30"}, {"font-size", number(size)},
                                     {"font-weight", "bold"}, {"fill", std::string(kInk)}},
                            title);
     }
@@ -643,15 +648,15 @@ private:
         const Vec2 tail = centre - north * 11.0;
         const Vec2 side = perpendicularLeft(north) * 5.0;
         const Vec2 letter = centre - north * 1.0 + Vec2{-16.0, 4.0};
-        m_svg->beginGroup({{"class", "north-arrow"}, {"data-angle", formatNumber(angle)}});
-        m_svg->element("circle", {{"cx", formatNumber(centre.x)}, {"cy", formatNumber(centre.y)}, {"r", "17"},
+        m_svg->beginGroup({{"class", "north-arrow"}, {"data-angle", number(angle)}});
+        m_svg->element("circle", {{"cx", number(centre.x)}, {"cy", number(centre.y)}, {"r", "17"},
                                   {"fill", "none"}, {"stroke", "#bbbbbb"}, {"stroke-width", "0.8"}});
-        m_svg->element("path", {{"d", "M" + formatNumber(tip.x) + " " + formatNumber(tip.y) + " L" +
-                                          formatNumber((tail + side).x) + " " + formatNumber((tail + side).y) + " L" +
-                                          formatNumber(centre.x) + " " + formatNumber(centre.y) + " L" +
-                                          formatNumber((tail - side).x) + " " + formatNumber((tail - side).y) + " Z"},
+        m_svg->element("path", {{"d", "M" + number(tip.x) + " " + number(tip.y) + " L" +
+                                          number((tail + side).x) + " " + number((tail + side).y) + " L" +
+                                          number(centre.x) + " " + number(centre.y) + " L" +
+                                          number((tail - side).x) + " " + number((tail - side).y) + " Z"},
                                 {"fill", std::string(kInk)}});
-        m_svg->textElement("text", {{"x", formatNumber(letter.x)}, {"y", formatNumber(letter.y)}, {"font-size", "12"},
+        m_svg->textElement("text", {{"x", number(letter.x)}, {"y", number(letter.y)}, {"font-size", "12"},
                                     {"font-weight", "bold"}, {"text-anchor", "middle"}, {"fill", std::string(kInk)}},
                            "N");
         m_svg->endGroup();
@@ -662,20 +667,20 @@ private:
         const double length = metres * m_view.scale;
         const double x = 12.0;
         const double y = m_planBottom + 14.0;
-        m_svg->beginGroup({{"class", "scale-bar"}, {"data-metres", formatNumber(metres)}});
-        m_svg->element("rect", {{"x", formatNumber(x)}, {"y", formatNumber(y)}, {"width", formatNumber(length / 2.0)},
+        m_svg->beginGroup({{"class", "scale-bar"}, {"data-metres", number(metres)}});
+        m_svg->element("rect", {{"x", number(x)}, {"y", number(y)}, {"width", number(length / 2.0)},
                                 {"height", "5"}, {"fill", std::string(kInk)}});
-        m_svg->element("rect", {{"x", formatNumber(x + length / 2.0)}, {"y", formatNumber(y)},
-                                {"width", formatNumber(length / 2.0)}, {"height", "5"}, {"fill", std::string(kBackground)},
+        m_svg->element("rect", {{"x", number(x + length / 2.0)}, {"y", number(y)},
+                                {"width", number(length / 2.0)}, {"height", "5"}, {"fill", std::string(kBackground)},
                                 {"stroke", std::string(kInk)}, {"stroke-width", "0.8"}});
-        m_svg->element("rect", {{"x", formatNumber(x)}, {"y", formatNumber(y)}, {"width", formatNumber(length)},
+        m_svg->element("rect", {{"x", number(x)}, {"y", number(y)}, {"width", number(length)},
                                 {"height", "5"}, {"fill", "none"}, {"stroke", std::string(kInk)}, {"stroke-width", "0.8"}});
-        m_svg->textElement("text", {{"x", formatNumber(x)}, {"y", formatNumber(y + 17.0)}, {"font-size", "10"},
+        m_svg->textElement("text", {{"x", number(x)}, {"y", number(y + 17.0)}, {"font-size", "10"},
                                     {"fill", std::string(kInk)}},
                            "0");
-        m_svg->textElement("text", {{"x", formatNumber(x + length)}, {"y", formatNumber(y + 17.0)}, {"font-size", "10"},
+        m_svg->textElement("text", {{"x", number(x + length)}, {"y", number(y + 17.0)}, {"font-size", "10"},
                                     {"text-anchor", "middle"}, {"fill", std::string(kInk)}},
-                           formatNumber(metres) + " m");
+                           number(metres) + " m");
         m_svg->endGroup();
     }
 
@@ -740,19 +745,19 @@ private:
             const LegendEntry& entry = m_legend[i];
             const Vec2 at = m_legendPositions[i];
             if (entry.kind == "swatch") {
-                m_svg->element("rect", {{"x", formatNumber(at.x)}, {"y", formatNumber(at.y - 9.0)}, {"width", "14"},
+                m_svg->element("rect", {{"x", number(at.x)}, {"y", number(at.y - 9.0)}, {"width", "14"},
                                         {"height", "10"}, {"fill", entry.fill}, {"stroke", entry.stroke},
                                         {"stroke-width", "0.6"}});
             } else if (entry.kind == "beacon") {
-                m_svg->element("path", {{"d", "M" + formatNumber(at.x + 7.0) + " " + formatNumber(at.y - 9.0) + " L" +
-                                                  formatNumber(at.x + 11.5) + " " + formatNumber(at.y) + " L" +
-                                                  formatNumber(at.x + 2.5) + " " + formatNumber(at.y) + " Z"},
+                m_svg->element("path", {{"d", "M" + number(at.x + 7.0) + " " + number(at.y - 9.0) + " L" +
+                                                  number(at.x + 11.5) + " " + number(at.y) + " L" +
+                                                  number(at.x + 2.5) + " " + number(at.y) + " Z"},
                                         {"fill", entry.fill}});
             } else {
-                m_svg->element("circle", {{"cx", formatNumber(at.x + 7.0)}, {"cy", formatNumber(at.y - 4.0)},
+                m_svg->element("circle", {{"cx", number(at.x + 7.0)}, {"cy", number(at.y - 4.0)},
                                           {"r", entry.kind == "poi" ? "4" : "3.5"}, {"fill", entry.fill}});
             }
-            m_svg->textElement("text", {{"x", formatNumber(at.x + 20.0)}, {"y", formatNumber(at.y)}, {"font-size", "10"},
+            m_svg->textElement("text", {{"x", number(at.x + 20.0)}, {"y", number(at.y)}, {"font-size", "10"},
                                         {"fill", std::string(kInk)}},
                                entry.label);
         }

@@ -7,5 +7,7 @@ floor_component(io
         floorplan_writer.cpp
         json_document.cpp
         migrations.cpp
+        number_format.cpp
+        svg_document.cpp
     DEPENDS libfloor::model
     PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -22,6 +22,6 @@ floor_component(nav
         nav_grid_svg.cpp
         nav_svg_legend.cpp
     DEPENDS libfloor::model libfloor::runtime
-    PRIVATE_DEPENDS libfloor::geometry CGAL::CGAL)
+    PRIVATE_DEPENDS libfloor::geometry libfloor::io CGAL::CGAL)
 
 set_source_files_properties(walkable_surface.cpp nav_mesh_constraints.cpp nav_mesh_triangulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/nav/nav_grid_svg.hpp>
 
+#include <libfloor/io/number_format.hpp>
+
 #include "nav/nav_svg_legend.hpp"
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
 #include <map>
 
 namespace libfloor {
@@ -42,11 +45,8 @@ std::string importanceColour(double iota) {
     return text;
 }
 
-std::string number(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", value);
-    return text;
-}
+// Grid coordinates to 0.001 px.
+std::string number(double value) { return formatNumber(value, 3); }
 
 }  // namespace
 
@@ -81,18 +81,14 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
     auto sx = [&](double x) { return number((x - minX) * scale); };
     auto sy = [&](double y) { return number((maxY - y) * scale); };
     const double width = (maxX - minX) * scale, planHeight = (maxY - minY) * scale;
-    auto header = [&](double height) {
-        return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) +
-               "\" height=\"" + number(height) + "\" viewBox=\"0 0 " + number(width) + " " + number(height) +
-               "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+    auto root = [&](double height) -> SvgAttributes {
+        return {{"width", number(width)}, {"height", number(height)}, {"viewBox", "0 0 " + number(width) + " " + number(height)}};
     };
-
-    std::string svg;
+    SvgDocument svg(root(planHeight), {.layout = SvgLayout::Flat});
+    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
     if (found == grid.floorIds.end()) {
-        svg = header(planHeight);
-        svg += "<text x=\"4\" y=\"16\" font-size=\"12\">no floor '" + detail::svgEscaped(floorId) +
-               "' in this navigation grid</text>\n</svg>\n";
-        return svg;
+        svg.textElement("text", {{"x", "4"}, {"y", "16"}, {"font-size", "12"}}, "no floor '" + floorId + "' in this navigation grid");
+        return svg.finish();
     }
     const auto floorIndex = static_cast<std::uint8_t>(found - grid.floorIds.begin());
     auto elementOf = [&](std::uint32_t v) -> const std::string& {
@@ -101,7 +97,7 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
         return region < grid.sourceElements.size() ? grid.sourceElements[region] : none;
     };
     if (options.surface) {
-        svg += "<g fill=\"#e8e8e8\" stroke=\"#b0b0b0\" stroke-width=\"0.5\" fill-rule=\"evenodd\">\n";
+        svg.beginGroup({{"fill", "#e8e8e8"}, {"stroke", "#b0b0b0"}, {"stroke-width", "0.5"}, {"fill-rule", "evenodd"}});
         for (const SurfaceRegion& region : options.surface->regions) {
             if (region.floorId != floorId) continue;
             std::string path;
@@ -112,20 +108,20 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
             };
             ring(region.area.outer);
             for (const auto& hole : region.area.holes) ring(hole);
-            svg += "<path d=\"" + path + "\"/>\n";
+            svg.element("path", {{"d", path}});
         }
-        svg += "</g>\n";
+        svg.endGroup();
     }
     if (options.drawEdges && !shown.empty()) {
-        svg += "<g stroke=\"#9a9a9a\" stroke-width=\"" + number(std::max(0.5, 0.012 * scale)) + "\">\n";
+        svg.beginGroup({{"stroke", "#9a9a9a"}, {"stroke-width", number(std::max(0.5, 0.012 * scale))}});
         const auto floor = grid.vertices[shown.front()].floorIndex;
         for (std::uint32_t v : shown)
             for (std::uint32_t u : view.neighboursOf(v)) {
                 if (u < v || grid.vertices[u].floorIndex != floor || (grid.vertices[u].flags & rt::kNavShaft) != 0) continue;
                 const rt::NavPoint p = view.position(v), q = view.position(u);
-                svg += "<line x1=\"" + sx(p.x) + "\" y1=\"" + sy(p.y) + "\" x2=\"" + sx(q.x) + "\" y2=\"" + sy(q.y) + "\"/>\n";
+                svg.element("line", {{"x1", sx(p.x)}, {"y1", sy(p.y)}, {"x2", sx(q.x)}, {"y2", sy(q.y)}});
             }
-        svg += "</g>\n";
+        svg.endGroup();
     }
     const std::string radius = number(gs * 0.2 * scale);
     // Stair vertices of the floor below that reach this one, faint, to show where they join.
@@ -134,15 +130,14 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
         for (std::uint32_t u : view.neighboursOf(v))
             if (grid.vertices[u].floorIndex != floorIndex && isStairLike(view.surfaceClass(u))) arriving[elementOf(u)] = true;
     if (!arriving.empty()) {
-        svg += "<g stroke=\"none\" fill-opacity=\"0.35\">\n";
+        svg.beginGroup({{"stroke", "none"}, {"fill-opacity", "0.35"}});
         for (std::uint32_t u = 0; u < grid.vertices.size(); ++u) {
             if (grid.vertices[u].floorIndex == floorIndex || !isStairLike(view.surfaceClass(u)) || !arriving.count(elementOf(u)))
                 continue;
             const rt::NavPoint p = view.position(u);
-            svg += "<circle cx=\"" + sx(p.x) + "\" cy=\"" + sy(p.y) + "\" r=\"" + radius + "\" fill=\"" +
-                   classColour(view.surfaceClass(u)) + "\"/>\n";
+            svg.element("circle", {{"cx", sx(p.x)}, {"cy", sy(p.y)}, {"r", radius}, {"fill", classColour(view.surfaceClass(u))}});
         }
-        svg += "</g>\n";
+        svg.endGroup();
     }
     std::array<bool, 256> present{};
     bool estimated = false;
@@ -151,7 +146,7 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     };
     std::map<std::string, Cabin> cabins;
-    svg += "<g stroke=\"none\">\n";
+    svg.beginGroup({{"stroke", "none"}});
     for (std::uint32_t v : shown) {
         present[static_cast<std::size_t>(view.surfaceClass(v))] = true;
         estimated = estimated || (grid.vertices[v].flags & rt::kNavDoorEstimated) != 0;
@@ -167,11 +162,11 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
                                  ? importanceColour(view.importance(v))
                                  : std::string(classColour(view.surfaceClass(v)));
         if (options.colouring == NavGridColouring::SurfaceClass && (vertex.flags & rt::kNavDoor) != 0) colour = "#e0218a";
-        svg += "<circle cx=\"" + sx(p.x) + "\" cy=\"" + sy(p.y) + "\" r=\"" + radius + "\" fill=\"" + colour + "\"";
-        if ((vertex.flags & rt::kNavDoorEstimated) != 0) svg += " stroke=\"#000000\" stroke-width=\"1\"";
-        svg += "/>\n";
+        SvgAttributes dot{{"cx", sx(p.x)}, {"cy", sy(p.y)}, {"r", radius}, {"fill", colour}};
+        if ((vertex.flags & rt::kNavDoorEstimated) != 0) dot.insert(dot.end(), {{"stroke", "#000000"}, {"stroke-width", "1"}});
+        svg.element("circle", dot);
     }
-    svg += "</g>\n";
+    svg.endGroup();
     for (const auto& [element, cabin] : cabins) {
         std::vector<bool> stops(grid.floorIds.size(), false);
         for (std::uint32_t u = 0; u < grid.vertices.size(); ++u)
@@ -182,13 +177,13 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
         for (std::size_t f = 0; f < stops.size(); ++f)
             if (stops[f]) linked += (linked.empty() ? "" : " ") + grid.floorIds[f];
         const double half = gs / 2;
-        svg += "<rect x=\"" + sx(cabin.x0 - half) + "\" y=\"" + sy(cabin.y1 + half) + "\" width=\"" +
-               number((cabin.x1 - cabin.x0 + gs) * scale) + "\" height=\"" + number((cabin.y1 - cabin.y0 + gs) * scale) +
-               "\" fill=\"none\" stroke=\"#5b2a86\" stroke-width=\"2\" stroke-dasharray=\"6,3\"/>\n";
+        svg.element("rect", {{"x", sx(cabin.x0 - half)}, {"y", sy(cabin.y1 + half)}, {"width", number((cabin.x1 - cabin.x0 + gs) * scale)},
+                             {"height", number((cabin.y1 - cabin.y0 + gs) * scale)}, {"fill", "none"}, {"stroke", "#5b2a86"},
+                             {"stroke-width", "2"}, {"stroke-dasharray", "6,3"}});
         // Above the cabin, or inside it where the picture ends above it.
         const double above = (maxY - cabin.y1 - half) * scale - 4;
-        svg += detail::svgLabel(element + " ↕ " + linked, ((cabin.x0 + cabin.x1) / 2 - minX) * scale,
-                                above >= 12.0 ? above : (maxY - (cabin.y0 + cabin.y1) / 2) * scale, width, "#2d0f4a");
+        detail::svgLabel(svg, element + " ↕ " + linked, ((cabin.x0 + cabin.x1) / 2 - minX) * scale,
+                         above >= 12.0 ? above : (maxY - (cabin.y0 + cabin.y1) / 2) * scale, width, "#2d0f4a");
     }
     std::vector<detail::LegendEntry> legend;
     if (options.colouring == NavGridColouring::Importance) {
@@ -201,10 +196,10 @@ std::string renderNavGridSvg(const NavGrid& grid, const std::string& floorId, co
                                   std::string(toString(static_cast<SurfaceClass>(c))), false});
     }
     if (estimated) legend.push_back({"#e0218a", "estimated door", true});
-    char title[160];
-    std::snprintf(title, sizeof title, ": %zu vertices, gs %.2f m", shown.size(), gs);
-    const detail::SvgCaption caption = detail::svgCaption("floor " + floorId + title, legend, planHeight, width);
-    return header(planHeight + caption.height) + svg + caption.svg + "</svg>\n";
+    const std::string title = "floor " + floorId + ": " + std::to_string(shown.size()) + " vertices, gs " + formatNumber(gs, 2) + " m";
+    const double captionHeight = detail::svgCaption(svg, title, legend, planHeight, width);
+    svg.setRoot(root(planHeight + captionHeight));
+    return svg.finish();
 }
 
 }  // namespace libfloor

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <limits>
 
 namespace libfloor {
@@ -30,10 +29,19 @@ bool isStairLike(std::uint8_t surfaceClass) {
     return c == SurfaceClass::Stair || c == SurfaceClass::Landing || c == SurfaceClass::Ramp || c == SurfaceClass::Escalator;
 }
 
-std::string number(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.2f", v);
-    return buffer;
+using detail::svgNumber;
+
+// One element per line, no XML declaration.
+constexpr SvgDocumentOptions kFlat{.xmlDeclaration = false, .layout = SvgLayout::Flat};
+
+std::string trianglePoints(const NavMesh& mesh, const rt::NavTriangle& t, double x0, double y1, double margin, double s) {
+    std::string points;
+    for (int k = 0; k < 3; ++k) {
+        const rt::NavVertex& v = mesh.vertices[t.v[k]];
+        const double x = v.x, y = v.y;
+        points += svgNumber((x - x0 + margin) * s) + "," + svgNumber((y1 - y + margin) * s) + (k < 2 ? " " : "");
+    }
+    return points;
 }
 
 }  // namespace
@@ -41,7 +49,7 @@ std::string number(double v) {
 std::string renderNavMeshSvg(const NavMesh& mesh, const std::string& floorId, double pixelsPerMetre) {
     const auto found = std::find(mesh.floorIds.begin(), mesh.floorIds.end(), floorId);
     if (found == mesh.floorIds.end() || !(pixelsPerMetre > 0.0))
-        return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1\" height=\"1\"/>\n";
+        return SvgDocument({{"width", "1"}, {"height", "1"}}, kFlat).finish();
     const auto floor = static_cast<std::uint16_t>(found - mesh.floorIds.begin());
     double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = std::numeric_limits<double>::lowest(), y1 = x1;
     for (const rt::NavTriangle& t : mesh.triangles)
@@ -55,8 +63,8 @@ std::string renderNavMeshSvg(const NavMesh& mesh, const std::string& floorId, do
     if (x0 > x1) x0 = y0 = x1 = y1 = 0.0;
     const double margin = 1.0;
     const double s = pixelsPerMetre;
-    auto px = [&](double x) { return number((x - x0 + margin) * s); };
-    auto py = [&](double y) { return number((y1 - y + margin) * s); };  // y up in the plan
+    auto px = [&](double x) { return svgNumber((x - x0 + margin) * s); };
+    auto py = [&](double y) { return svgNumber((y1 - y + margin) * s); };  // y up in the plan
     const double width = (x1 - x0 + 2 * margin) * s, planHeight = (y1 - y0 + 2 * margin) * s;
 
     // Stairs arriving from another floor (they belong to their lower floor), faint underneath,
@@ -68,43 +76,36 @@ std::string renderNavMeshSvg(const NavMesh& mesh, const std::string& floorId, do
                 if (n >= 0 && mesh.triangles[static_cast<std::size_t>(n)].floor != floor &&
                     isStairLike(mesh.triangles[static_cast<std::size_t>(n)].surfaceClass))
                     arriving[mesh.triangles[static_cast<std::size_t>(n)].element] = true;
-    std::string svg = "<g stroke=\"#999999\" stroke-width=\"0.5\" fill-opacity=\"0.35\" stroke-dasharray=\"2,2\">\n";
+    SvgDocument svg({}, kFlat);
+    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}});
+    svg.beginGroup({{"stroke", "#999999"}, {"stroke-width", "0.5"}, {"fill-opacity", "0.35"}, {"stroke-dasharray", "2,2"}});
     for (const rt::NavTriangle& t : mesh.triangles) {
         if (t.floor == floor || !arriving[t.element] || !isStairLike(t.surfaceClass)) continue;
-        svg += "<polygon fill=\"" + std::string(fillOf(t.surfaceClass)) + "\" points=\"";
-        for (int k = 0; k < 3; ++k) {
-            const rt::NavVertex& v = mesh.vertices[t.v[k]];
-            svg += px(v.x) + "," + py(v.y) + (k < 2 ? " " : "");
-        }
-        svg += "\"/>\n";
+        svg.element("polygon", {{"fill", fillOf(t.surfaceClass)}, {"points", trianglePoints(mesh, t, x0, y1, margin, s)}});
     }
-    svg += "</g>\n<g stroke=\"#555555\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
+    svg.endGroup();
+    svg.beginGroup({{"stroke", "#555555"}, {"stroke-width", "0.5"}, {"stroke-linejoin", "round"}});
     std::size_t count = 0;
     std::array<bool, 256> present{};
     for (const rt::NavTriangle& t : mesh.triangles) {
         if (t.floor != floor) continue;
         ++count;
         present[t.surfaceClass] = true;
-        svg += "<polygon fill=\"" + std::string(fillOf(t.surfaceClass)) + "\" points=\"";
-        for (int k = 0; k < 3; ++k) {
-            const rt::NavVertex& v = mesh.vertices[t.v[k]];
-            svg += px(v.x) + "," + py(v.y) + (k < 2 ? " " : "");
-        }
-        svg += "\"/>\n";
+        svg.element("polygon", {{"fill", fillOf(t.surfaceClass)}, {"points", trianglePoints(mesh, t, x0, y1, margin, s)}});
     }
-    svg += "</g>\n";
+    svg.endGroup();
     // Boundary edges (walls, obstacles) drawn bold so that gaps show.
-    svg += "<g stroke=\"black\" stroke-width=\"1.5\">\n";
+    svg.beginGroup({{"stroke", "black"}, {"stroke-width", "1.5"}});
     for (const rt::NavTriangle& t : mesh.triangles) {
         if (t.floor != floor) continue;
         for (int k = 0; k < 3; ++k)
             if (t.neighbour[k] < 0) {
                 const rt::NavVertex& a = mesh.vertices[t.v[k]];
                 const rt::NavVertex& b = mesh.vertices[t.v[(k + 1) % 3]];
-                svg += "<line x1=\"" + px(a.x) + "\" y1=\"" + py(a.y) + "\" x2=\"" + px(b.x) + "\" y2=\"" + py(b.y) + "\"/>\n";
+                svg.element("line", {{"x1", px(a.x)}, {"y1", py(a.y)}, {"x2", px(b.x)}, {"y2", py(b.y)}});
             }
     }
-    svg += "</g>\n";
+    svg.endGroup();
     // Elevator stops on this floor: outline the cabin and name the floors it links.
     for (std::size_t i = 0; i < mesh.elevatorStops.size(); ++i) {
         const rt::NavElevatorStop& stop = mesh.elevatorStops[i];
@@ -120,24 +121,21 @@ std::string renderNavMeshSvg(const NavMesh& mesh, const std::string& floorId, do
         std::string linked;
         for (const rt::NavElevatorStop& other : mesh.elevatorStops)
             if (other.element == stop.element) linked += (linked.empty() ? "" : " ") + mesh.floorIds[other.floor];
-        svg += "<rect x=\"" + px(cx0) + "\" y=\"" + py(cy1) + "\" width=\"" + number((cx1 - cx0) * s) + "\" height=\"" +
-               number((cy1 - cy0) * s) + "\" fill=\"none\" stroke=\"#5b2a86\" stroke-width=\"3\" stroke-dasharray=\"6,3\"/>\n";
+        svg.element("rect", {{"x", px(cx0)}, {"y", py(cy1)}, {"width", svgNumber((cx1 - cx0) * s)}, {"height", svgNumber((cy1 - cy0) * s)},
+                             {"fill", "none"}, {"stroke", "#5b2a86"}, {"stroke-width", "3"}, {"stroke-dasharray", "6,3"}});
         // Above the cabin, kept inside the picture: cabins are often narrower than their label.
-        svg += detail::svgLabel(mesh.elementIds[stop.element] + " ↕ " + linked, ((cx0 - x0 + margin) + (cx1 - x0 + margin)) / 2 * s,
-                                (y1 - cy1 + margin) * s - 5, width, "#2d0f4a");
+        detail::svgLabel(svg, mesh.elementIds[stop.element] + " ↕ " + linked, ((cx0 - x0 + margin) + (cx1 - x0 + margin)) / 2 * s,
+                         (y1 - cy1 + margin) * s - 5, width, "#2d0f4a");
     }
     std::vector<detail::LegendEntry> legend;
     for (int c = 0; c < rt::kNavSurfaceClassCount; ++c)
         if (present[static_cast<std::size_t>(c)])
             legend.push_back({fillOf(static_cast<std::uint8_t>(c)), std::string(toString(static_cast<SurfaceClass>(c))), false});
-    const detail::SvgCaption caption =
-        detail::svgCaption("floor " + floorId + ": " + std::to_string(count) + " triangles", legend, planHeight, width);
-    svg += caption.svg;
-    const double height = planHeight + caption.height;
-    svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) + "\" height=\"" + number(height) + "\" viewBox=\"0 0 " +
-          number(width) + " " + number(height) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" + svg;
-    svg += "</svg>\n";
-    return svg;
+    const double captionHeight =
+        detail::svgCaption(svg, "floor " + floorId + ": " + std::to_string(count) + " triangles", legend, planHeight, width);
+    const std::string widthText = svgNumber(width), heightText = svgNumber(planHeight + captionHeight);
+    svg.setRoot({{"width", widthText}, {"height", heightText}, {"viewBox", "0 0 " + widthText + " " + heightText}});
+    return svg.finish();
 }
 
 }  // namespace libfloor

@@ -4,6 +4,8 @@
 // The caption under a navigation picture: a title line and a legend of coloured swatches that
 // wraps to the picture's width, so that narrow floors do not cut it off.
 
+#include <libfloor/io/svg_document.hpp>
+
 #include <string>
 #include <vector>
 
@@ -15,16 +17,13 @@ struct LegendEntry {
     bool ring = false;   // drawn as a ringed dot (estimated doors) instead of a square
 };
 
-struct SvgCaption {
-    std::string svg;      // elements to append inside the <svg>
-    double height = 0.0;  // pixels below `top` that the caption takes
-};
-
-SvgCaption svgCaption(const std::string& title, const std::vector<LegendEntry>& entries, double top, double width);
+// Draws the caption from `top` down; returns the height in pixels it takes.
+double svgCaption(SvgDocument& svg, const std::string& title, const std::vector<LegendEntry>& entries, double top, double width);
 
 // A label centred at x, kept inside [0, width] by a rough width estimate, with a white halo.
-std::string svgLabel(const std::string& text, double x, double y, double width, const std::string& colour);
+void svgLabel(SvgDocument& svg, const std::string& text, double x, double y, double width, const std::string& colour);
 
-std::string svgEscaped(const std::string& text);
+// Picture coordinates to 0.01 px.
+std::string svgNumber(double value);
 
 }  // namespace libfloor::detail

@@ -4,4 +4,4 @@ floor_component(plan
         accuracy_svg.cpp
         device_placement.cpp
     DEPENDS libfloor::model libfloor::runtime
-    PRIVATE_DEPENDS libfloor::wifi)
+    PRIVATE_DEPENDS libfloor::wifi libfloor::io)

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/plan/accuracy_svg.hpp>
 
+#include <libfloor/io/number_format.hpp>
+#include <libfloor/io/svg_document.hpp>
+
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -15,26 +17,8 @@ namespace {
 // Wide enough for the title, the figures line and the legend on a small floor.
 constexpr double kMinWidthPx = 560.0;
 
-std::string num(double v, int decimals = 1) {
-    std::array<char, 64> buffer{};
-    if (!std::isfinite(v)) v = 0.0;
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v, std::chars_format::fixed, decimals);
-    return std::string(buffer.data(), result.ptr);
-}
-
-std::string escapeXml(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+// Coordinates to 0.1 px; the figures with `decimals` digits.
+std::string num(double v, int decimals = 1) { return formatNumber(v, decimals); }
 
 // Green (accurate) → yellow → orange → red (poor), linear blends between four stops.
 std::string colour(double fraction) {
@@ -83,67 +67,70 @@ std::string accuracySvg(const rt::MapBundle& bundle, const AccuracyModel& model,
     auto py = [&](double y) { return num(header + margin + (maxY - y) * scale); };
 
     const FloorAccuracy& figures = map.floors[floor];
-    std::string svg;
-    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width, 0) + "\" height=\"" + num(height, 0) +
-           "\" viewBox=\"0 0 " + num(width, 0) + " " + num(height, 0) + "\">\n";
-    svg += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-    svg += "<text x=\"" + num(margin) + "\" y=\"18\" font-family=\"sans-serif\" font-size=\"13\">Expected accuracy, floor " +
-           escapeXml(model.floorIds[floor]) + " (Cramér–Rao bound, RMS horizontal error)</text>\n";
-    svg += "<text x=\"" + num(margin) + "\" y=\"36\" font-family=\"sans-serif\" font-size=\"11\">median " +
-           num(figures.medianM, 2) + " m, p90 " + num(figures.p90M, 2) + " m, " + num(100.0 * figures.shareUnderTarget, 1) +
-           " % of " + num(figures.areaM2, 0) + " m² within " + num(map.targetM, 1) + " m</text>\n";
-    svg += "<g stroke-width=\"0.4\">\n";
+    const std::string widthText = num(width, 0), heightText = num(height, 0);
+    SvgDocument svg({{"width", widthText}, {"height", heightText}, {"viewBox", "0 0 " + widthText + " " + heightText}}, {.xmlDeclaration = false, .layout = SvgLayout::Flat});
+    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
+    svg.textElement("text", {{"x", num(margin)}, {"y", "18"}, {"font-family", "sans-serif"}, {"font-size", "13"}},
+                    "Expected accuracy, floor " + model.floorIds[floor] + " (Cramér–Rao bound, RMS horizontal error)");
+    svg.textElement("text", {{"x", num(margin)}, {"y", "36"}, {"font-family", "sans-serif"}, {"font-size", "11"}},
+                    "median " + num(figures.medianM, 2) + " m, p90 " + num(figures.p90M, 2) + " m, " +
+                        num(100.0 * figures.shareUnderTarget, 1) + " % of " + num(figures.areaM2, 0) + " m² within " +
+                        num(map.targetM, 1) + " m");
+    svg.beginGroup({{"stroke-width", "0.4"}});
     for (std::size_t t = 0; t < model.corners.size(); ++t) {
         if (model.floor[t] != floor) continue;
         const std::string fill = colour(map.boundM[t] / options.scaleMaxM);
-        svg += "<polygon points=\"";
+        std::string points;
         for (int k = 0; k < 3; ++k) {
             const Vec2 p = model.vertex[model.corners[t][k]];
-            svg += (k ? " " : "") + px(p.x) + "," + py(p.y);
+            points += (k ? " " : "") + px(p.x) + "," + py(p.y);
         }
-        svg += "\" fill=\"" + fill + "\" stroke=\"" + fill + "\"/>\n";
+        svg.element("polygon", {{"points", points}, {"fill", fill}, {"stroke", fill}});
     }
-    svg += "</g>\n<g stroke=\"#303030\" stroke-width=\"2\" stroke-linecap=\"round\">\n";
+    svg.endGroup();
+    svg.beginGroup({{"stroke", "#303030"}, {"stroke-width", "2"}, {"stroke-linecap", "round"}});
     for (const rt::DisplayWall& w : bundle.display().walls) {
         if (w.floor != floor) continue;
-        svg += "<line x1=\"" + px(w.x0) + "\" y1=\"" + py(w.y0) + "\" x2=\"" + px(w.x1) + "\" y2=\"" + py(w.y1) + "\"/>\n";
+        svg.element("line", {{"x1", px(w.x0)}, {"y1", py(w.y0)}, {"x2", px(w.x1)}, {"y2", py(w.y1)}});
     }
-    svg += "</g>\n<g fill=\"#1f3bb3\" stroke=\"#ffffff\" stroke-width=\"1\">\n";
+    svg.endGroup();
+    svg.beginGroup({{"fill", "#1f3bb3"}, {"stroke", "#ffffff"}, {"stroke-width", "1"}});
     for (const rt::BundleAccessPoint& ap : bundle.accessPoints())
-        if (ap.hasPosition && ap.floor == floor) svg += "<circle cx=\"" + px(ap.x) + "\" cy=\"" + py(ap.y) + "\" r=\"4\"/>\n";
+        if (ap.hasPosition && ap.floor == floor) svg.element("circle", {{"cx", px(ap.x)}, {"cy", py(ap.y)}, {"r", "4"}});
     for (const rt::BundleBeacon& b : bundle.beacons())
         if (b.floor == floor)
-            svg += "<rect x=\"" + num(margin + (b.x - minX) * scale - 3.5) + "\" y=\"" + num(header + margin + (maxY - b.y) * scale - 3.5) +
-                   "\" width=\"7\" height=\"7\"/>\n";
-    svg += "</g>\n<g fill=\"#d400d4\" stroke=\"#ffffff\" stroke-width=\"1\" font-family=\"sans-serif\" font-size=\"10\">\n";
+            svg.element("rect", {{"x", num(margin + (b.x - minX) * scale - 3.5)}, {"y", num(header + margin + (maxY - b.y) * scale - 3.5)},
+                                 {"width", "7"}, {"height", "7"}});
+    svg.endGroup();
+    svg.beginGroup({{"fill", "#d400d4"}, {"stroke", "#ffffff"}, {"stroke-width", "1"}, {"font-family", "sans-serif"}, {"font-size", "10"}});
     for (const PlannedDevice& d : proposed) {
         if (d.floor != floor) continue;
         if (d.beacon)
-            svg += "<rect x=\"" + num(margin + (d.position.x - minX) * scale - 5) + "\" y=\"" +
-                   num(header + margin + (maxY - d.position.y) * scale - 5) + "\" width=\"10\" height=\"10\"/>\n";
+            svg.element("rect", {{"x", num(margin + (d.position.x - minX) * scale - 5)},
+                                 {"y", num(header + margin + (maxY - d.position.y) * scale - 5)}, {"width", "10"}, {"height", "10"}});
         else
-            svg += "<circle cx=\"" + px(d.position.x) + "\" cy=\"" + py(d.position.y) + "\" r=\"6\"/>\n";
-        svg += "<text x=\"" + num(margin + (d.position.x - minX) * scale + 8) + "\" y=\"" +
-               num(header + margin + (maxY - d.position.y) * scale - 6) + "\" stroke=\"none\">" + escapeXml(d.id) + "</text>\n";
+            svg.element("circle", {{"cx", px(d.position.x)}, {"cy", py(d.position.y)}, {"r", "6"}});
+        svg.textElement("text", {{"x", num(margin + (d.position.x - minX) * scale + 8)},
+                                 {"y", num(header + margin + (maxY - d.position.y) * scale - 6)}, {"stroke", "none"}},
+                        d.id);
     }
-    svg += "</g>\n";
+    svg.endGroup();
     // Legend: a bar of ten steps with ticks in metres.
     const double legendTop = height - legendHeight + 10.0;
     const double barWidth = 300.0;
     const int steps = 20;
     for (int i = 0; i < steps; ++i)
-        svg += "<rect x=\"" + num(margin + barWidth * i / steps) + "\" y=\"" + num(legendTop) + "\" width=\"" +
-               num(barWidth / steps + 0.5) + "\" height=\"12\" fill=\"" + colour((i + 0.5) / steps) + "\"/>\n";
+        svg.element("rect", {{"x", num(margin + barWidth * i / steps)}, {"y", num(legendTop)}, {"width", num(barWidth / steps + 0.5)},
+                             {"height", "12"}, {"fill", colour((i + 0.5) / steps)}});
     for (int i = 0; i <= 4; ++i) {
         const double value = options.scaleMaxM * i / 4.0;
-        svg += "<text x=\"" + num(margin + barWidth * i / 4.0) + "\" y=\"" + num(legendTop + 26) +
-               "\" font-family=\"sans-serif\" font-size=\"10\" text-anchor=\"middle\">" + (i == 4 ? "≥ " : "") +
-               num(value, 1) + " m</text>\n";
+        svg.textElement("text", {{"x", num(margin + barWidth * i / 4.0)}, {"y", num(legendTop + 26)}, {"font-family", "sans-serif"},
+                                 {"font-size", "10"}, {"text-anchor", "middle"}},
+                        (i == 4 ? "≥ " : "") + num(value, 1) + " m");
     }
-    svg += "<text x=\"" + num(margin) + "\" y=\"" + num(legendTop + 44) +
-           "\" font-family=\"sans-serif\" font-size=\"10\">circles: access points, squares: beacons, magenta: proposed</text>\n";
-    svg += "</svg>\n";
-    return svg;
+    svg.textElement("text", {{"x", num(margin)}, {"y", num(legendTop + 44)}, {"font-family", "sans-serif"}, {"font-size", "10"}},
+                    "circles: access points, squares: beacons, magenta: proposed");
+    return svg.finish();
 }
 
 }  // namespace libfloor

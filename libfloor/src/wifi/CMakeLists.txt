@@ -21,4 +21,4 @@ floor_component(wifi
         interpolation_error.cpp
         heatmap_svg.cpp
     DEPENDS libfloor::model
-    PRIVATE_DEPENDS Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json libfloor::runtime)
+    PRIVATE_DEPENDS Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json libfloor::runtime libfloor::io)

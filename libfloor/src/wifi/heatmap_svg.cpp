@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/wifi/heatmap_svg.hpp>
 
+#include <libfloor/io/number_format.hpp>
+#include <libfloor/io/svg_document.hpp>
+
 #include <algorithm>
 #include <array>
-#include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -11,27 +14,8 @@
 namespace libfloor {
 namespace {
 
-// Locale-independent fixed-point text.
-std::string num(double v, int decimals = 2) {
-    std::array<char, 64> buffer{};
-    if (!std::isfinite(v)) v = 0.0;
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v, std::chars_format::fixed, decimals);
-    return std::string(buffer.data(), result.ptr);
-}
-
-std::string escapeXml(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+// Coordinates to 0.01 px; the legend's figures with `decimals` digits.
+std::string num(double v, int decimals = 2) { return formatNumber(v, decimals); }
 
 // Blue (weak) → cyan → green → yellow → red (strong), by linear blends between five stops.
 std::string colour(double fraction) {
@@ -57,16 +41,17 @@ struct Canvas {
 };
 
 // One panel: coloured cells, walls, legend. `value` gives a cell's value (nullopt: no colour).
-void drawPanel(std::string& svg, const Building& building, const WifiEnvironment& environment, std::size_t floor,
+void drawPanel(SvgDocument& svg, const Building& building, const WifiEnvironment& environment, std::size_t floor,
                const HeatmapOptions& options, const Canvas& canvas, const std::string& title, double low, double high,
                const std::string& unit, const std::function<std::optional<double>(Vec3)>& value) {
     const Box3& box = environment.bounds();
     const double cell = options.cellSize > 0 ? options.cellSize : 1.0;
     const int columns = std::max(1, static_cast<int>(std::ceil((box.max.x - box.min.x) / cell)));
     const int rows = std::max(1, static_cast<int>(std::ceil((box.max.y - box.min.y) / cell)));
-    svg += "<text x=\"" + num(canvas.px(box.min.x)) + "\" y=\"" + num(canvas.margin + 14.0) +
-           "\" font-family=\"sans-serif\" font-size=\"14\">" + escapeXml(title) + "</text>\n";
-    svg += "<g shape-rendering=\"crispEdges\">\n";
+    svg.textElement("text", {{"x", num(canvas.px(box.min.x))}, {"y", num(canvas.margin + 14.0)}, {"font-family", "sans-serif"},
+                             {"font-size", "14"}},
+                    title);
+    svg.beginGroup({{"shape-rendering", "crispEdges"}});
     const double z = environment.floorElevation(floor) + options.phoneHeight;
     for (int r = 0; r < rows; ++r) {
         for (int c = 0; c < columns; ++c) {
@@ -76,31 +61,34 @@ void drawPanel(std::string& svg, const Building& building, const WifiEnvironment
             if (!environment.floorArea(floor).contains(centre)) continue;
             const auto v = value({centre.x, centre.y, z});
             if (!v) continue;
-            svg += "<rect x=\"" + num(canvas.px(x0)) + "\" y=\"" + num(canvas.py(y0 + cell)) + "\" width=\"" +
-                   num(cell * canvas.scale) + "\" height=\"" + num(cell * canvas.scale) + "\" fill=\"" +
-                   colour((*v - low) / (high - low)) + "\"/>\n";
+            svg.element("rect", {{"x", num(canvas.px(x0))}, {"y", num(canvas.py(y0 + cell))}, {"width", num(cell * canvas.scale)},
+                                 {"height", num(cell * canvas.scale)}, {"fill", colour((*v - low) / (high - low))}});
         }
     }
-    svg += "</g>\n<g stroke=\"#202020\" stroke-linecap=\"square\">\n";
+    svg.endGroup();
+    svg.beginGroup({{"stroke", "#202020"}, {"stroke-linecap", "square"}});
     for (const Wall& wall : building.floors[floor].walls) {
         const double width = std::max(wall.thickness * canvas.scale, 1.0);
-        const char* stroke = wall.material == WallMaterial::Glass ? " stroke=\"#5090d0\"" : "";
-        svg += "<line x1=\"" + num(canvas.px(wall.start.x)) + "\" y1=\"" + num(canvas.py(wall.start.y)) + "\" x2=\"" +
-               num(canvas.px(wall.end.x)) + "\" y2=\"" + num(canvas.py(wall.end.y)) + "\" stroke-width=\"" + num(width) +
-               "\"" + stroke + "/>\n";
+        SvgAttributes line{{"x1", num(canvas.px(wall.start.x))}, {"y1", num(canvas.py(wall.start.y))},
+                           {"x2", num(canvas.px(wall.end.x))},   {"y2", num(canvas.py(wall.end.y))},
+                           {"stroke-width", num(width)}};
+        if (wall.material == WallMaterial::Glass) line.emplace_back("stroke", "#5090d0");
+        svg.element("line", line);
     }
-    svg += "</g>\n";
+    svg.endGroup();
     // Legend: ten steps below the map.
     const double legendY = canvas.py(box.min.y) + 12.0;
     const double step = std::min(30.0, (box.max.x - box.min.x) * canvas.scale / 10.0);
     for (int i = 0; i < 10; ++i) {
-        svg += "<rect x=\"" + num(canvas.px(box.min.x) + i * step) + "\" y=\"" + num(legendY) + "\" width=\"" + num(step) +
-               "\" height=\"12\" fill=\"" + colour((i + 0.5) / 10.0) + "\"/>\n";
+        svg.element("rect", {{"x", num(canvas.px(box.min.x) + i * step)}, {"y", num(legendY)}, {"width", num(step)}, {"height", "12"},
+                             {"fill", colour((i + 0.5) / 10.0)}});
     }
-    svg += "<text x=\"" + num(canvas.px(box.min.x)) + "\" y=\"" + num(legendY + 26.0) +
-           "\" font-family=\"sans-serif\" font-size=\"11\">" + num(low, 0) + " " + unit + "</text>\n";
-    svg += "<text x=\"" + num(canvas.px(box.min.x) + 10 * step) + "\" y=\"" + num(legendY + 26.0) +
-           "\" font-family=\"sans-serif\" font-size=\"11\" text-anchor=\"end\">" + num(high, 0) + " " + unit + "</text>\n";
+    svg.textElement("text", {{"x", num(canvas.px(box.min.x))}, {"y", num(legendY + 26.0)}, {"font-family", "sans-serif"},
+                             {"font-size", "11"}},
+                    num(low, 0) + " " + unit);
+    svg.textElement("text", {{"x", num(canvas.px(box.min.x) + 10 * step)}, {"y", num(legendY + 26.0)}, {"font-family", "sans-serif"},
+                             {"font-size", "11"}, {"text-anchor", "end"}},
+                    num(high, 0) + " " + unit);
 }
 
 Canvas makeCanvas(const WifiEnvironment& environment, const HeatmapOptions& options) {
@@ -119,10 +107,12 @@ double panelHeight(const WifiEnvironment& environment, const Canvas& canvas) {
     return (environment.bounds().max.y - environment.bounds().min.y) * canvas.scale + 2 * canvas.margin + 70.0;
 }
 
-std::string header(double width, double height) {
-    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width, 0) +
-           "\" height=\"" + num(height, 0) + "\" viewBox=\"0 0 " + num(width, 0) + " " + num(height, 0) + "\">\n" +
-           "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+// A white picture of width × height px.
+SvgDocument picture(double width, double height) {
+    const std::string w = num(width, 0), h = num(height, 0);
+    SvgDocument svg({{"width", w}, {"height", h}, {"viewBox", "0 0 " + w + " " + h}}, {.layout = SvgLayout::Flat});
+    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
+    return svg;
 }
 
 }  // namespace
@@ -134,21 +124,21 @@ std::string heatmapSvg(const Building& building, const WifiEnvironment& environm
                               "), floor " + environment.floorId(floor) + ": predicted RSSI";
     // Wide enough for the title on a small floor (about 8 px per character at 14 px).
     const double width = std::max(panelWidth(environment, canvas), 8.0 * static_cast<double>(title.size()) + 2 * canvas.margin);
-    std::string svg = header(width, panelHeight(environment, canvas));
+    SvgDocument svg = picture(width, panelHeight(environment, canvas));
     drawPanel(svg, building, environment, floor, options, canvas, title, options.minRssi, options.maxRssi, "dBm",
               [&](Vec3 p) { return predictRssi(environment, model, floor, p); });
     if (const PropagationParams* params = model.paramsFor(floor)) {
-        svg += "<circle cx=\"" + num(canvas.px(params->position.x)) + "\" cy=\"" + num(canvas.py(params->position.y)) +
-               "\" r=\"5\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>\n";
+        svg.element("circle", {{"cx", num(canvas.px(params->position.x))}, {"cy", num(canvas.py(params->position.y))}, {"r", "5"},
+                               {"fill", "none"}, {"stroke", "#000000"}, {"stroke-width", "2"}});
     }
-    return svg + "</svg>\n";
+    return svg.finish();
 }
 
 std::string coverageSvg(const Building& building, const WifiEnvironment& environment,
                         const std::vector<AccessPointModel>& models, std::size_t floor, const HeatmapOptions& options) {
     Canvas canvas = makeCanvas(environment, options);
     const double width = panelWidth(environment, canvas);
-    std::string svg = header(2 * width, panelHeight(environment, canvas));
+    SvgDocument svg = picture(2 * width, panelHeight(environment, canvas));
     auto strongest = [&](Vec3 p) -> std::optional<double> {
         std::optional<double> best;
         for (const AccessPointModel& m : models) {
@@ -171,7 +161,7 @@ std::string coverageSvg(const Building& building, const WifiEnvironment& environ
                   }
                   return static_cast<double>(count);
               });
-    return svg + "</svg>\n";
+    return svg.finish();
 }
 
 }  // namespace libfloor

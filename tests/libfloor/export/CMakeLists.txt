@@ -1,10 +1,8 @@
 find_package(nlohmann_json 3.10 REQUIRED)  # to read back the glTF JSON
 
 floor_add_test(test_export
-    SOURCES export_test_support.cpp test_floor_svg.cpp test_mesh_export.cpp test_svg_document.cpp
+    SOURCES export_test_support.cpp test_floor_svg.cpp test_mesh_export.cpp
     LIBS libfloor::export nlohmann_json::nlohmann_json)
-# The SVG writer is internal to the component; its test reaches into the sources.
-target_include_directories(test_export PRIVATE ${FLOOR_SOURCE_DIR}/libfloor/src/export)
 
 # Exports of the samples and of a generated building, checked with the Khronos glTF validator
 # (Node.js). A fixture installs the validator first; without Node.js that fixture fails and says so.

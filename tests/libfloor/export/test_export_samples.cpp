@@ -153,7 +153,6 @@ void renderEveryFloor(const Building& building, const std::string& name) {
                 else if (c == '<') escaped += "&lt;";
                 else if (c == '>') escaped += "&gt;";
                 else if (c == '"') escaped += "&quot;";
-                else if (c == '\'') escaped += "&apos;";
                 else escaped += c;
             }
             EXPECT_NE(svg.find(">" + escaped + "</text>"), std::string::npos) << floor.id << ": " << room.id;

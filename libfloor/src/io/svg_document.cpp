@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "svg_document.hpp"
+#include <libfloor/io/svg_document.hpp>
 
-#include <charconv>
-#include <cmath>
 #include <cstdint>
 
 namespace libfloor {
@@ -16,7 +14,6 @@ void appendCodePoint(std::string& out, std::uint32_t c, std::string_view origina
         case '<': out += "&lt;"; return;
         case '>': out += "&gt;"; return;
         case '"': out += "&quot;"; return;
-        case '\'': out += "&apos;"; return;
         case '\t': out += "&#9;"; return;
         case '\n': out += "&#10;"; return;
         case '\r': out += "&#13;"; return;
@@ -52,17 +49,6 @@ std::size_t decodeUtf8(std::string_view text, std::size_t i, std::uint32_t& code
 
 }  // namespace
 
-std::string formatNumber(double value) {
-    if (!std::isfinite(value)) return "0";
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 2);
-    std::string text(buffer, result.ptr);
-    while (!text.empty() && text.back() == '0') text.pop_back();
-    if (!text.empty() && text.back() == '.') text.pop_back();
-    if (text == "-0" || text.empty()) return "0";
-    return text;
-}
-
 std::string escapeXml(std::string_view text) {
     std::string out;
     out.reserve(text.size());
@@ -80,31 +66,30 @@ std::string escapeXml(std::string_view text) {
     return out;
 }
 
-SvgDocument::SvgDocument(double width, double height) {
-    const std::string w = formatNumber(width);
-    const std::string h = formatNumber(height);
-    m_text = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h +
-             "\" viewBox=\"0 0 " + w + " " + h + "\" font-family=\"sans-serif\">\n";
+SvgDocument::SvgDocument(SvgAttributes root, SvgDocumentOptions options)
+    : m_root(std::move(root)), m_options(options) {}
+
+void SvgDocument::setRoot(SvgAttributes root) { m_root = std::move(root); }
+
+void SvgDocument::indent() {
+    if (m_options.layout == SvgLayout::Indented) m_body.append(static_cast<std::size_t>(2 * m_depth), ' ');
 }
 
-void SvgDocument::indent() { m_text.append(static_cast<std::size_t>(2 * m_depth), ' '); }
-
-void SvgDocument::writeAttributes(const SvgAttributes& attributes) {
+void SvgDocument::writeAttributes(std::string& out, const SvgAttributes& attributes) const {
     for (const auto& [name, value] : attributes) {
-        m_text += ' ';
-        m_text += name;
-        m_text += "=\"";
-        m_text += escapeXml(value);
-        m_text += '"';
+        out += ' ';
+        out += name;
+        out += "=\"";
+        out += escapeXml(value);
+        out += '"';
     }
 }
 
 void SvgDocument::beginGroup(const SvgAttributes& attributes) {
     indent();
-    m_text += "<g";
-    writeAttributes(attributes);
-    m_text += ">\n";
+    m_body += "<g";
+    writeAttributes(m_body, attributes);
+    m_body += ">\n";
     ++m_depth;
 }
 
@@ -112,40 +97,47 @@ void SvgDocument::endGroup() {
     if (m_depth <= 1) return;
     --m_depth;
     indent();
-    m_text += "</g>\n";
+    m_body += "</g>\n";
 }
 
 void SvgDocument::element(std::string_view name, const SvgAttributes& attributes) {
     indent();
-    m_text += '<';
-    m_text += name;
-    writeAttributes(attributes);
-    m_text += "/>\n";
+    m_body += '<';
+    m_body += name;
+    writeAttributes(m_body, attributes);
+    m_body += "/>\n";
 }
 
-void SvgDocument::textElement(std::string_view name, const SvgAttributes& attributes,
-                              std::string_view content) {
+void SvgDocument::textElement(std::string_view name, const SvgAttributes& attributes, std::string_view content) {
     indent();
-    m_text += '<';
-    m_text += name;
-    writeAttributes(attributes);
-    m_text += '>';
-    m_text += escapeXml(content);
-    m_text += "</";
-    m_text += name;
-    m_text += ">\n";
+    m_body += '<';
+    m_body += name;
+    writeAttributes(m_body, attributes);
+    m_body += '>';
+    m_body += escapeXml(content);
+    m_body += "</";
+    m_body += name;
+    m_body += ">\n";
 }
 
 void SvgDocument::markup(std::string_view text) {
     indent();
-    m_text += text;
-    m_text += '\n';
+    m_body += text;
+    m_body += '\n';
 }
 
 std::string SvgDocument::finish() {
     while (m_depth > 1) endGroup();
-    m_text += "</svg>\n";
-    return std::move(m_text);
+    std::string text;
+    if (m_options.xmlDeclaration) text += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    text += "<svg xmlns=\"http://www.w3.org/2000/svg\"";
+    writeAttributes(text, m_root);
+    if (m_body.empty()) return text + "/>\n";
+    text += ">\n";
+    text += m_body;
+    text += "</svg>\n";
+    m_body.clear();
+    return text;
 }
 
 }  // namespace libfloor
