@@ -32,6 +32,7 @@ add_library(floor_runtime STATIC
     src/nav_grid.cpp
     src/nav_mesh_locator.cpp
     src/nav_mesh_sampler.cpp
+    src/number_format.cpp
     src/routing/destination_field.cpp
     src/routing/funnel.cpp
     src/routing/grid_distance_field.cpp
@@ -86,6 +87,7 @@ add_library(floor_runtime_tools STATIC
     src/logs/native_log.cpp
     src/logs/sensor_log_file.cpp
     src/plots/error_cdf_plot.cpp
+    src/plots/svg_document.cpp
     src/plots/track_plot.cpp
     src/simulation/barometer_synthesis.cpp
     src/simulation/bundle_walk.cpp

@@ -57,6 +57,9 @@ floor_add_test(test_runtime_nav_mesh SOURCES test_nav_mesh_locator.cpp LIBS libf
 floor_add_test(test_runtime_simulation
     SOURCES simulation/test_sim_gait.cpp simulation/test_sim_radio_world.cpp simulation/test_sim_sensors.cpp
     LIBS libfloor::runtime libfloor::runtime_tools)
+floor_add_test(test_runtime_plots
+    SOURCES plots/test_number_format.cpp plots/test_svg_document.cpp plots/test_plots.cpp
+    LIBS libfloor::runtime libfloor::runtime_tools)
 floor_add_test(test_runtime_evaluation
     SOURCES localizer/test_walk_evaluation.cpp localizer/test_wifi_fix.cpp
     LIBS libfloor::runtime libfloor::runtime_tools)

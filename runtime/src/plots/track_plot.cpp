@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/plots/track_plot.hpp>
 
-#include "svg_text.hpp"
+#include <libfloor_rt/number_format.hpp>
+#include <libfloor_rt/plots/svg_document.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -17,8 +17,8 @@ constexpr double kPanelWidth = 900.0;
 constexpr double kMargin = 30.0;
 constexpr double kChartHeight = 220.0;
 
-using svg::escapeXml;
-using svg::number;
+// Coordinates and figures to 0.01: the same bytes on every platform.
+std::string number(double v) { return formatNumber(v, 2); }
 
 struct Frame {
     double minX = 0, minY = 0, scale = 1, top = 0, height = 0;
@@ -34,12 +34,18 @@ void extend(double x, double y, double& minX, double& minY, double& maxX, double
     maxY = std::max(maxY, y);
 }
 
-std::string polyline(const std::vector<std::pair<double, double>>& points, const Frame& f, const char* style) {
-    if (points.size() < 2) return {};
-    std::string s = "<polyline fill=\"none\" " + std::string(style) + " points=\"";
-    for (const auto& [x, y] : points) s += number(f.px(x)) + "," + number(f.py(y)) + " ";
-    return s + "\"/>\n";
+void polyline(SvgDocument& svg, const std::vector<std::pair<double, double>>& points, const Frame& f, SvgAttributes style) {
+    if (points.size() < 2) return;
+    std::string text;
+    for (const auto& [x, y] : points) text += number(f.px(x)) + "," + number(f.py(y)) + " ";
+    style.insert(style.begin(), {"fill", "none"});
+    style.emplace_back("points", std::move(text));
+    svg.element("polyline", style);
 }
+
+// The truth path and the estimated path.
+const SvgAttributes kTruthStyle{{"stroke", "#1a9a3a"}, {"stroke-width", "2.5"}};
+const SvgAttributes kEstimateStyle{{"stroke", "#2050d0"}, {"stroke-width", "1.5"}, {"stroke-opacity", "0.8"}};
 
 }  // namespace
 
@@ -69,36 +75,35 @@ std::string trackPlotSvg(const TrackPlotInput& in) {
     const bool chart = in.evaluation && !in.evaluation->points.empty();
     const double totalHeight = 40.0 + static_cast<double>(floors.size()) * (panelHeight + 50.0) + (chart ? kChartHeight + 60.0 : 0.0);
 
-    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(kPanelWidth) + "\" height=\"" +
-                      number(totalHeight) + "\" font-family=\"sans-serif\" font-size=\"13\">\n";
-    svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    svg += "<text x=\"" + number(kMargin) + "\" y=\"24\" font-size=\"16\">" + escapeXml(in.title) + "</text>\n";
+    SvgDocument svg({{"width", number(kPanelWidth)}, {"height", number(totalHeight)}, {"font-family", "sans-serif"}, {"font-size", "13"}},
+                    {.xmlDeclaration = false, .layout = SvgLayout::Flat});
+    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}});
+    svg.textElement("text", {{"x", number(kMargin)}, {"y", "24"}, {"font-size", "16"}}, in.title);
     double top = 40.0;
     for (const int floor : floors) {
         Frame f{minX, minY, scale, top + 20.0, panelHeight};
         const std::string name = floor >= 0 && static_cast<std::size_t>(floor) < in.floorNames.size() ? in.floorNames[floor]
                                                                                                     : std::to_string(floor);
-        svg += "<text x=\"" + number(kMargin) + "\" y=\"" + number(top + 14.0) + "\">floor " + escapeXml(name) +
-               " — green: truth, blue: estimate, orange rings: estimate flagged lost</text>\n";
+        svg.textElement("text", {{"x", number(kMargin)}, {"y", number(top + 14.0)}},
+                        "floor " + name + " — green: truth, blue: estimate, orange rings: estimate flagged lost");
         if (in.display) {
             for (const DisplayPolygon& p : in.display->polygons) {
                 if (p.floor != floor || p.points.size() < 3) continue;
                 const char* fill = p.role == 1 ? "#ffffff" : p.role == 2 ? "#eef7ee" : p.role == 3 ? "#e6e0f0" : p.role == 4 ? "#f0e0e0" : "#f3f3f3";
-                svg += "<polygon fill=\"" + std::string(fill) + "\" stroke=\"#cccccc\" stroke-width=\"0.5\" points=\"";
-                for (const auto& [x, y] : p.points) svg += number(f.px(x)) + "," + number(f.py(y)) + " ";
-                svg += "\"/>\n";
+                std::string points;
+                for (const auto& [x, y] : p.points) points += number(f.px(x)) + "," + number(f.py(y)) + " ";
+                svg.element("polygon", {{"fill", fill}, {"stroke", "#cccccc"}, {"stroke-width", "0.5"}, {"points", points}});
             }
             for (const DisplayWall& w : in.display->walls) {
                 if (w.floor != floor) continue;
-                svg += "<line x1=\"" + number(f.px(w.x0)) + "\" y1=\"" + number(f.py(w.y0)) + "\" x2=\"" + number(f.px(w.x1)) +
-                       "\" y2=\"" + number(f.py(w.y1)) + "\" stroke=\"#444444\" stroke-width=\"" +
-                       number(std::max(1.0, w.thickness * scale)) + "\"/>\n";
+                svg.element("line", {{"x1", number(f.px(w.x0))}, {"y1", number(f.py(w.y0))}, {"x2", number(f.px(w.x1))},
+                                     {"y2", number(f.py(w.y1))}, {"stroke", "#444444"},
+                                     {"stroke-width", number(std::max(1.0, w.thickness * scale))}});
             }
             for (const DisplayOpening& o : in.display->openings) {
                 if (o.floor != floor) continue;
-                svg += "<line x1=\"" + number(f.px(o.x0)) + "\" y1=\"" + number(f.py(o.y0)) + "\" x2=\"" + number(f.px(o.x1)) +
-                       "\" y2=\"" + number(f.py(o.y1)) + "\" stroke=\"" + (o.isDoor ? "#ffffff" : "#99ccff") +
-                       "\" stroke-width=\"3\"/>\n";
+                svg.element("line", {{"x1", number(f.px(o.x0))}, {"y1", number(f.py(o.y0))}, {"x2", number(f.px(o.x1))},
+                                     {"y2", number(f.py(o.y1))}, {"stroke", o.isDoor ? "#ffffff" : "#99ccff"}, {"stroke-width", "3"}});
             }
         }
         // Paths, broken where they leave this floor.
@@ -107,25 +112,25 @@ std::string trackPlotSvg(const TrackPlotInput& in) {
             if (t.floor && *t.floor == floor) {
                 run.emplace_back(t.x, t.y);
             } else {
-                svg += polyline(run, f, "stroke=\"#1a9a3a\" stroke-width=\"2.5\"");
+                polyline(svg, run, f, kTruthStyle);
                 run.clear();
             }
         }
-        svg += polyline(run, f, "stroke=\"#1a9a3a\" stroke-width=\"2.5\"");
+        polyline(svg, run, f, kTruthStyle);
         run.clear();
         for (const TrackPoint& p : in.track) {
             if (p.floor == floor) {
                 run.emplace_back(p.x, p.y);
             } else {
-                svg += polyline(run, f, "stroke=\"#2050d0\" stroke-width=\"1.5\" stroke-opacity=\"0.8\"");
+                polyline(svg, run, f, kEstimateStyle);
                 run.clear();
             }
         }
-        svg += polyline(run, f, "stroke=\"#2050d0\" stroke-width=\"1.5\" stroke-opacity=\"0.8\"");
+        polyline(svg, run, f, kEstimateStyle);
         for (const TrackPoint& p : in.track)
             if (p.lost && p.floor == floor)
-                svg += "<circle cx=\"" + number(f.px(p.x)) + "\" cy=\"" + number(f.py(p.y)) +
-                       "\" r=\"4\" fill=\"none\" stroke=\"#e07000\" stroke-width=\"1.5\"/>\n";
+                svg.element("circle", {{"cx", number(f.px(p.x))}, {"cy", number(f.py(p.y))}, {"r", "4"}, {"fill", "none"},
+                                       {"stroke", "#e07000"}, {"stroke-width", "1.5"}});
         top += panelHeight + 50.0;
     }
 
@@ -137,32 +142,32 @@ std::string trackPlotSvg(const TrackPlotInput& in) {
         const double left = kMargin + 30.0, width = kPanelWidth - left - kMargin, chartTop = top + 20.0;
         const auto cx = [&](std::int64_t t) { return left + (static_cast<double>(t) - t0) / span * width; };
         const auto cy = [&](double e) { return chartTop + kChartHeight - e / maxError * kChartHeight; };
-        svg += "<text x=\"" + number(kMargin) + "\" y=\"" + number(top + 10.0) + "\">error over time (m); median " +
-               number(ev.medianM) + ", p75 " + number(ev.p75M) + ", p90 " + number(ev.p90M) + "; red ticks: wrong floor, grey: lost</text>\n";
-        svg += "<rect x=\"" + number(left) + "\" y=\"" + number(chartTop) + "\" width=\"" + number(width) + "\" height=\"" +
-               number(kChartHeight) + "\" fill=\"none\" stroke=\"#888888\"/>\n";
+        svg.textElement("text", {{"x", number(kMargin)}, {"y", number(top + 10.0)}},
+                        "error over time (m); median " + number(ev.medianM) + ", p75 " + number(ev.p75M) + ", p90 " + number(ev.p90M) +
+                            "; red ticks: wrong floor, grey: lost");
+        svg.element("rect", {{"x", number(left)}, {"y", number(chartTop)}, {"width", number(width)}, {"height", number(kChartHeight)},
+                             {"fill", "none"}, {"stroke", "#888888"}});
         for (int k = 0; k <= 4; ++k) {
             const double e = maxError * k / 4.0;
-            svg += "<text x=\"" + number(kMargin) + "\" y=\"" + number(cy(e) + 4.0) + "\" font-size=\"10\">" + number(e) + "</text>\n";
+            svg.textElement("text", {{"x", number(kMargin)}, {"y", number(cy(e) + 4.0)}, {"font-size", "10"}}, number(e));
         }
         for (const PointError& p : ev.points) {
             if (p.lost)
-                svg += "<line x1=\"" + number(cx(p.tMs)) + "\" y1=\"" + number(chartTop) + "\" x2=\"" + number(cx(p.tMs)) + "\" y2=\"" +
-                       number(chartTop + kChartHeight) + "\" stroke=\"#dddddd\"/>\n";
+                svg.element("line", {{"x1", number(cx(p.tMs))}, {"y1", number(chartTop)}, {"x2", number(cx(p.tMs))},
+                                     {"y2", number(chartTop + kChartHeight)}, {"stroke", "#dddddd"}});
             if (p.floorKnown && !p.floorHit)
-                svg += "<line x1=\"" + number(cx(p.tMs)) + "\" y1=\"" + number(chartTop + kChartHeight) + "\" x2=\"" +
-                       number(cx(p.tMs)) + "\" y2=\"" + number(chartTop + kChartHeight + 8.0) + "\" stroke=\"#d02020\"/>\n";
+                svg.element("line", {{"x1", number(cx(p.tMs))}, {"y1", number(chartTop + kChartHeight)}, {"x2", number(cx(p.tMs))},
+                                     {"y2", number(chartTop + kChartHeight + 8.0)}, {"stroke", "#d02020"}});
         }
-        svg += "<polyline fill=\"none\" stroke=\"#2050d0\" stroke-width=\"1.5\" points=\"";
-        for (const PointError& p : ev.points) svg += number(cx(p.tMs)) + "," + number(cy(p.errorM)) + " ";
-        svg += "\"/>\n";
-        svg += "<text x=\"" + number(left) + "\" y=\"" + number(chartTop + kChartHeight + 22.0) + "\" font-size=\"10\">" +
-               number(0.0) + " s</text>\n";
-        svg += "<text x=\"" + number(left + width - 40.0) + "\" y=\"" + number(chartTop + kChartHeight + 22.0) + "\" font-size=\"10\">" +
-               number(span / 1000.0) + " s</text>\n";
+        std::string points;
+        for (const PointError& p : ev.points) points += number(cx(p.tMs)) + "," + number(cy(p.errorM)) + " ";
+        svg.element("polyline", {{"fill", "none"}, {"stroke", "#2050d0"}, {"stroke-width", "1.5"}, {"points", points}});
+        svg.textElement("text", {{"x", number(left)}, {"y", number(chartTop + kChartHeight + 22.0)}, {"font-size", "10"}},
+                        number(0.0) + " s");
+        svg.textElement("text", {{"x", number(left + width - 40.0)}, {"y", number(chartTop + kChartHeight + 22.0)}, {"font-size", "10"}},
+                        number(span / 1000.0) + " s");
     }
-    svg += "</svg>\n";
-    return svg;
+    return svg.finish();
 }
 
 }  // namespace libfloor::rt

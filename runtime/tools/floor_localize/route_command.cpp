@@ -4,6 +4,8 @@
 
 #include <libfloor_rt/bundle_reader.hpp>
 #include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/number_format.hpp>
+#include <libfloor_rt/plots/svg_document.hpp>
 #include <libfloor_rt/routing/route_instructions.hpp>
 #include <libfloor_rt/routing/route_places.hpp>
 #include <libfloor_rt/routing/router.hpp>
@@ -20,7 +22,6 @@
 #include <limits>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -44,30 +45,6 @@ struct RouteOptions {
     bool json = false;
     std::string plot;
 };
-
-std::string xmlText(std::string_view s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
-    }
-    return out;
-}
-
-// Fixed decimals so the SVG is the same on every run and platform.
-std::string decimals0(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.0f", value);
-    return text;
-}
-std::string decimals1(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f", value);
-    return text;
-}
 
 // One panel per floor the route touches, stacked top to bottom from the highest floor; walls,
 // doors and areas from the bundle's display geometry, the route in red.
@@ -99,55 +76,61 @@ std::string routeSvg(const MapBundle& bundle, const Router& router, const RouteR
     maxX += margin;
     maxY += margin;
     const double panelWidth = (maxX - minX) * scale, panelHeight = (maxY - minY) * scale + title;
-    std::ostringstream svg;
-    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << decimals0(panelWidth) << "\" height=\""
-        << decimals0(panelHeight * static_cast<double>(floors.size())) << "\">\n";
-    svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    // Whole pixels for the picture's size, 0.1 px for what is drawn: the same bytes on every run and platform.
+    SvgDocument svg({{"width", formatNumber(panelWidth, 0)}, {"height", formatNumber(panelHeight * static_cast<double>(floors.size()), 0)}},
+                    {.xmlDeclaration = false, .layout = SvgLayout::Flat});
+    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}});
     int panel = 0;
     for (auto it = floors.rbegin(); it != floors.rend(); ++it, ++panel) {
         const int floor = *it;
         const double top = panel * panelHeight;
-        auto sx = [&](double x) { return decimals1((x - minX) * scale); };
-        auto sy = [&](double y) { return decimals1(top + title + (maxY - y) * scale); };
-        auto line = [&](double x0, double y0, double x1, double y1) {
-            return "x1=\"" + sx(x0) + "\" y1=\"" + sy(y0) + "\" x2=\"" + sx(x1) + "\" y2=\"" + sy(y1) + "\"";
+        auto sx = [&](double x) { return formatNumber((x - minX) * scale, 1); };
+        auto sy = [&](double y) { return formatNumber(top + title + (maxY - y) * scale, 1); };
+        auto line = [&](double x0, double y0, double x1, double y1) -> SvgAttributes {
+            return {{"x1", sx(x0)}, {"y1", sy(y0)}, {"x2", sx(x1)}, {"y2", sy(y1)}};
         };
-        svg << "<g>\n<text x=\"8\" y=\"" << decimals0(top + 20) << "\" font-family=\"sans-serif\" font-size=\"16\">"
-            << xmlText(router.floorLabel(floor)) << "</text>\n";
+        auto with = [](SvgAttributes attributes, const SvgAttributes& more) {
+            attributes.insert(attributes.end(), more.begin(), more.end());
+            return attributes;
+        };
+        svg.beginGroup({});
+        svg.textElement("text", {{"x", "8"}, {"y", formatNumber(top + 20, 0)}, {"font-family", "sans-serif"}, {"font-size", "16"}},
+                        router.floorLabel(floor));
         static const char* kFill[] = {"#eeeeee", "#ffffff", "#dff2d8", "#f6dcb4", "#cfe0f5"};
         for (const DisplayPolygon& polygon : display.polygons) {
             if (polygon.floor != floor || polygon.points.size() < 3) continue;
-            svg << "<polygon fill=\"" << kFill[std::min<int>(polygon.role, 4)] << "\" stroke=\"#bbbbbb\" stroke-width=\"0.5\" points=\"";
-            for (const auto& [x, y] : polygon.points) svg << sx(x) << ',' << sy(y) << ' ';
-            svg << "\"/>\n";
+            std::string points;
+            for (const auto& [x, y] : polygon.points) points += sx(x) + ',' + sy(y) + ' ';
+            svg.element("polygon", {{"fill", kFill[std::min<int>(polygon.role, 4)]}, {"stroke", "#bbbbbb"}, {"stroke-width", "0.5"},
+                                    {"points", points}});
         }
         for (const DisplayWall& wall : display.walls) {
             if (wall.floor != floor) continue;
-            svg << "<line " << line(wall.x0, wall.y0, wall.x1, wall.y1) << " stroke=\""
-                << (wall.kind == 2 ? "#6fa8dc" : "#333333") << "\" stroke-width=\""
-                << decimals1(std::max(1.0, static_cast<double>(wall.thickness) * scale)) << "\"/>\n";
+            svg.element("line", with(line(wall.x0, wall.y0, wall.x1, wall.y1),
+                                     {{"stroke", wall.kind == 2 ? "#6fa8dc" : "#333333"},
+                                      {"stroke-width", formatNumber(std::max(1.0, static_cast<double>(wall.thickness) * scale), 1)}}));
         }
         for (const DisplayOpening& opening : display.openings) {
             if (opening.floor != floor || !opening.isDoor) continue;
-            svg << "<line " << line(opening.x0, opening.y0, opening.x1, opening.y1) << " stroke=\"#ffffff\" stroke-width=\"6\"/>\n";
+            svg.element("line", with(line(opening.x0, opening.y0, opening.x1, opening.y1), {{"stroke", "#ffffff"}, {"stroke-width", "6"}}));
         }
         for (const BundlePlace& place : bundle.places()) {
             if (place.floor != floor || place.name.empty()) continue;
-            svg << "<text x=\"" << sx(place.x) << "\" y=\"" << sy(place.y) << "\" font-family=\"sans-serif\" font-size=\"9\" fill=\"#777777\" text-anchor=\"middle\">" << xmlText(place.name)
-                << "</text>\n";
+            svg.textElement("text", {{"x", sx(place.x)}, {"y", sy(place.y)}, {"font-family", "sans-serif"}, {"font-size", "9"},
+                                     {"fill", "#777777"}, {"text-anchor", "middle"}},
+                            place.name);
         }
         // The route on this floor: stretches that start or end on it (stairs show on both).
-        svg << "<g fill=\"none\" stroke=\"#d62728\" stroke-width=\"3\" stroke-linejoin=\"round\">\n";
+        svg.beginGroup({{"fill", "none"}, {"stroke", "#d62728"}, {"stroke-width", "3"}, {"stroke-linejoin", "round"}});
         for (std::size_t i = 0; i + 1 < route.points.size(); ++i) {
             const RoutePoint &a = route.points[i], &b = route.points[i + 1];
             if (a.move == RouteMove::Elevator || (a.floor != floor && b.floor != floor)) continue;
-            svg << "<line " << line(a.x, a.y, b.x, b.y) << "/>\n";
+            svg.element("line", line(a.x, a.y, b.x, b.y));
         }
-        svg << "</g>\n";
+        svg.endGroup();
         auto marker = [&](const RoutePoint& p, const char* colour) {
             if (p.floor != floor) return;
-            svg << "<circle cx=\"" << sx(p.x) << "\" cy=\"" << sy(p.y) << "\" r=\"6\" fill=\"" << colour
-                << "\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+            svg.element("circle", {{"cx", sx(p.x)}, {"cy", sy(p.y)}, {"r", "6"}, {"fill", colour}, {"stroke", "white"}, {"stroke-width", "1.5"}});
         };
         for (std::size_t i = 0; i + 1 < route.points.size(); ++i)
             if (route.points[i].move == RouteMove::Elevator) {
@@ -156,10 +139,9 @@ std::string routeSvg(const MapBundle& bundle, const Router& router, const RouteR
             }
         marker(route.points.front(), "#2ca02c");
         marker(route.points.back(), "#d62728");
-        svg << "</g>\n";
+        svg.endGroup();
     }
-    svg << "</svg>\n";
-    return svg.str();
+    return svg.finish();
 }
 
 ExitCode runRouteCommand(const RouteOptions& options) {
