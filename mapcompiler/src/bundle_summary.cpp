@@ -5,6 +5,7 @@
 #include "output.hpp"
 
 #include <libfloor/bundle/prediction_chunk.hpp>
+#include <libfloor/io/number_format.hpp>
 
 #include <libfloor_rt/bundle_format.hpp>
 #include <libfloor_rt/map_bundle.hpp>
@@ -171,9 +172,8 @@ ExitCode describeBundle(const std::string& path, bool json, Streams& streams) {
     for (const rt::ChunkView& chunk : bundle.container().chunks())
         out << "  " << rt::fourccText(chunk.id).view() << "  v" << chunk.version << "  " << chunk.payload.size() << " bytes\n";
     for (const PredictionBytes& b : predictionBytes) {
-        char mean[32];
-        std::snprintf(mean, sizeof mean, "%.1f", b.meanPerAccessPoint);
-        out << "prediction bytes (" << b.chunk << "): " << b.valueBytes << " of " << b.chunkBytes << " in values, " << mean
+        out << "prediction bytes (" << b.chunk << "): " << b.valueBytes << " of " << b.chunkBytes << " in values, "
+            << libfloor::formatNumber(b.meanPerAccessPoint, 1)
             << " per access point on average; the largest:";
         for (const PredictionBytes::Top& t : b.largest) out << ' ' << t.id << ' ' << t.bytes << " (" << t.values << " values)";
         out << '\n';

@@ -11,6 +11,7 @@
 
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/io/atomic_file.hpp>
+#include <libfloor/io/number_format.hpp>
 #include <libfloor/wifi/model_kind.hpp>
 
 #include <CLI/CLI.hpp>
@@ -37,11 +38,7 @@ bool isTerminal(const std::ostream& stream) {
 #endif
 }
 
-std::string seconds(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", value);
-    return text;
-}
+std::string seconds(double value) { return libfloor::formatNumber(value, 3); }
 
 class BuildCommand : public Command {
 public:

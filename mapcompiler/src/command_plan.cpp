@@ -15,6 +15,7 @@
 
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/io/atomic_file.hpp>
+#include <libfloor/io/number_format.hpp>
 #include <libfloor/plan/accuracy_map.hpp>
 #include <libfloor/plan/accuracy_svg.hpp>
 #include <libfloor/plan/device_placement.hpp>
@@ -30,17 +31,9 @@ namespace libfloor::cli {
 
 namespace {
 
-std::string metres(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", value);
-    return text;
-}
+std::string metres(double value) { return libfloor::formatNumber(value, 2); }
 
-std::string percent(double share) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f", 100.0 * share);
-    return text;
-}
+std::string percent(double share) { return libfloor::formatNumber(100.0 * share, 1); }
 
 // Floor ids become file names: anything but letters, digits, '.', '_' and '-' becomes '_'.
 std::string fileNameOf(const std::string& floorId) {

@@ -3,6 +3,7 @@
 
 #include "output.hpp"
 
+#include <libfloor/io/number_format.hpp>
 #include <libfloor/nav/nav_grid_svg.hpp>
 #include <libfloor/nav/nav_mesh_svg.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
@@ -14,11 +15,7 @@ namespace libfloor::cli {
 namespace {
 
 // Human output rounds sizes and areas; --json keeps the exact values.
-std::string fixed(double value, int digits) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", digits, value);
-    return text;
-}
+std::string fixed(double value, int digits) { return libfloor::formatNumber(value, digits); }
 
 std::string kib(std::size_t bytes) { return fixed(static_cast<double>(bytes) / 1024.0, 1) + " KiB"; }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/nav/nav_grid.hpp>
 
+#include <libfloor/io/number_format.hpp>
+
 #include "nav_grid_raster.hpp"
 #include "nav_grid_sight.hpp"
 #include "nav_grid_stages.hpp"
@@ -74,11 +76,7 @@ Diagnostic diagnostic(Severity severity, std::string code, std::string elementId
     return {severity, std::move(code), std::move(elementId), "", 0, 0, std::move(message), std::move(hint)};
 }
 
-std::string metres(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f m", value);
-    return text;
-}
+std::string metres(double value) { return formatNumber(value, 2) + " m"; }
 
 bool finitePolygon(const PolygonWithHoles& polygon) {
     auto ok = [](const std::vector<Vec2>& ring) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/routing/grid_distance_field.hpp>
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,10 +19,9 @@ GridDistanceField computeGridDistanceField(const NavGridView& grid, NavPoint des
     }
     const std::uint32_t target = grid.findVertex(destination.x, destination.y, destination.z, options.maxSnapHeight);
     if (target == kNoVertex) {
-        char text[160];
-        std::snprintf(text, sizeof text, "the destination (%.2f, %.2f, %.2f) has no grid vertex within %.2f m in height", destination.x,
-                      destination.y, destination.z, options.maxSnapHeight);
-        field.message = text;
+        field.message = "the destination (" + formatNumber(destination.x, 2) + ", " + formatNumber(destination.y, 2) + ", " +
+                        formatNumber(destination.z, 2) + ") has no grid vertex within " + formatNumber(options.maxSnapHeight, 2) +
+                        " m in height";
         return field;
     }
     auto usable = [&](std::uint32_t v) {

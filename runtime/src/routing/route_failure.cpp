@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "route_failure.hpp"
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -115,10 +117,9 @@ bool allowRestrictedExits(const Router& router, const RouteQuery& query, const C
 }
 
 std::string describeOffMesh(const Router& router, const RouteEndpoint& endpoint, const char* which) {
-    char text[256];
-    std::snprintf(text, sizeof text, "the %s (%.2f, %.2f) on %s is not on walkable ground (nothing within %.1f m)", which, endpoint.x,
-                  endpoint.y, router.floorLabel(endpoint.floor).c_str(), router.settings().snapDistance);
-    return text;
+    return std::string("the ") + which + " (" + formatNumber(endpoint.x, 2) + ", " + formatNumber(endpoint.y, 2) + ") on " +
+           router.floorLabel(endpoint.floor) + " is not on walkable ground (nothing within " +
+           formatNumber(router.settings().snapDistance, 1) + " m)";
 }
 
 std::string describeExclusion(const Router& router, const RouteQuery& query, std::uint32_t triangle, const char* which) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/routing/route_instructions.hpp>
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -41,11 +43,7 @@ const BundlePlace* landmarkNear(std::span<const BundlePlace> places, std::uint16
     return best;
 }
 
-std::string metres(double d) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.0f m", std::max(1.0, std::round(d)));
-    return text;
-}
+std::string metres(double d) { return formatNumber(std::max(1.0, std::round(d)), 0) + " m"; }
 
 std::string turnWord(double angleDeg) {
     const double a = std::abs(angleDeg);

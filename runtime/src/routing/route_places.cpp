@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/routing/route_places.hpp>
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -76,9 +78,7 @@ ResolvedEndpoint resolveRouteEndpoint(std::string_view text, std::span<const Bun
         }
         result.ok = true;
         result.endpoint = {x, y, floor, std::nullopt};
-        char label[96];
-        std::snprintf(label, sizeof label, "(%.2f, %.2f) on ", x, y);
-        result.label = label + floorText(floors, floor);
+        result.label = "(" + formatNumber(x, 2) + ", " + formatNumber(y, 2) + ") on " + floorText(floors, floor);
         return result;
     }
     if (fields.size() > 1 && (parseNumber(fields[0], x) || (fields.size() == 3 && parseNumber(fields[1], y)))) {

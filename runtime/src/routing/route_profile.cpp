@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/routing/route_profile.hpp>
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <cstdio>
 
 namespace libfloor::rt {
@@ -31,9 +33,7 @@ std::string profileExclusion(RouteProfile profile, const NavTriangle& triangle, 
         return "stairs are not step-free";
     if (element && element->kind == NavElementKind::Door && element->doorWidth > 0.0f &&
         static_cast<double>(element->doorWidth) < kStepFreeMinDoorWidth - 1e-6) {
-        char text[96];
-        std::snprintf(text, sizeof text, "%.2f m wide, step-free needs %.2f m", static_cast<double>(element->doorWidth), kStepFreeMinDoorWidth);
-        return text;
+        return formatNumber(static_cast<double>(element->doorWidth), 2) + " m wide, step-free needs " + formatNumber(kStepFreeMinDoorWidth, 2) + " m";
     }
     // The map's own mark (e.g. an elevator too small for a wheelchair) wins over the class.
     if ((triangle.flags & kNavNoWheelchair) != 0) return "marked not wheelchair accessible";

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/bundle_walk.hpp>
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <libfloor_rt/map_bundle.hpp>
 #include <libfloor_rt/nav_mesh_sampler.hpp>
 #include <libfloor_rt/routing/router.hpp>
@@ -28,9 +30,8 @@ std::vector<std::string> elementIdsOf(const MapBundle& bundle, std::initializer_
 }
 
 std::string describeStop(const SimWaypoint& w, std::size_t index) {
-    char text[96];
-    std::snprintf(text, sizeof text, "stop %zu (%.2f, %.2f, floor %d)", index + 1, w.point.x, w.point.y, w.point.floor);
-    return text;
+    return "stop " + std::to_string(index + 1) + " (" + formatNumber(w.point.x, 2) + ", " + formatNumber(w.point.y, 2) + ", floor " +
+           std::to_string(w.point.floor) + ")";
 }
 
 SimPoint simPointOf(const RoutePoint& p) { return {p.x, p.y, p.z, static_cast<int>(p.floor)}; }

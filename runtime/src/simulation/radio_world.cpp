@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/radio_world.hpp>
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -42,11 +44,7 @@ std::string beaconKey(const SimBeacon& b) {
     return b.uuid + "/" + std::to_string(b.major) + "/" + std::to_string(b.minor) + "/" + b.mac;
 }
 
-std::string fixed(double v, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
-}
+std::string fixed(double v, int decimals) { return formatNumber(v, decimals); }
 
 std::string normal(const NormalPrior& p, int decimals) { return "N(" + fixed(p.mean, decimals) + ", " + fixed(p.sd, decimals) + "^2)"; }
 
