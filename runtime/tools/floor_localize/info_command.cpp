@@ -7,6 +7,7 @@
 
 #include <libfloor_rt/bundle_reader.hpp>
 #include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/number_format.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -56,8 +57,8 @@ ExitCode runInfoCommand(const InfoOptions& options) {
     std::printf("navigation mesh: %zu vertices, %zu triangles, %zu elements, %zu elevator stops\n", mesh.vertices.size(),
                 mesh.triangles.size(), bundle.navElements().size(), mesh.elevatorStops.size());
     if (bundle.hasNavGrid())
-        std::printf("navigation grid: %zu vertices, %zu edges, spacing %.2f m\n", bundle.navGrid().vertices.size(),
-                    bundle.navGrid().neighbours.size() / 2, bundle.navGrid().spacing());
+        std::printf("navigation grid: %zu vertices, %zu edges, spacing %s m\n", bundle.navGrid().vertices.size(),
+                    bundle.navGrid().neighbours.size() / 2, formatNumber(bundle.navGrid().spacing(), 2).c_str());
     else
         std::printf("navigation grid: none\n");
     std::size_t modelled = 0;

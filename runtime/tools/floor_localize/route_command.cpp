@@ -183,22 +183,24 @@ ExitCode runRouteCommand(const RouteOptions& options) {
         std::printf("{\n  \"from\": %s,\n  \"to\": %s,\n  \"profile\": %s,\n  \"status\": %s,\n  \"message\": %s,\n",
                     jsonString(from.label).c_str(), jsonString(to.label).c_str(), jsonString(toString(*profile)).c_str(),
                     jsonString(toString(route.status)).c_str(), jsonString(route.message).c_str());
-        std::printf("  \"length_m\": %.3f,\n  \"time_s\": %.1f,\n  \"points\": [", route.length, route.time);
+        std::printf("  \"length_m\": %s,\n  \"time_s\": %s,\n  \"points\": [", formatNumber(route.length, 3).c_str(),
+                    formatNumber(route.time, 1).c_str());
         for (std::size_t i = 0; i < route.points.size(); ++i) {
             const RoutePoint& p = route.points[i];
             const std::string element = p.element < router.map().elements.size() ? router.map().elements[p.element].id : std::string();
-            std::printf("%s\n    {\"x\": %.3f, \"y\": %.3f, \"z\": %.3f, \"floor\": %u, \"move\": %s, \"element\": %s}", i ? "," : "",
-                        p.x, p.y, p.z, static_cast<unsigned>(p.floor), jsonString(toString(p.move)).c_str(), jsonString(element).c_str());
+            std::printf("%s\n    {\"x\": %s, \"y\": %s, \"z\": %s, \"floor\": %u, \"move\": %s, \"element\": %s}", i ? "," : "",
+                        formatNumber(p.x, 3).c_str(), formatNumber(p.y, 3).c_str(), formatNumber(p.z, 3).c_str(),
+                        static_cast<unsigned>(p.floor), jsonString(toString(p.move)).c_str(), jsonString(element).c_str());
         }
         std::printf("%s],\n  \"instructions\": [", route.points.empty() ? "" : "\n  ");
         for (std::size_t i = 0; i < instructions.size(); ++i)
-            std::printf("%s\n    {\"text\": %s, \"point\": %zu, \"floor\": %u, \"distance_m\": %.1f}", i ? "," : "",
+            std::printf("%s\n    {\"text\": %s, \"point\": %zu, \"floor\": %u, \"distance_m\": %s}", i ? "," : "",
                         jsonString(instructions[i].text).c_str(), instructions[i].point, static_cast<unsigned>(instructions[i].floor),
-                        instructions[i].distance);
+                        formatNumber(instructions[i].distance, 1).c_str());
         std::printf("%s]\n}\n", instructions.empty() ? "" : "\n  ");
     } else if (route.ok()) {
         std::printf("route:   %s -> %s (%s)\n", from.label.c_str(), to.label.c_str(), std::string(toString(*profile)).c_str());
-        std::printf("length:  %.1f m, about %.0f s\n", route.length, route.time);
+        std::printf("length:  %s m, about %s s\n", formatNumber(route.length, 1).c_str(), formatNumber(route.time, 0).c_str());
         for (std::size_t i = 0; i < instructions.size(); ++i) std::printf("%3zu. %s\n", i + 1, instructions[i].text.c_str());
     }
     if (!route.ok()) {
