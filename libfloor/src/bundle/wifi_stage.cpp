@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "wifi_stage.hpp"
 
+#include <libfloor/io/number_format.hpp>
 #include <libfloor/model/ids.hpp>
 #include <libfloor/model/references.hpp>
 #include <libfloor/wifi/fit_report.hpp>
 #include <libfloor/wifi/observations.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -27,11 +27,8 @@ bool hasParamsOf(const Building& building, WifiModelKind kind) {
                        [&](const AccessPoint& ap) { return hasEntryOf(ap, kind); });
 }
 
-std::string decibels(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, std::round(value * 100.0) / 100.0);
-    return std::string(buffer, result.ptr);
-}
+// To 0.01, without trailing zeros ("-40", "2.25").
+std::string decibels(double value) { return formatNumber(value, 2, TrailingZeros::Trim); }
 
 // The empiric model of an access point: its own eld-empiric entries when it has them, else the
 // thesis's values at its known position. nullopt without a position (nothing to predict from)
