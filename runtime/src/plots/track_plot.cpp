@@ -98,7 +98,7 @@ std::string trackPlotSvg(const TrackPlotInput& in) {
                 if (w.floor != floor) continue;
                 svg.element("line", {{"x1", number(f.px(w.x0))}, {"y1", number(f.py(w.y0))}, {"x2", number(f.px(w.x1))},
                                      {"y2", number(f.py(w.y1))}, {"stroke", "#444444"},
-                                     {"stroke-width", number(std::max(1.0, w.thickness * scale))}});
+                                     {"stroke-width", number(std::max(1.0, static_cast<double>(w.thickness) * scale))}});
             }
             for (const DisplayOpening& o : in.display->openings) {
                 if (o.floor != floor) continue;
