@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "output.hpp"
 
+#include <libfloor/io/number_format.hpp>
+
 #include <algorithm>
-#include <array>
-#include <charconv>
-#include <cmath>
 
 namespace libfloor::cli {
 
@@ -26,14 +25,7 @@ std::string plural(int count, const char* singular, const char* pluralForm) {
 
 }  // namespace
 
-std::string formatNumber(double value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    if (value == 0.0) return "0";  // also for -0, which is noise in a report
-    std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
+std::string formatNumber(double value) { return libfloor::formatExact(value); }
 
 nlohmann::ordered_json diagnosticToJson(const Diagnostic& diagnostic) {
     nlohmann::ordered_json json;

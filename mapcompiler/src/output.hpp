@@ -17,7 +17,7 @@
 namespace libfloor::cli {
 
 // The shortest text that reads back to the same double ("3", "0.1", "-2.5e-07"), so that
-// human output is stable and free of printf rounding noise.
+// human output is stable and free of printf rounding noise: libfloor::formatExact.
 std::string formatNumber(double value);
 
 nlohmann::ordered_json diagnosticToJson(const Diagnostic& diagnostic);

@@ -7,6 +7,7 @@
 
 #include <libfloor/bundle/bundle_writer.hpp>
 #include <libfloor/bundle/prediction_chunk.hpp>
+#include <libfloor/io/number_format.hpp>
 #include <libfloor/nav/nav_grid.hpp>
 #include <libfloor/nav/nav_grid_payload.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
@@ -20,7 +21,6 @@
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -35,12 +35,7 @@ namespace libfloor {
 
 namespace {
 
-std::string number(double value) {
-    if (value == 0.0) return "0";
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
+std::string number(double value) { return formatExact(value); }
 
 Diagnostic optionError(const std::string& option, const std::string& message) {
     Diagnostic d;

@@ -6,6 +6,7 @@
 #include <clocale>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace libfloor {
 namespace {
@@ -72,6 +73,20 @@ TEST(NumberFormat, IsTheSameInEveryLocaleAndOnEveryCall) {
     std::setlocale(LC_ALL, saved.c_str());
     if (!switched) GTEST_LOG_(INFO) << "no decimal-comma locale installed; checked in the C locale only";
     for (int i = 0; i < 100; ++i) ASSERT_EQ(formatNumber(1234.5678, 3), first);
+}
+
+TEST(NumberFormat, ExactIsTheShortestRoundTripAndShowsWhatIsNotFinite) {
+    EXPECT_EQ(formatExact(3.0), "3");
+    EXPECT_EQ(formatExact(0.1), "0.1");
+    EXPECT_EQ(formatExact(-2.5), "-2.5");
+    EXPECT_EQ(formatExact(1.0 / 3.0), "0.3333333333333333");
+    EXPECT_EQ(formatExact(1e300), "1e+300");
+    EXPECT_EQ(formatExact(-0.0), "0");
+    EXPECT_EQ(formatExact(std::numeric_limits<double>::quiet_NaN()), "nan");
+    EXPECT_EQ(formatExact(-std::numeric_limits<double>::quiet_NaN()), "nan") << "no \"-nan\"";
+    EXPECT_EQ(formatExact(std::numeric_limits<double>::infinity()), "inf");
+    EXPECT_EQ(formatExact(-std::numeric_limits<double>::infinity()), "-inf");
+    EXPECT_EQ(std::stod(formatExact(0.1 + 0.2)), 0.1 + 0.2) << "reads back as the same double";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 //   formatNumber(2.5, 2, TrailingZeros::Trim)  "2.5"
 //   formatNumber(-0.001, 2)                    "0.00"  (never "-0", "-0.00")
 //   formatNumber(NaN or ±inf, 1)               "0.0"   (a picture or report needs a number)
+//   formatExact(0.1)                           "0.1"   (the value as given, shortest form)
 //
 // The runtime has its own copy (libfloor_rt/number_format.hpp): it uses nothing of libfloor.
 
@@ -23,5 +24,10 @@ enum class TrailingZeros {
 
 // `decimals` is clamped to [0, 17].
 std::string formatNumber(double value, int decimals, TrailingZeros zeros = TrailingZeros::Keep);
+
+// A value as given, for reports and messages that echo the input: the shortest text that reads
+// back as the same double ("0.1", "1234.5", "1e+300"), "0" for both zeros, and "nan", "inf",
+// "-inf" for what is not finite (a message about a bad value shows it).
+std::string formatExact(double value);
 
 }  // namespace libfloor
