@@ -8,7 +8,6 @@
 #include <libfloor/nav/nav_mesh_svg.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
 
-#include <cstdio>
 
 namespace libfloor::cli {
 

@@ -4,7 +4,6 @@
 #include <libfloor_rt/number_format.hpp>
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <set>
 

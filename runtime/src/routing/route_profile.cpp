@@ -3,7 +3,6 @@
 
 #include <libfloor_rt/number_format.hpp>
 
-#include <cstdio>
 
 namespace libfloor::rt {
 
