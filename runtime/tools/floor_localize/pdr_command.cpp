@@ -4,6 +4,7 @@
 
 #include <libfloor_rt/evaluation/pdr_evaluation.hpp>
 #include <libfloor_rt/logs/sensor_log_file.hpp>
+#include <libfloor_rt/number_format.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 #include <libfloor_rt/sensors/dead_reckoning.hpp>
 
@@ -89,20 +90,23 @@ ExitCode runPdrCommand(const PdrOptions& options) {
     printSkips(read.stats, false);
     std::printf("step length model:   %s\n", options.stepLength.c_str());
     std::printf("steps:               %zu (%zu weak candidates ignored)\n", track.stepCount, track.weakStepCandidates);
-    std::printf("path length:         %.2f m\n", track.pathLengthM);
+    std::printf("path length:         %s m\n", formatNumber(track.pathLengthM, 2).c_str());
     if (!ev.valid) {
         std::printf("ground truth:        none\n");
         return ExitCode::Ok;
     }
     std::printf("ground truth points: %zu\n", ev.truthPoints);
-    std::printf("truth path length:   %.2f m (polyline through the ground-truth points)\n", ev.truthPathLengthM);
-    std::printf("PDR path length:     %.2f m over the same time (%zu steps), error %+.2f %%\n", ev.pdrPathLengthM,
-                ev.stepsInWindow, ev.pathLengthErrorPercent);
-    std::printf("start alignment:     rotated by %.2f deg onto the first ground-truth segment\n", ev.alignmentRotationRad * kRadToDeg);
-    std::printf("position error:      final %.2f m, mean %.2f m, max %.2f m\n", ev.finalPositionErrorM, ev.meanPositionErrorM,
-                ev.maxPositionErrorM);
-    std::printf("heading error:       median %.2f deg, mean %.2f deg over %zu segments\n", ev.medianAbsHeadingErrorRad * kRadToDeg,
-                ev.meanAbsHeadingErrorRad * kRadToDeg, ev.headingSegments);
+    std::printf("truth path length:   %s m (polyline through the ground-truth points)\n", formatNumber(ev.truthPathLengthM, 2).c_str());
+    const std::string lengthError = formatNumber(ev.pathLengthErrorPercent, 2);
+    std::printf("PDR path length:     %s m over the same time (%zu steps), error %s%s %%\n", formatNumber(ev.pdrPathLengthM, 2).c_str(),
+                ev.stepsInWindow, lengthError.front() == '-' ? "" : "+", lengthError.c_str());
+    std::printf("start alignment:     rotated by %s deg onto the first ground-truth segment\n",
+                formatNumber(ev.alignmentRotationRad * kRadToDeg, 2).c_str());
+    std::printf("position error:      final %s m, mean %s m, max %s m\n", formatNumber(ev.finalPositionErrorM, 2).c_str(),
+                formatNumber(ev.meanPositionErrorM, 2).c_str(), formatNumber(ev.maxPositionErrorM, 2).c_str());
+    std::printf("heading error:       median %s deg, mean %s deg over %zu segments\n",
+                formatNumber(ev.medianAbsHeadingErrorRad * kRadToDeg, 2).c_str(), formatNumber(ev.meanAbsHeadingErrorRad * kRadToDeg, 2).c_str(),
+                ev.headingSegments);
     return ExitCode::Ok;
 }
 

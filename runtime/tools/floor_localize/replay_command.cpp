@@ -9,6 +9,7 @@
 #include <libfloor_rt/localizer/localizer.hpp>
 #include <libfloor_rt/logs/sensor_log_file.hpp>
 #include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/number_format.hpp>
 #include <libfloor_rt/plots/track_plot.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
@@ -209,19 +210,21 @@ ExitCode runReplayCommand(const ReplayOptions& o) {
     const double duration = rows.empty() ? 0.0 : static_cast<double>(rows.back().estimate.tMs - rows.front().estimate.tMs) / 1000.0;
     if (o.json) {
         std::printf("{\n  \"bundle\": %s,\n  \"log\": %s,\n  \"format\": %s,\n  \"events\": %zu,\n  \"particles\": %zu,\n"
-                    "  \"seed\": %llu,\n  \"start\": %s,\n  \"updates\": %zu,\n  \"duration_s\": %.1f,\n  \"lost_updates\": %zu,\n"
+                    "  \"seed\": %llu,\n  \"start\": %s,\n  \"updates\": %zu,\n  \"duration_s\": %s,\n  \"lost_updates\": %zu,\n"
                     "  \"reseeds\": %zu,\n  \"particle_elevator_moves\": %zu,\n  \"smoothing\": %s,\n",
                     jsonString(o.bundle).c_str(), jsonString(o.log).c_str(), jsonString(toString(usedFormat)).c_str(),
                     read.log.events.size(), config.particleCount, static_cast<unsigned long long>(o.seed),
-                    o.start.empty() ? "\"unknown\"" : "\"given\"", rows.size(), duration, lostUpdates, reseeds, rides,
+                    o.start.empty() ? "\"unknown\"" : "\"given\"", rows.size(), formatNumber(duration, 1).c_str(), lostUpdates, reseeds, rides,
                     smoothingJson(o, smoothed).c_str());
         if (ev.points.empty()) {
             std::printf("  \"ground_truth\": null\n}\n");
         } else {
-            std::printf("  \"ground_truth\": {\n    \"points\": %zu,\n    \"median_m\": %.3f,\n    \"p75_m\": %.3f,\n"
-                        "    \"p90_m\": %.3f,\n    \"mean_m\": %.3f,\n    \"max_m\": %.3f,\n    \"floor_hit_rate\": %.4f,\n"
-                        "    \"lost_share\": %.4f\n  }\n}\n",
-                        ev.points.size(), ev.medianM, ev.p75M, ev.p90M, ev.meanM, ev.maxM, ev.floorHitRate, ev.lostShare);
+            std::printf("  \"ground_truth\": {\n    \"points\": %zu,\n    \"median_m\": %s,\n    \"p75_m\": %s,\n"
+                        "    \"p90_m\": %s,\n    \"mean_m\": %s,\n    \"max_m\": %s,\n    \"floor_hit_rate\": %s,\n"
+                        "    \"lost_share\": %s\n  }\n}\n",
+                        ev.points.size(), formatNumber(ev.medianM, 3).c_str(), formatNumber(ev.p75M, 3).c_str(),
+                        formatNumber(ev.p90M, 3).c_str(), formatNumber(ev.meanM, 3).c_str(), formatNumber(ev.maxM, 3).c_str(),
+                        formatNumber(ev.floorHitRate, 4).c_str(), formatNumber(ev.lostShare, 4).c_str());
         }
         return ExitCode::Ok;
     }
@@ -231,8 +234,8 @@ ExitCode runReplayCommand(const ReplayOptions& o) {
                 read.log.events.size());
     std::printf("particles:           %zu, seed %llu, start %s\n", config.particleCount, static_cast<unsigned long long>(o.seed),
                 o.start.empty() ? "unknown (uniform over every floor)" : "given");
-    std::printf("updates:             %zu over %.1f s (%zu flagged lost, %zu re-seeds, %zu particle elevator moves)\n", rows.size(), duration,
-                lostUpdates, reseeds, rides);
+    std::printf("updates:             %zu over %s s (%zu flagged lost, %zu re-seeds, %zu particle elevator moves)\n", rows.size(),
+                formatNumber(duration, 1).c_str(), lostUpdates, reseeds, rides);
     if (smoothFull)
         std::printf("smoothing:           full track, %zu particles per update; backward pass started again from the filter at %zu "
                     "updates\n",
@@ -244,10 +247,11 @@ ExitCode runReplayCommand(const ReplayOptions& o) {
         return ExitCode::Ok;
     }
     std::printf("ground truth points: %zu\n", ev.points.size());
-    std::printf("error:               median %.2f m, p75 %.2f m, p90 %.2f m, mean %.2f m, max %.2f m\n", ev.medianM, ev.p75M, ev.p90M,
-                ev.meanM, ev.maxM);
-    std::printf("floor:               %.1f %% right\n", 100.0 * ev.floorHitRate);
-    std::printf("lost:                %.1f %% of the time\n", 100.0 * ev.lostShare);
+    std::printf("error:               median %s m, p75 %s m, p90 %s m, mean %s m, max %s m\n", formatNumber(ev.medianM, 2).c_str(),
+                formatNumber(ev.p75M, 2).c_str(), formatNumber(ev.p90M, 2).c_str(), formatNumber(ev.meanM, 2).c_str(),
+                formatNumber(ev.maxM, 2).c_str());
+    std::printf("floor:               %s %% right\n", formatNumber(100.0 * ev.floorHitRate, 1).c_str());
+    std::printf("lost:                %s %% of the time\n", formatNumber(100.0 * ev.lostShare, 1).c_str());
     return ExitCode::Ok;
 }
 

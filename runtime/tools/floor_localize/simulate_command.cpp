@@ -4,6 +4,7 @@
 
 #include <libfloor_rt/bundle_reader.hpp>
 #include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/number_format.hpp>
 #include <libfloor_rt/simulation/bundle_walk.hpp>
 #include <libfloor_rt/simulation/walk_simulator.hpp>
 #include <libfloor_rt/simulation/waypoint_file.hpp>
@@ -158,8 +159,8 @@ ExitCode runSimulateCommand(const SimulateOptions& options) {
         std::printf("  %2zu  %8.2f %8.2f  floor %d  dwell %5.1f s  via %s\n", i + 1, w.point.x, w.point.y, w.point.floor, w.dwellS,
                     floorChangeName(w.via));
     }
-    std::printf("duration:            %.1f s\n", walk.durationS);
-    std::printf("walked:              %.2f m (horizontal)\n", walk.walkedLengthM);
+    std::printf("duration:            %s s\n", formatNumber(walk.durationS, 1).c_str());
+    std::printf("walked:              %s m (horizontal)\n", formatNumber(walk.walkedLengthM, 2).c_str());
     std::printf("true steps:          %zu (%zu on stairs, %zu too soft to detect), %zu jolts while standing\n", walk.steps.size(),
                 stairSteps, walk.softSteps, walk.jolts);
     std::printf("elevator rides:      %zu\n", rides);
