@@ -3,6 +3,8 @@
 
 #include "tool_output.hpp"
 
+#include <libfloor_rt/number_format.hpp>
+
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <algorithm>
@@ -47,7 +49,7 @@ double seconds(std::int64_t ms) { return static_cast<double>(ms) / 1000.0; }
 // ---- text
 
 std::string firstFixCell(const WalkScore& s) {
-    return s.timeToFirstFixMs ? format("%.1f", seconds(*s.timeToFirstFixMs)) : format("%.1f*", seconds(s.durationMs));
+    return s.timeToFirstFixMs ? formatNumber(seconds(*s.timeToFirstFixMs), 1) : formatNumber(seconds(s.durationMs), 1) + "*";
 }
 
 std::string walkRow(const std::string& name, std::size_t nameWidth, const char* track, const WalkResult& w, const WalkScore& s) {
@@ -64,12 +66,12 @@ std::string pooledRow(const char* label, const PooledScore& p, bool withLost) {
     const ErrorFigures& f = p.errors;
     return format("%-28s %6zu %7.2f %7.2f %7.2f %7.2f %7.1f %7.2f %8.1f %5zu %7s\n", label, f.points, f.medianM, f.p75M, f.p90M, f.meanM,
                   100.0 * f.floorHitRate, f.ipinScoreM, p.medianTimeToFirstFixS, p.walksWithoutFix,
-                  withLost ? format("%.1f", 100.0 * p.lostTimeShare).c_str() : "-");
+                  withLost ? formatNumber(100.0 * p.lostTimeShare, 1).c_str() : "-");
 }
 
 // ---- JSON
 
-std::string jsonNumber(double v, const char* fmt = "%.3f") { return format(fmt, v); }
+std::string jsonNumber(double v, int decimals = 3) { return formatNumber(v, decimals); }
 
 std::string walkScoreJson(const WalkScore& s, const std::string& indent) {
     const TrackEvaluation& ev = s.evaluation;
@@ -80,11 +82,11 @@ std::string walkScoreJson(const WalkScore& s, const std::string& indent) {
     j += indent + "  \"p90_m\": " + jsonNumber(ev.p90M) + ",\n";
     j += indent + "  \"mean_m\": " + jsonNumber(ev.meanM) + ",\n";
     j += indent + "  \"max_m\": " + jsonNumber(ev.maxM) + ",\n";
-    j += indent + "  \"floor_hit_rate\": " + jsonNumber(ev.floorHitRate, "%.4f") + ",\n";
+    j += indent + "  \"floor_hit_rate\": " + jsonNumber(ev.floorHitRate, 4) + ",\n";
     j += indent + "  \"ipin_score_m\": " + jsonNumber(ev.ipinScoreM) + ",\n";
-    j += indent + "  \"first_fix_s\": " + (s.timeToFirstFixMs ? jsonNumber(seconds(*s.timeToFirstFixMs), "%.3f") : "null") + ",\n";
+    j += indent + "  \"first_fix_s\": " + (s.timeToFirstFixMs ? jsonNumber(seconds(*s.timeToFirstFixMs), 3) : "null") + ",\n";
     j += indent + "  \"first_fix_or_duration_s\": " + jsonNumber(seconds(s.firstFixOrDurationMs())) + ",\n";
-    j += indent + "  \"lost_time_share\": " + jsonNumber(s.lostTimeShare(), "%.4f") + "\n";
+    j += indent + "  \"lost_time_share\": " + jsonNumber(s.lostTimeShare(), 4) + "\n";
     return j + indent + "}";
 }
 
@@ -98,11 +100,11 @@ std::string pooledJson(const PooledScore& p, const std::string& indent) {
     j += indent + "  \"p90_m\": " + jsonNumber(f.p90M) + ",\n";
     j += indent + "  \"mean_m\": " + jsonNumber(f.meanM) + ",\n";
     j += indent + "  \"max_m\": " + jsonNumber(f.maxM) + ",\n";
-    j += indent + "  \"floor_hit_rate\": " + jsonNumber(f.floorHitRate, "%.4f") + ",\n";
+    j += indent + "  \"floor_hit_rate\": " + jsonNumber(f.floorHitRate, 4) + ",\n";
     j += indent + "  \"ipin_score_m\": " + jsonNumber(f.ipinScoreM) + ",\n";
     j += indent + "  \"median_first_fix_s\": " + jsonNumber(p.medianTimeToFirstFixS) + ",\n";
     j += indent + "  \"walks_without_fix\": " + std::to_string(p.walksWithoutFix) + ",\n";
-    j += indent + "  \"lost_time_share\": " + jsonNumber(p.lostTimeShare, "%.4f") + "\n";
+    j += indent + "  \"lost_time_share\": " + jsonNumber(p.lostTimeShare, 4) + "\n";
     return j + indent + "}";
 }
 
@@ -112,12 +114,12 @@ std::string pdrJson(const PdrTrack& track, const PdrEvaluation& ev, const std::s
     j += indent + "  \"steps\": " + std::to_string(track.stepCount) + ",\n";
     j += indent + "  \"truth_path_length_m\": " + jsonNumber(ev.truthPathLengthM) + ",\n";
     j += indent + "  \"pdr_path_length_m\": " + jsonNumber(ev.pdrPathLengthM) + ",\n";
-    j += indent + "  \"path_length_error_percent\": " + jsonNumber(ev.pathLengthErrorPercent, "%.2f") + ",\n";
+    j += indent + "  \"path_length_error_percent\": " + jsonNumber(ev.pathLengthErrorPercent, 2) + ",\n";
     j += indent + "  \"final_position_error_m\": " + jsonNumber(ev.finalPositionErrorM) + ",\n";
     j += indent + "  \"mean_position_error_m\": " + jsonNumber(ev.meanPositionErrorM) + ",\n";
     j += indent + "  \"final_error_per_100m\": " + jsonNumber(perHundredMetres(ev.finalPositionErrorM, ev.truthPathLengthM)) + ",\n";
     j += indent + "  \"mean_error_per_100m\": " + jsonNumber(perHundredMetres(ev.meanPositionErrorM, ev.truthPathLengthM)) + ",\n";
-    j += indent + "  \"median_abs_heading_error_deg\": " + jsonNumber(ev.medianAbsHeadingErrorRad * kRadToDeg, "%.2f") + "\n";
+    j += indent + "  \"median_abs_heading_error_deg\": " + jsonNumber(ev.medianAbsHeadingErrorRad * kRadToDeg, 2) + "\n";
     return j + indent + "}";
 }
 
@@ -126,8 +128,8 @@ std::string pooledPdrJson(const PooledPdrEvaluation& p, const std::string& inden
     j += indent + "  \"walks\": " + std::to_string(p.walks) + ",\n";
     j += indent + "  \"median_final_error_per_100m\": " + jsonNumber(p.finalErrorPer100M) + ",\n";
     j += indent + "  \"median_mean_error_per_100m\": " + jsonNumber(p.meanErrorPer100M) + ",\n";
-    j += indent + "  \"median_path_length_error_percent\": " + jsonNumber(p.pathLengthErrorPercent, "%.2f") + ",\n";
-    j += indent + "  \"median_abs_heading_error_deg\": " + jsonNumber(p.medianAbsHeadingErrorRad * kRadToDeg, "%.2f") + "\n";
+    j += indent + "  \"median_path_length_error_percent\": " + jsonNumber(p.pathLengthErrorPercent, 2) + ",\n";
+    j += indent + "  \"median_abs_heading_error_deg\": " + jsonNumber(p.medianAbsHeadingErrorRad * kRadToDeg, 2) + "\n";
     return j + indent + "}";
 }
 
@@ -224,8 +226,8 @@ std::string evaluationJson(const Evaluation& e) {
     j += std::string("    \"start\": ") + (s.startAtTruth ? "\"true\"" : "\"unknown\"") + ",\n";
     j += "    \"smooth\": " + jsonString(toString(s.smoothing.mode)) + ",\n";
     j += "    \"lag\": " + (s.smoothing.mode == SmoothingMode::FixedLag ? std::to_string(s.smoothing.lag) : std::string("null")) + ",\n";
-    j += "    \"first_fix_radius_m\": " + jsonNumber(kFirstFixRadiusM, "%.1f") + ",\n";
-    j += "    \"ipin_floor_penalty_m\": " + jsonNumber(kIpinFloorPenaltyM, "%.1f") + "\n";
+    j += "    \"first_fix_radius_m\": " + jsonNumber(kFirstFixRadiusM, 1) + ",\n";
+    j += "    \"ipin_floor_penalty_m\": " + jsonNumber(kIpinFloorPenaltyM, 1) + "\n";
     j += "  },\n";
     j += "  \"walks\": [";
     for (std::size_t i = 0; i < e.walks.size(); ++i) {
