@@ -59,6 +59,17 @@ expect(3 "cannot write" "simulate into a missing folder"
        simulate --bundle ${bundle} --waypoints ${SOURCE_DIR}/tests/runtime/simulation/office.waypoints -o ${OUT_DIR}/no-such-dir/walk.log)
 expect(3 "cannot write" "route plot into a missing folder"
        route --bundle ${bundle} --from "0.02 Office" --to "1.05 Kitchen" --plot ${OUT_DIR}/no-such-dir/route.svg)
+# An output path that is a folder: refused, and the folder and what is in it stay as they were.
+file(MAKE_DIRECTORY ${OUT_DIR}/a-folder)
+file(WRITE ${OUT_DIR}/a-folder/kept.txt "kept")
+expect(3 "cannot replace .*/a-folder: Is a directory" "simulate onto a folder"
+       simulate --bundle ${bundle} --waypoints ${SOURCE_DIR}/tests/runtime/simulation/office.waypoints
+       --duration-limit 20 -o ${OUT_DIR}/a-folder)
+file(READ ${OUT_DIR}/a-folder/kept.txt kept)
+file(GLOB left RELATIVE ${OUT_DIR}/a-folder ${OUT_DIR}/a-folder/* ${OUT_DIR}/a-folder.tmp-*)
+if(NOT IS_DIRECTORY ${OUT_DIR}/a-folder OR NOT kept STREQUAL "kept" OR NOT left STREQUAL "kept.txt")
+    message(FATAL_ERROR "simulate onto a folder changed it: ${left}")
+endif()
 
 # 4: a bundle of a newer major format version.
 expect(4 "version-too-new" "info on a version-9 bundle" info --bundle ${data}/bundles/office-version9.floorbundle)

@@ -1,17 +1,23 @@
 // SPDX-License-Identifier: Apache-2.0
 // floor-localize's output files (runtime/tools/floor_localize/tool_output.hpp): written
 // atomically with unique temporary names, never through a stale file, permissions kept, no
-// leftovers on success or failure.
+// leftovers on success or failure; a write that fails midway keeps the old file, and readers
+// never see a mix of two writers' output.
 #include "tool_output.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 #include <vector>
@@ -116,6 +122,95 @@ TEST(FloorLocalizeOutput, ConcurrentSavesOfOneTargetEachLandWhole) {
     ASSERT_EQ(result.size(), 50000u);
     EXPECT_EQ(result, std::string(50000, result.front()));
     EXPECT_EQ(dir.names(), std::vector<std::string>{"shared.txt"});
+}
+
+TEST(FloorLocalizeOutput, AnOutputPathThatIsAFolderIsRefusedAndTheFolderKept) {
+    ScratchDirectory dir;
+    const std::string path = dir.file("plots");
+    fs::create_directories(path);
+    std::ofstream(dir.file("plots/old.svg")) << "old";
+    std::string error;
+    EXPECT_FALSE(saveAtomically(path, "text", error));
+    EXPECT_EQ(error, "cannot replace " + path + ": Is a directory");
+    EXPECT_TRUE(fs::is_directory(path));
+    EXPECT_EQ(contents(dir.file("plots/old.svg")), "old");
+    EXPECT_EQ(dir.names(), std::vector<std::string>{"plots"});
+}
+
+// A write that fails halfway (here: the file size limit, RLIMIT_FSIZE, set to 64 KiB in a child
+// process so the write of 1 MB stops with EFBIG) keeps the old file whole and names the reason.
+TEST(FloorLocalizeOutput, AWriteThatFailsMidwayKeepsTheOldFile) {
+    ScratchDirectory dir;
+    const std::string path = dir.file("track.csv");
+    const std::string old(10000, 'o');
+    std::ofstream(path) << old;
+    const std::string errorFile = dir.file("error.txt");
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{64 * 1024, 64 * 1024};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        std::string error;
+        const bool saved = saveAtomically(path, std::string(1'000'000, 'n'), error);
+        std::ofstream(errorFile) << error;
+        std::_Exit(saved ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1) << "the save should have failed";
+    EXPECT_EQ(contents(errorFile), "cannot write " + path + ": File too large");
+    EXPECT_EQ(contents(path), old);
+    EXPECT_EQ(dir.names(), (std::vector<std::string>{"error.txt", "track.csv"}));
+}
+
+// Two processes save one target over and over, each its own letter, while this process reads it:
+// every read finds one writer's whole text, never a mix, a short file or no file.
+TEST(FloorLocalizeOutput, ConcurrentProcessesNeverLeaveAMixedFile) {
+    ScratchDirectory dir;
+    const std::string path = dir.file("shared.json");
+    constexpr std::size_t kSize = 200000;
+    std::string error;
+    ASSERT_TRUE(saveAtomically(path, std::string(kSize, 'a'), error)) << error;
+    std::vector<pid_t> children;
+    for (char letter : {'b', 'c'}) {
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            std::string childError;
+            bool ok = true;
+            for (int round = 0; round < 40; ++round) ok = saveAtomically(path, std::string(kSize, letter), childError) && ok;
+            std::_Exit(ok ? 0 : 1);
+        }
+        children.push_back(child);
+    }
+    int reads = 0;
+    int mixed = 0;
+    std::string seen;
+    for (;;) {
+        const std::string text = contents(path);
+        ++reads;
+        if (text.size() != kSize || text != std::string(kSize, text.front())) ++mixed;
+        else if (seen.find(text.front()) == std::string::npos) seen += text.front();
+        int status = 0;
+        bool running = false;
+        for (pid_t& child : children) {
+            if (child == 0) continue;
+            if (::waitpid(child, &status, WNOHANG) == 0) {
+                running = true;
+                continue;
+            }
+            EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a writer failed";
+            child = 0;
+        }
+        if (!running) break;
+    }
+    EXPECT_EQ(mixed, 0) << "of " << reads << " reads";
+    EXPECT_GT(reads, 1);
+    const std::string last = contents(path);
+    EXPECT_TRUE(last == std::string(kSize, 'b') || last == std::string(kSize, 'c'));
+    EXPECT_EQ(dir.names(), std::vector<std::string>{"shared.json"});
 }
 
 }  // namespace
