@@ -64,6 +64,7 @@ add_library(floor_editor_gui STATIC
     gui/property_panel.cpp
     gui/property_table.cpp
     gui/route_tool.cpp
+    gui/script_runner.cpp
     gui/select_tool.cpp
     gui/snapping.cpp
     gui/stair_tool.cpp

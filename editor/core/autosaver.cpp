@@ -5,21 +5,38 @@
 
 namespace libfloor::editor {
 
-Autosaver::Autosaver(Document& document, RecoveryStore store, int delayMs, QObject* parent)
+Autosaver::Autosaver(Document& document, RecoveryStore store, AutosaveTiming timing, QObject* parent)
     : QObject(parent), m_document(document), m_store(std::move(store)) {
-    m_timer.setSingleShot(true);
-    m_timer.setInterval(delayMs);
-    connect(&m_timer, &QTimer::timeout, this, [this] { saveNow(); });
-    connect(&document, &Document::changed, this, [this] { m_timer.start(); });
+    m_quiet.setSingleShot(true);
+    m_quiet.setInterval(timing.quietMs);
+    m_latest.setSingleShot(true);
+    m_quiet.setTimerType(Qt::PreciseTimer);  // a coarse timer may fire 5 % early
+    m_latest.setTimerType(Qt::PreciseTimer);
+    m_latest.setInterval(timing.latestMs);
+    connect(&m_quiet, &QTimer::timeout, this, &Autosaver::onTimer);
+    connect(&m_latest, &QTimer::timeout, this, &Autosaver::onTimer);
+    connect(&document, &Document::changed, this, &Autosaver::onChange);
+    connect(document.undoStack(), &QUndoStack::indexChanged, this, &Autosaver::onChange);
     connect(&document, &Document::dirtyChanged, this, [this](bool dirty) {
-        if (!dirty) {
-            m_timer.stop();
-            m_store.discard(m_document.filePath());
-        }
+        if (dirty) return;
+        m_quiet.stop();
+        m_latest.stop();
+        m_store.discard(m_document.filePath());
     });
 }
 
 Autosaver::~Autosaver() = default;
+
+void Autosaver::onChange() {
+    m_quiet.start();  // restarts: the quiet period counts from the last change
+    if (!m_latest.isActive()) m_latest.start();  // never restarted: bounds the delay of the first
+}
+
+void Autosaver::onTimer() {
+    m_quiet.stop();
+    m_latest.stop();
+    if (!saveNow()) emit saveFailed(m_lastError);
+}
 
 bool Autosaver::saveNow() {
     if (!m_document.isDirty()) return true;

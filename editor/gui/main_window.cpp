@@ -321,7 +321,9 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     connect(m_document.get(), &Document::changed, this, &MainWindow::onDocumentChanged);
     connect(m_document.get(), &Document::dirtyChanged, this, &MainWindow::updateTitle);
     connect(m_document.get(), &Document::filePathChanged, this, &MainWindow::updateTitle);
-    m_autosaver = std::make_unique<Autosaver>(*m_document, RecoveryStore(m_recoveryDirectory), 20'000);
+    m_autosaver = std::make_unique<Autosaver>(*m_document, RecoveryStore(m_recoveryDirectory));
+    connect(m_autosaver.get(), &Autosaver::saveFailed, this,
+            [this](const QString& error) { showStatus(QStringLiteral("Autosave failed: %1").arg(error)); });
     m_properties->setDocument(m_document.get());
     m_floors->setDocument(m_document.get());
     rebuildViews();

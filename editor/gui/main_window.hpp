@@ -27,6 +27,7 @@ class QTimer;
 namespace libfloor::editor {
 
 class Autosaver;
+struct RecoveryEntry;
 class BuildController;
 class BuildingView3D;
 class Document;
@@ -54,6 +55,14 @@ public:
 
     // Offers the recovery files of an earlier session; true when one was restored.
     bool offerRecovery();
+    // Offers the recovery file of the open document when it is newer than the document (an
+    // earlier session ended without saving); true when it was restored.
+    bool offerRecoveryOfOpenDocument();
+    // With true, the offers above restore without asking (floor-editor --recover).
+    void setRecoverWithoutAsking(bool yes) { m_recoverWithoutAsking = yes; }
+    // Saves the document to `path` (it becomes the document's file); the recovery file of its
+    // previous name goes too. False and `error` set when the file cannot be written.
+    bool saveTo(const QString& path, QString* error);
 
     FloorView* currentView() const;
     FloorScene* currentScene() const;
@@ -98,6 +107,9 @@ private:
     void showStatus(const QString& message);
     void activateElement(const std::string& id);
 
+    void discardRecoveryOfDirtyDocument();
+    int askToRecover(const RecoveryEntry& entry);  // a QMessageBox::StandardButton: Yes, No or Cancel
+    bool restore(const RecoveryEntry& entry);
     bool maybeSave();
     bool save();
     bool saveAs();
@@ -120,6 +132,7 @@ private:
     std::unique_ptr<Document> m_document;
     std::unique_ptr<Autosaver> m_autosaver;
     QString m_recoveryDirectory;
+    bool m_recoverWithoutAsking = false;
     DrawDefaults m_defaults;
     SnapSettings m_snap;
     std::map<std::string, FloorView*> m_views;

@@ -61,10 +61,17 @@ bool MainWindow::maybeSave() {
     return answer == QMessageBox::Discard;
 }
 
+bool MainWindow::saveTo(const QString& path, QString* error) {
+    const QString previous = m_document->filePath();
+    if (!m_document->save(path, error)) return false;
+    if (previous != m_document->filePath()) RecoveryStore(m_recoveryDirectory).discard(previous);
+    return true;
+}
+
 bool MainWindow::save() {
     if (m_document->filePath().isEmpty()) return saveAs();
     QString error;
-    if (!m_document->save(m_document->filePath(), &error)) {
+    if (!saveTo(m_document->filePath(), &error)) {
         QMessageBox::critical(this, QStringLiteral("Save failed"), error);
         return false;
     }
@@ -77,20 +84,18 @@ bool MainWindow::saveAs() {
                                                 QString::fromLatin1(kFloorplanFilter));
     if (path.isEmpty()) return false;
     if (!path.endsWith(QLatin1String(".json"))) path += QStringLiteral(".floorplan.json");
-    const QString previous = m_document->filePath();
     QString error;
-    if (!m_document->save(path, &error)) {
+    if (!saveTo(path, &error)) {
         QMessageBox::critical(this, QStringLiteral("Save failed"), error);
         return false;
     }
-    RecoveryStore(m_recoveryDirectory).discard(previous);
     showStatus(QStringLiteral("Saved %1").arg(path));
     return true;
 }
 
 void MainWindow::newDocument() {
     if (!maybeSave()) return;
-    RecoveryStore(m_recoveryDirectory).discard(m_document->filePath());
+    discardRecoveryOfDirtyDocument();
     Building building;
     building.id = "building";
     building.name = "New building";
@@ -115,38 +120,69 @@ bool MainWindow::openFile(const QString& path) {
         QMessageBox::critical(this, QStringLiteral("Cannot open %1").arg(QFileInfo(path).fileName()), describe(diagnostics, path));
         return false;
     }
-    RecoveryStore(m_recoveryDirectory).discard(m_document->filePath());
+    discardRecoveryOfDirtyDocument();
     setDocument(std::move(document));
     showStatus(QStringLiteral("Opened %1").arg(path));
+    return true;
+}
+
+void MainWindow::discardRecoveryOfDirtyDocument() {
+    // Only a document with unsaved changes (the user chose to discard them) has a recovery file
+    // of this session. A clean one, such as the empty building of a fresh start, must not take
+    // an earlier session's recovery file with it.
+    if (m_document && m_document->isDirty()) RecoveryStore(m_recoveryDirectory).discard(m_document->filePath());
+}
+
+int MainWindow::askToRecover(const RecoveryEntry& entry) {
+    if (m_recoverWithoutAsking) return QMessageBox::Yes;
+    const QString when = QFileInfo(entry.recoveryFile).lastModified().toString(Qt::ISODate);
+    const QString what = entry.documentPath.isEmpty() ? QStringLiteral("an unsaved building") : entry.documentPath;
+    const auto answer = QMessageBox::question(
+        this, QStringLiteral("Recover unsaved work?"),
+        QStringLiteral("The editor found unsaved work on %1 from %2.\nRecover it? (No discards it.)").arg(what, when),
+        QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel);
+    return answer;  // Cancel: ask again at the next start
+}
+
+bool MainWindow::restore(const RecoveryEntry& entry) {
+    const LoadResult loaded = loadFloorplan(entry.recoveryFile.toStdString());
+    if (!loaded.building) {
+        QMessageBox::critical(this, QStringLiteral("Recovery failed"), describe(loaded.diagnostics, entry.recoveryFile));
+        return false;
+    }
+    auto document = std::make_unique<Document>(*loaded.building, entry.documentPath);
+    document->markUnsaved();
+    setDocument(std::move(document));
+    showStatus(QStringLiteral("Recovered unsaved work; save it to keep it"));
     return true;
 }
 
 bool MainWindow::offerRecovery() {
     const RecoveryStore store(m_recoveryDirectory);
     for (const RecoveryEntry& entry : store.entries()) {
-        const QString when = QFileInfo(entry.recoveryFile).lastModified().toString(Qt::ISODate);
-        const QString what = entry.documentPath.isEmpty() ? QStringLiteral("an unsaved building") : entry.documentPath;
-        const auto answer = QMessageBox::question(
-            this, QStringLiteral("Recover unsaved work?"),
-            QStringLiteral("The editor found unsaved work on %1 from %2.\nRecover it? (No discards it.)").arg(what, when),
-            QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel);
+        const int answer = askToRecover(entry);
         if (answer == QMessageBox::Cancel) return false;
         if (answer == QMessageBox::No) {
             store.discard(entry.documentPath);
             continue;
         }
-        const LoadResult loaded = loadFloorplan(entry.recoveryFile.toStdString());
-        if (!loaded.building) {
-            QMessageBox::critical(this, QStringLiteral("Recovery failed"), describe(loaded.diagnostics, entry.recoveryFile));
-            continue;
-        }
-        auto document = std::make_unique<Document>(*loaded.building, entry.documentPath);
-        document->markUnsaved();
-        setDocument(std::move(document));
-        showStatus(QStringLiteral("Recovered unsaved work; save it to keep it"));
-        return true;
+        if (restore(entry)) return true;
     }
     return false;
+}
+
+bool MainWindow::offerRecoveryOfOpenDocument() {
+    const QString path = m_document->filePath();
+    if (path.isEmpty()) return false;
+    const RecoveryStore store(m_recoveryDirectory);
+    const RecoveryEntry entry{store.recoveryFileFor(path), QFileInfo(path).absoluteFilePath()};
+    const QFileInfo recovery(entry.recoveryFile);
+    // An older recovery file lost against a later save of the document (by another program,
+    // say): it is left alone and replaced by this session's first autosave.
+    if (!recovery.exists() || recovery.lastModified() <= QFileInfo(path).lastModified()) return false;
+    const int answer = askToRecover(entry);
+    if (answer == QMessageBox::No) store.discard(path);
+    return answer == QMessageBox::Yes && restore(entry);
 }
 
 void MainWindow::exportGltf() {

@@ -38,3 +38,13 @@ if(TARGET floor_editor_gui)
     set_tests_properties(test_editor_import PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/editor/runtime")
 endif()
+
+# Crash recovery with the real program: floor-editor killed with SIGKILL mid-edit, started again.
+# About 30 s: the edits run at the editor's own pace and the autosave at its real timing.
+if(TARGET floor-editor)
+    floor_add_test(test_editor_crash_recovery
+        SOURCES test_editor_crash_recovery.cpp
+        LIBS libfloor::core)
+    target_compile_definitions(test_editor_crash_recovery PRIVATE FLOOR_EDITOR="$<TARGET_FILE:floor-editor>")
+    add_dependencies(test_editor_crash_recovery floor-editor)
+endif()

@@ -50,7 +50,9 @@
 #include <QTest>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 
 using namespace libfloor;
 using namespace libfloor::editor;
@@ -615,6 +617,50 @@ private slots:
         QCOMPARE(document().filePath(), QFileInfo(path).absoluteFilePath());
         QVERIFY(document().isDirty());  // recovered work is not saved yet
         store.discard(path);
+    }
+
+    // At the start with a file: its recovery file is offered only when newer than the file;
+    // --recover (setRecoverWithoutAsking) restores without the question; No discards it. Opening
+    // a file keeps an earlier session's recovery file of an unsaved building.
+    void recoveryOfTheOpenedFileIsOfferedWhenNewerThanTheFile() {
+        namespace fs = std::filesystem;
+        const QString recovery = QString::fromLatin1(FLOOR_BINARY_DIR) + "/tests/editor/scratch/widgets-recovery";
+        RecoveryStore store(recovery);
+        for (const RecoveryEntry& entry : store.entries()) store.discard(entry.documentPath);
+        const fs::path plan = fs::path(FLOOR_BINARY_DIR) / "tests/editor/scratch/reopened.floorplan.json";
+        fs::copy_file(fs::path(FLOOR_SOURCE_DIR) / "tests/editor/cases/set-properties/input.floorplan.json", plan,
+                      fs::copy_options::overwrite_existing);
+        const QString path = QString::fromStdString(plan.string());
+        Building autosaved = document().building();
+        autosaved.name = "Autosaved";
+        QVERIFY(store.write(autosaved, {}));  // an unsaved building of an earlier session
+        QVERIFY(m_window->openFile(path));
+        QVERIFY(QFileInfo::exists(store.recoveryFileFor({})));
+        const auto recoveryAt = [&](fs::file_time_type::duration fromDocument) {
+            QVERIFY(store.write(autosaved, path));
+            fs::last_write_time(store.recoveryFileFor(path).toStdString(), fs::last_write_time(plan) + fromDocument);
+        };
+
+        m_window->setRecoverWithoutAsking(true);
+        recoveryAt(-std::chrono::hours(1));
+        QVERIFY(!m_window->offerRecoveryOfOpenDocument());
+        QVERIFY(document().building().name != "Autosaved");
+        QVERIFY(QFileInfo::exists(store.recoveryFileFor(path)));  // left alone: the next autosave replaces it
+
+        m_window->setRecoverWithoutAsking(false);
+        recoveryAt(std::chrono::seconds(10));
+        answerNextMessageBox(QMessageBox::No);
+        QVERIFY(!m_window->offerRecoveryOfOpenDocument());
+        QVERIFY(!QFileInfo::exists(store.recoveryFileFor(path)));
+
+        recoveryAt(std::chrono::seconds(10));
+        m_window->setRecoverWithoutAsking(true);
+        QVERIFY(m_window->offerRecoveryOfOpenDocument());
+        QCOMPARE(document().building().name, std::string("Autosaved"));
+        QCOMPARE(document().filePath(), QFileInfo(path).absoluteFilePath());
+        QVERIFY(document().isDirty());
+        store.discard(path);
+        store.discard({});
     }
 
     void labelPlacementKeepsThePriorityOrderAndDodgesMarkers() {

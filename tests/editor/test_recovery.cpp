@@ -11,6 +11,10 @@
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QThread>
 
 #include <filesystem>
 
@@ -67,7 +71,7 @@ TEST(Recovery, AutosaverWritesUnsavedWorkAndForgetsItAfterSaving) {
     const QString path = dir + "/plan.floorplan.json";
     Document document(small(), path);
     RecoveryStore store(dir + "/recovery");
-    Autosaver autosaver(document, store, 60'000);
+    Autosaver autosaver(document, store, AutosaveTiming{60'000, 60'000});
     ASSERT_TRUE(autosaver.saveNow());
     EXPECT_TRUE(store.entries().empty()) << "a clean document needs no recovery file";
 
@@ -81,6 +85,70 @@ TEST(Recovery, AutosaverWritesUnsavedWorkAndForgetsItAfterSaving) {
     QString error;
     ASSERT_TRUE(document.save(path, &error)) << error.toStdString();
     EXPECT_TRUE(store.entries().empty());
+}
+
+// Runs the event loop until `done()` or `limitMs`; the elapsed milliseconds.
+template <class Done>
+qint64 spinUntil(const QElapsedTimer& clock, qint64 limitMs, Done done) {
+    while (!done() && clock.elapsed() < limitMs) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        QThread::msleep(2);
+    }
+    return clock.elapsed();
+}
+
+// With the quiet period at 100 ms and the latest write at 600 ms: edits every 20 ms never leave
+// a quiet period, yet the work is written 600 ms after the first of them; once the edits stop it
+// is written 100 ms after the last; undoing back to the saved state removes the file.
+TEST(Recovery, AutosaverWritesAfterAPauseAndAtTheLatestWhileTheEditsGoOn) {
+    int argc = 0;
+    QCoreApplication app(argc, nullptr);
+    const QString dir = scratch("autosaver-timing");
+    const QString path = dir + "/plan.floorplan.json";
+    Document document(small(), path);
+    RecoveryStore store(dir + "/recovery");
+    Autosaver autosaver(document, store, AutosaveTiming{100, 600});
+    const QString recoveryFile = store.recoveryFileFor(path);
+    const auto written = [&] { return QFileInfo::exists(recoveryFile); };
+
+    QElapsedTimer clock;
+    clock.start();
+    int edits = 0;
+    qint64 firstWrite = -1;
+    while (clock.elapsed() < 1000) {  // an edit every 20 ms for a second
+        ASSERT_TRUE(setFloorProperty(document, "F0", "name", QString("edit-%1").arg(++edits).toStdString()).isEmpty());
+        const qint64 next = clock.elapsed() + 20;
+        spinUntil(clock, next, [] { return false; });
+        if (firstWrite < 0 && written()) firstWrite = clock.elapsed();
+    }
+    ASSERT_GE(firstWrite, 0) << "nothing written in 1 s of edits every 20 ms";
+    EXPECT_GE(firstWrite, 570);  // not by the quiet period: there was none
+    EXPECT_LE(firstWrite, 800);  // the 600 ms bound, with room for a busy machine
+    const LoadResult during = loadFloorplan(recoveryFile.toStdString());
+    ASSERT_TRUE(during.building);
+    EXPECT_NE(during.building->floors[0].name, "edit-1");
+
+    // The edits stop: the last one is written after the quiet period.
+    QFile::remove(recoveryFile);
+    clock.restart();
+    const qint64 afterPause = spinUntil(clock, 2000, written);
+    EXPECT_GE(afterPause, 60);   // < 100 ms: the last edit was up to 20 ms before the restart
+    EXPECT_LE(afterPause, 400);
+    const LoadResult last = loadFloorplan(recoveryFile.toStdString());
+    ASSERT_TRUE(last.building);
+    EXPECT_EQ(last.building->floors[0].name, QString("edit-%1").arg(edits).toStdString());
+
+    // An undo is a change like any other; undoing everything makes the document clean again.
+    QFile::remove(recoveryFile);
+    document.undoStack()->undo();
+    clock.restart();
+    spinUntil(clock, 2000, written);
+    const LoadResult undone = loadFloorplan(recoveryFile.toStdString());
+    ASSERT_TRUE(undone.building);
+    EXPECT_EQ(undone.building->floors[0].name, QString("edit-%1").arg(edits - 1).toStdString());
+    document.undoStack()->setIndex(0);
+    EXPECT_FALSE(document.isDirty());
+    EXPECT_FALSE(written()) << "a clean document keeps no recovery file";
 }
 
 }  // namespace
