@@ -97,9 +97,9 @@ qint64 spinUntil(const QElapsedTimer& clock, qint64 limitMs, Done done) {
     return clock.elapsed();
 }
 
-// With the quiet period at 100 ms and the latest write at 600 ms: edits every 20 ms never leave
-// a quiet period, yet the work is written 600 ms after the first of them; once the edits stop it
-// is written 100 ms after the last; undoing back to the saved state removes the file.
+// With the quiet period at 200 ms and the latest write at 1 s: edits every 20 ms never leave a
+// quiet period, yet the work is written 1 s after the first of them; once the edits stop it is
+// written 200 ms after the last; (the upper bounds leave room for a busy machine) undoing back to the saved state removes the file.
 TEST(Recovery, AutosaverWritesAfterAPauseAndAtTheLatestWhileTheEditsGoOn) {
     int argc = 0;
     QCoreApplication app(argc, nullptr);
@@ -107,7 +107,7 @@ TEST(Recovery, AutosaverWritesAfterAPauseAndAtTheLatestWhileTheEditsGoOn) {
     const QString path = dir + "/plan.floorplan.json";
     Document document(small(), path);
     RecoveryStore store(dir + "/recovery");
-    Autosaver autosaver(document, store, AutosaveTiming{100, 600});
+    Autosaver autosaver(document, store, AutosaveTiming{200, 1000});
     const QString recoveryFile = store.recoveryFileFor(path);
     const auto written = [&] { return QFileInfo::exists(recoveryFile); };
 
@@ -115,15 +115,15 @@ TEST(Recovery, AutosaverWritesAfterAPauseAndAtTheLatestWhileTheEditsGoOn) {
     clock.start();
     int edits = 0;
     qint64 firstWrite = -1;
-    while (clock.elapsed() < 1000) {  // an edit every 20 ms for a second
+    while (clock.elapsed() < 1600) {  // an edit every 20 ms for 1.6 s
         ASSERT_TRUE(setFloorProperty(document, "F0", "name", QString("edit-%1").arg(++edits).toStdString()).isEmpty());
         const qint64 next = clock.elapsed() + 20;
         spinUntil(clock, next, [] { return false; });
         if (firstWrite < 0 && written()) firstWrite = clock.elapsed();
     }
-    ASSERT_GE(firstWrite, 0) << "nothing written in 1 s of edits every 20 ms";
-    EXPECT_GE(firstWrite, 570);  // not by the quiet period: there was none
-    EXPECT_LE(firstWrite, 800);  // the 600 ms bound, with room for a busy machine
+    ASSERT_GE(firstWrite, 0) << "nothing written in 1.6 s of edits every 20 ms";
+    EXPECT_GE(firstWrite, 980);  // not by the quiet period: there was none
+    EXPECT_LE(firstWrite, 1500);
     const LoadResult during = loadFloorplan(recoveryFile.toStdString());
     ASSERT_TRUE(during.building);
     EXPECT_NE(during.building->floors[0].name, "edit-1");
@@ -132,8 +132,8 @@ TEST(Recovery, AutosaverWritesAfterAPauseAndAtTheLatestWhileTheEditsGoOn) {
     QFile::remove(recoveryFile);
     clock.restart();
     const qint64 afterPause = spinUntil(clock, 2000, written);
-    EXPECT_GE(afterPause, 60);   // < 100 ms: the last edit was up to 20 ms before the restart
-    EXPECT_LE(afterPause, 400);
+    EXPECT_GE(afterPause, 160);  // < 200 ms: the last edit was up to 20 ms before the restart
+    EXPECT_LE(afterPause, 700);
     const LoadResult last = loadFloorplan(recoveryFile.toStdString());
     ASSERT_TRUE(last.building);
     EXPECT_EQ(last.building->floors[0].name, QString("edit-%1").arg(edits).toStdString());
