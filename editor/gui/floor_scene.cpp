@@ -248,19 +248,41 @@ void FloorScene::addBackground() {
     QString path = QString::fromStdString(background.path);
     if (QFileInfo(path).isRelative() && !m_document.filePath().isEmpty())
         path = QFileInfo(m_document.filePath()).absoluteDir().filePath(path);
-    const QString key = path + '#' + QString::number(background.page);
-    if (!m_backgroundCache.contains(key)) m_backgroundCache.insert(key, loadBackgroundImage(path, background.page, nullptr));
-    const QImage& image = m_backgroundCache[key];
-    if (image.isNull() || background.width <= 0 || background.height <= 0) return;
-    auto* item = addPixmap(QPixmap::fromImage(image));
-    QTransform transform;
-    transform.translate(background.position.x, -background.position.y);
-    transform.rotate(-background.rotationDeg);
-    transform.translate(0, -background.height);
-    transform.scale(background.width / image.width(), background.height / image.height());
-    item->setTransform(transform);
+    if (background.width <= 0 || background.height <= 0) return;
+    // Source pixels (or the drawing's unit square) → the background's rectangle in the scene.
+    const auto placement = [&background](double sourceWidth, double sourceHeight) {
+        QTransform transform;
+        transform.translate(background.position.x, -background.position.y);
+        transform.rotate(-background.rotationDeg);
+        transform.translate(0, -background.height);
+        transform.scale(background.width / sourceWidth, background.height / sourceHeight);
+        return transform;
+    };
+    QGraphicsItem* item = nullptr;
+    if (isDrawingBackground(path)) {
+        if (!m_drawingCache.contains(path)) {
+            const std::optional<BackgroundDrawing> drawing = loadBackgroundDrawing(path, nullptr);
+            m_drawingCache.insert(path, drawing ? drawing->lines : QPainterPath());
+        }
+        const QPainterPath& lines = m_drawingCache[path];
+        if (lines.isEmpty()) return;
+        QPen pen(QColor(40, 40, 40));
+        pen.setCosmetic(true);  // one pixel wide at any zoom and any calibration
+        pen.setWidthF(1.0);
+        auto* drawn = addPath(lines, pen);
+        drawn->setTransform(placement(1.0, 1.0));
+        item = drawn;
+    } else {
+        const QString key = path + '#' + QString::number(background.page);
+        if (!m_backgroundCache.contains(key)) m_backgroundCache.insert(key, loadBackgroundImage(path, background.page, nullptr));
+        const QImage& image = m_backgroundCache[key];
+        if (image.isNull()) return;
+        auto* pixmap = addPixmap(QPixmap::fromImage(image));
+        pixmap->setTransform(placement(image.width(), image.height()));
+        pixmap->setTransformationMode(Qt::SmoothTransformation);
+        item = pixmap;
+    }
     item->setOpacity(background.opacity);
-    item->setTransformationMode(Qt::SmoothTransformation);
     item->setZValue(kBackgroundZ);
     m_backgroundRect = item->sceneBoundingRect();
 }

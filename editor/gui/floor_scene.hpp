@@ -121,6 +121,7 @@ private:
     QRectF m_contentRect;
     QRectF m_backgroundRect;
     QHash<QString, QImage> m_backgroundCache;
+    QHash<QString, QPainterPath> m_drawingCache;  // DXF backgrounds as lines; empty: unreadable
     std::vector<SceneLabel> m_labels;    // items owned by the scene, rebuilt with it
     std::vector<QRectF> m_markerRects;   // point markers, which room names avoid covering
     QTransform m_labelTransform = QTransform::fromScale(20.0, 20.0);

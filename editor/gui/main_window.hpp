@@ -60,6 +60,10 @@ public:
     bool offerRecoveryOfOpenDocument();
     // With true, the offers above restore without asking (floor-editor --recover).
     void setRecoverWithoutAsking(bool yes) { m_recoverWithoutAsking = yes; }
+    // Floor ▸ Set background without the file dialog: an image (5 cm per pixel until calibrated),
+    // a PDF page, or a DXF drawn as lines where its coordinates put it, in metres. False and
+    // `error` set when the file cannot be read.
+    bool setBackgroundFile(const std::string& floorId, const QString& path, QString* error);
     // Saves the document to `path` (it becomes the document's file); the recovery file of its
     // previous name goes too. False and `error` set when the file cannot be written.
     bool saveTo(const QString& path, QString* error);

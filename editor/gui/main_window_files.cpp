@@ -225,21 +225,44 @@ void MainWindow::setBackground() {
                                                       QString(), backgroundFileFilter());
     if (path.isEmpty()) return;
     QString error;
-    const QImage image = loadBackgroundImage(path, 0, &error);
-    if (image.isNull()) {
-        QMessageBox::critical(this, QStringLiteral("Background"), error);
-        return;
-    }
+    if (!setBackgroundFile(floorId, path, &error)) QMessageBox::critical(this, QStringLiteral("Background"), error);
+}
+
+bool MainWindow::setBackgroundFile(const std::string& floorId, const QString& path, QString* error) {
     FloorBackground background;
+    QString status;
+    if (isDrawingBackground(path)) {
+        const std::optional<BackgroundDrawing> drawing = loadBackgroundDrawing(path, error);
+        if (!drawing) return false;
+        // Where the drawing's own coordinates put it, in metres by its units: a plan drawn in the
+        // building's frame lines up at once, any other is dragged, turned and calibrated.
+        background.position = drawing->origin;
+        background.width = drawing->width;
+        background.height = drawing->height;
+        background.opacity = 1.0;  // thin lines: full strength, the elements are drawn over them
+        status = drawing->units.isEmpty()
+                     ? QStringLiteral("DXF background set (%1 lines); it names no unit, so drawing units are taken as metres: "
+                                      "calibrate it with two points of known distance").arg(drawing->polylines)
+                     : QStringLiteral("DXF background set (%1 lines, %2 converted to metres); calibrate it if it is off")
+                           .arg(drawing->polylines).arg(drawing->units);
+    } else {
+        const QImage image = loadBackgroundImage(path, 0, error);
+        if (image.isNull()) return false;
+        // 5 cm per pixel until calibrated: a typical scanned plan then comes out building-sized.
+        background.width = image.width() * 0.05;
+        background.height = image.height() * 0.05;
+        status = QStringLiteral("Background set; calibrate it with two points of known distance");
+    }
     // Stored relative to the floorplan once it has a file, so the two can move together.
     const QString base = m_document->filePath().isEmpty() ? QString() : QFileInfo(m_document->filePath()).absolutePath();
     background.path = (base.isEmpty() ? path : QDir(base).relativeFilePath(path)).toStdString();
-    // 5 cm per pixel until calibrated: a typical scanned plan then comes out building-sized.
-    background.width = image.width() * 0.05;
-    background.height = image.height() * 0.05;
     background.locked = false;
-    showStatus(setFloorBackground(*m_document, floorId, background));
-    showStatus(QStringLiteral("Background set; calibrate it with two points of known distance"));
+    if (const QString refused = setFloorBackground(*m_document, floorId, background); !refused.isEmpty()) {
+        if (error) *error = refused;
+        return false;
+    }
+    showStatus(status);
+    return true;
 }
 
 void MainWindow::placeBackgroundByGeoreference() {

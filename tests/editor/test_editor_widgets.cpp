@@ -39,6 +39,7 @@
 #include <QGraphicsItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsSimpleTextItem>
+#include <QInputDialog>
 #include <QToolBar>
 #include <QSet>
 #include <QTemporaryDir>
@@ -617,6 +618,75 @@ private slots:
         QCOMPARE(document().filePath(), QFileInfo(path).absoluteFilePath());
         QVERIFY(document().isDirty());  // recovered work is not saved yet
         store.discard(path);
+    }
+
+    // Issue 17 point 5: a DXF as a floor's background, drawn as lines where its coordinates put
+    // it (office-r2000.dxf is in mm: 10 m x 6.05 m), then calibrated with the Calibrate tool like an
+    // image: two clicks 10 m apart on the drawing, "5 m" typed, the lines come out half as large.
+    void dxfBackgroundIsDrawnAsLinesAndCalibratedLikeAnImage() {
+        const QString dxf = QString::fromLatin1(FLOOR_SOURCE_DIR) + "/tests/data/dxf/office-r2000.dxf";
+        QString error;
+        QVERIFY2(m_window->setBackgroundFile("F0", dxf, &error), qPrintable(error));
+        QVERIFY(m_window->statusBar()->currentMessage().contains("mm converted to metres"));
+        const FloorBackground& background = *floor0().background;
+        QCOMPARE(background.position.x, 0.0);
+        QCOMPARE(background.position.y, 0.0);
+        QCOMPARE(background.width, 10.0);
+        QVERIFY(std::abs(background.height - 6.05) < 1e-9);
+        QCoreApplication::processEvents();
+        // The scene's background item: the drawing's lines, one pixel wide at any zoom.
+        const auto drawnLines = [&]() -> QGraphicsPathItem* {
+            for (QGraphicsItem* item : view()->floorScene()->items())
+                if (auto* path = qgraphicsitem_cast<QGraphicsPathItem*>(item); path && path->zValue() == -100) return path;
+            return nullptr;
+        };
+        // Whether a vertex of the drawn lines lies at `p` (building frame), within `tolerance`.
+        const auto drawnAt = [&](QGraphicsPathItem* item, Vec2 p, double tolerance) {
+            const QPainterPath& path = item->path();
+            for (int i = 0; i < path.elementCount(); ++i) {
+                const QPointF q = item->sceneTransform().map(QPointF(path.elementAt(i).x, path.elementAt(i).y));
+                if (std::hypot(q.x() - p.x, -q.y() - p.y) < tolerance) return true;
+            }
+            return false;
+        };
+        QGraphicsPathItem* lines = drawnLines();
+        QVERIFY(lines);
+        QVERIFY(lines->pen().isCosmetic());
+        QVERIFY(drawnAt(lines, {10.0, 6.0}, 1e-9));  // the outline's far corner
+        QVERIFY(drawnAt(lines, {5.1, 1.0}, 1e-9));   // the end of the door leaf turned 90°
+        QVERIFY(!drawnAt(lines, {2.55, 0.5}, 0.01));
+
+        m_window->selectTool(QStringLiteral("Calibrate background"));
+        click({0.0, 0.0});
+        QTimer::singleShot(0, [] {
+            auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            dialog->setDoubleValue(5.0);
+            dialog->accept();
+        });
+        click({10.0, 0.0});
+        QCoreApplication::processEvents();
+        // The clicks land on whole pixels, so the scale is 5 m over what they measured: about 0.5.
+        QVERIFY(std::abs(floor0().background->width - 5.0) < 0.05);
+        QVERIFY(std::abs(floor0().background->height - 3.025) < 0.03);
+        QVERIFY(std::abs(floor0().background->width / floor0().background->height - 10.0 / 6.05) < 1e-9);
+        lines = drawnLines();
+        QVERIFY(lines);
+        QVERIFY(drawnAt(lines, {5.0, 3.0}, 0.05));
+        QVERIFY(drawnAt(lines, {2.55, 0.5}, 0.01));
+        QVERIFY(!drawnAt(lines, {10.0, 6.0}, 0.5));
+        trigger("undo");
+        QCOMPARE(floor0().background->width, 10.0);
+
+        // A file that is no DXF: the reader's error, nothing changes.
+        const QString broken = QString::fromLatin1(FLOOR_BINARY_DIR) + "/tests/editor/scratch/broken.dxf";
+        QFile file(broken);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("this is not a drawing\n");
+        file.close();
+        QVERIFY(!m_window->setBackgroundFile("F0", broken, &error));
+        QVERIFY2(error.contains("broken.dxf"), qPrintable(error));
+        QCOMPARE(floor0().background->width, 10.0);
     }
 
     // At the start with a file: its recovery file is offered only when newer than the file;

@@ -16,6 +16,7 @@ floor_component(import
         bar_polygons.cpp
         dxf_import.cpp
         dxf_layers.cpp
+        dxf_lines.cpp
         dxf_source.cpp
         feature_mapping.cpp
         floor_walls.cpp

@@ -26,19 +26,6 @@ using namespace geojson;
 
 constexpr double kMaxWallPolygonWidth = 1.0;  // m: closed wall polylines wider than this are wall outlines, not one wall
 
-// $INSUNITS → metres per drawing unit.
-std::optional<double> metresPerUnit(int code) {
-    switch (code) {
-        case 1: return 0.0254;   // inches
-        case 2: return 0.3048;   // feet
-        case 4: return 0.001;    // millimetres
-        case 5: return 0.01;     // centimetres
-        case 6: return 1.0;      // metres
-        case 14: return 0.1;     // decimetres
-        default: return std::nullopt;
-    }
-}
-
 std::string upper(std::string text) {
     std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
     return text;
@@ -256,7 +243,7 @@ ImportResult importDxf(const std::string& path, const DxfImportOptions& options)
     if (!mapping) return result;
     const std::optional<dxf::Drawing> drawing = dxf::readDrawing(path, log);
     if (!drawing) return result;
-    const std::optional<double> unit = drawing->insUnits ? metresPerUnit(*drawing->insUnits) : std::nullopt;
+    const std::optional<double> unit = drawing->insUnits ? dxf::metresPerUnit(*drawing->insUnits) : std::nullopt;
     if (!unit) {
         log.file(Severity::Error, "dxf-units", path, "$INSUNITS",
                  drawing->insUnits ? "$INSUNITS is " + std::to_string(*drawing->insUnits) +

@@ -288,4 +288,28 @@ std::optional<Drawing> readDrawing(const std::string& path, geojson::ImportLog& 
     return drawing;
 }
 
+std::optional<double> metresPerUnit(int insUnits) {
+    switch (insUnits) {
+        case 1: return 0.0254;  // inches
+        case 2: return 0.3048;  // feet
+        case 4: return 0.001;   // millimetres
+        case 5: return 0.01;    // centimetres
+        case 6: return 1.0;     // metres
+        case 14: return 0.1;    // decimetres
+        default: return std::nullopt;
+    }
+}
+
+std::string unitName(int insUnits) {
+    switch (insUnits) {
+        case 1: return "inch";
+        case 2: return "foot";
+        case 4: return "mm";
+        case 5: return "cm";
+        case 6: return "m";
+        case 14: return "dm";
+        default: return {};
+    }
+}
+
 }  // namespace libfloor::dxf

@@ -48,6 +48,12 @@ struct Drawing {
 // Angular step of flattened arcs and bulges, degrees.
 inline constexpr double kMaxArcStepDeg = 10.0;
 
+// $INSUNITS → metres per drawing unit: 1 inch, 2 foot, 4 mm, 5 cm, 6 m, 14 dm; nullopt for the
+// other codes (0 is unitless).
+std::optional<double> metresPerUnit(int insUnits);
+// "mm", "inch", ... for the codes metresPerUnit knows; empty for the others.
+std::string unitName(int insUnits);
+
 // Reads the file; nullopt after an error naming the file (missing, binary, no DXF sections).
 std::optional<Drawing> readDrawing(const std::string& path, geojson::ImportLog& log);
 

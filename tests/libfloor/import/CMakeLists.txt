@@ -7,7 +7,7 @@ floor_add_test(test_import
     SOURCES test_ilc_layout_import.cpp test_ilc_schemas.cpp test_ilc_walk_import.cpp test_ilc_site1.cpp test_geojson_import.cpp
         test_geojson_crs.cpp test_geojson_mapping.cpp test_bar_polygons.cpp
         test_floor_elevation_names.cpp test_vertex_snapping.cpp test_importers_validate.cpp
-        test_osm_import.cpp test_imdf_round_trip.cpp test_indoorgml_import.cpp test_dxf_import.cpp
+        test_osm_import.cpp test_imdf_round_trip.cpp test_indoorgml_import.cpp test_dxf_import.cpp test_dxf_lines.cpp
     LIBS libfloor::import libfloor::export libfloor::io libfloor::validate libfloor::runtime libfloor::runtime_tools libfloor::nav
         libfloor::bundle nlohmann_json::nlohmann_json
         EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Threads::Threads)  # libosmium writes the PBF fixture
