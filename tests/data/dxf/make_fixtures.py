@@ -14,6 +14,10 @@ plan-r12.dxf  R12 (AC1009), metres ($INSUNITS 6), no handles: an 8 m x 5 m room 
   old-style POLYLINE (VERTEX ... SEQEND), a bay wall as an ARC, a door block INSERT, a
   dimension line on layer DIMS that the mapping does not name.
 no-units.dxf  the R12 plan without $INSUNITS: its scale is unknown, so it does not import.
+nested-blocks.dxf  R2000, metres, for the editor's DXF background (test_dxf_lines.cpp): block
+  LEAF (a 1 m LINE along x), block PAIR inserting LEAF twice (once at (0, 1) turned 90 degrees),
+  PAIR inserted at (10, 0) at scale 2 turned 90 degrees, block LOOP holding a LINE and an INSERT
+  of itself, and an INSERT of a block the drawing does not define.
 """
 import os
 
@@ -196,7 +200,33 @@ def plan_r12(name="plan-r12.dxf", units=6):
     d.write(name)
 
 
+def nested_blocks():
+    d = Dxf("AC1015", 6, True)
+    d.header()
+    d.layers(["0", "PLAN"])
+    d.section("BLOCKS")
+    d.begin_block("LEAF")
+    d.line("0", (0, 0), (1, 0))
+    d.end_block()
+    d.begin_block("PAIR")
+    d.insert("0", "LEAF", (0, 0))
+    d.insert("0", "LEAF", (0, 1), rotation=90)
+    d.end_block()
+    d.begin_block("LOOP")
+    d.line("0", (0, 0), (0, 3))
+    d.insert("0", "LOOP", (1, 1))
+    d.end_block()
+    d.endsec()
+    d.section("ENTITIES")
+    d.insert("PLAN", "PAIR", (10, 0), rotation=90, scale=2)
+    d.insert("PLAN", "LOOP", (0, 0))
+    d.insert("PLAN", "MISSING", (5, 5))
+    d.endsec()
+    d.write("nested-blocks.dxf")
+
+
 if __name__ == "__main__":
+    nested_blocks()
     office()
     plan_r12()
     plan_r12("no-units.dxf", None)

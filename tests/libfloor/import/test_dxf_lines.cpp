@@ -43,6 +43,25 @@ TEST(DxfLines, OfficeInMillimetresComesOutInMetresWithTheDoorBlocksPlaced) {
     EXPECT_TRUE(hasLine(d, {{6, 1}, {5.1, 1}}));
 }
 
+// Blocks inside blocks, each placed by its INSERT's point, scale and rotation; a block inserted
+// inside itself and a block the drawing lacks are left out with a warning each.
+TEST(DxfLines, NestedBlocksArePlacedThroughEveryInsert) {
+    const DxfLinesResult read = readDxfLines(kData + "/nested-blocks.dxf");
+    ASSERT_TRUE(read.drawing);
+    const DxfLineDrawing& d = *read.drawing;
+    EXPECT_EQ(d.units, "m");
+    // LEAF (0,0)-(1,0) in PAIR at (0,0), PAIR at (10,0) x2 turned 90°: (10,0)-(10,2).
+    EXPECT_TRUE(hasLine(d, {{10, 0}, {10, 2}}));
+    // LEAF turned 90° at (0,1) in PAIR is (0,1)-(0,2); x2 and turned 90° about (10,0): (8,0)-(6,0).
+    EXPECT_TRUE(hasLine(d, {{8, 0}, {6, 0}}));
+    // LOOP's own line, once.
+    EXPECT_TRUE(hasLine(d, {{0, 0}, {0, 3}}));
+    EXPECT_EQ(d.polylines.size(), 3u);
+    EXPECT_EQ(codes(read.diagnostics), (std::vector<std::string>{"dxf-nested-insert", "dxf-missing-block"}));
+    EXPECT_NE(read.diagnostics.front().message.find("inside itself"), std::string::npos) << read.diagnostics.front().message;
+    EXPECT_NE(read.diagnostics.back().message.find("'MISSING'"), std::string::npos);
+}
+
 TEST(DxfLines, ADrawingWithoutUnitsIsTakenAsMetresWithAWarning) {
     const DxfLinesResult read = readDxfLines(kData + "/no-units.dxf");
     ASSERT_TRUE(read.drawing);
