@@ -8,6 +8,5 @@ floor_component(io
         json_document.cpp
         migrations.cpp
         number_format.cpp
-        svg_document.cpp
-    DEPENDS libfloor::model
+    DEPENDS libfloor::model libfloor::runtime_tools
     PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -11,8 +11,7 @@
 //   formatNumber(-0.001, 2)                    "0.00"  (never "-0", "-0.00")
 //   formatNumber(NaN or ±inf, 1)               "0.0"   (a plot or report needs a number)
 //
-// libfloor has the same formatter (libfloor/io/number_format.hpp); the runtime uses nothing of
-// libfloor, so it keeps its own.
+// libfloor formats its numbers with this too (libfloor/io/number_format.hpp).
 
 #include <string>
 

@@ -11,7 +11,6 @@ floor_add_test(test_io
         test_floorplan_schema.cpp
         test_migrations.cpp
         test_number_format.cpp
-        test_svg_document.cpp
     LIBS libfloor::io nlohmann_json::nlohmann_json)
 # The migration test drives the internal runner with a test-only step.
 target_include_directories(test_io PRIVATE ${FLOOR_SOURCE_DIR}/libfloor/src)

@@ -10,8 +10,7 @@
 //   svg.textElement("text", {{"x", "4"}, {"y", "16"}}, "Floor F0 & F1");
 //   const std::string text = svg.finish();
 //
-// libfloor has the same writer (libfloor/io/svg_document.hpp); the runtime uses nothing of
-// libfloor, so it keeps its own.
+// libfloor draws with this writer too (libfloor/io/svg_document.hpp).
 
 #include <string>
 #include <string_view>
