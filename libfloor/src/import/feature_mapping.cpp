@@ -84,7 +84,10 @@ std::optional<FeatureMapping> readFeatureMapping(const std::string& path, Import
         fail("/values", "'values' must be an object from property values to roles (" + roleList() + ")");
         return std::nullopt;
     }
-    for (const auto& [value, role] : values->items()) {
+    for (const auto& item : values->items()) {
+        // Named references, not a structured binding: clang before 16 cannot capture those in a lambda.
+        const std::string& value = item.key();
+        const auto& role = item.value();
         const std::string at = pointerTo("/values", value);
         const auto known = role.is_string() ? std::find_if(kRoles.begin(), kRoles.end(),
                                                            [&](const auto& r) { return r.first == role.get<std::string>(); })
