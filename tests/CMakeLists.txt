@@ -59,7 +59,7 @@ if(FLOOR_RUNTIME_ONLY)
     add_subdirectory(runtime)
 else()
     foreach(dir libfloor/model libfloor/io libfloor/validate libfloor/import libfloor/generate
-                libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav libfloor/plan mapcompiler runtime docs)
+                libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav libfloor/plan libfloor/fuzz mapcompiler runtime docs)
         add_subdirectory(${dir})
     endforeach()
 endif()

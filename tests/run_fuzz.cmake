@@ -1,11 +1,21 @@
-# The runtime's libFuzzer targets (runtime/fuzz), in their own small build of the runtime alone
-# (clang, ASan + UBSan), run for a bounded time each (cmake -P).
-#   -DBUILD_ONLY=ON   configures and builds every target (the CTest fixture runtime.fuzz_build)
+# The libFuzzer targets of the runtime (runtime/fuzz) or of libfloor (libfloor/fuzz), each suite in
+# its own build (clang, ASan + UBSan) of only what its targets link, run for a bounded time each
+# (cmake -P).
+#   -DBUILD_ONLY=ON   configures and builds every target of the suite (the CTest fixtures
+#                     runtime.fuzz_build and libfloor.fuzz_build)
 #   -DFUZZER=fuzz_x   runs one target over its seeds: fixtures and samples of its input, and
 #                     tests/data/regressions/fuzz/<x>/ (every finding so far, so a regression
 #                     fails at once). Fails on any finding (crash, sanitizer report, leak,
 #                     timeout); prints executions and time.
-# Variables: SOURCE_DIR, BUILD_DIR, and for a run MAPCOMPILER and SECONDS. Skipped without clang.
+# Variables: SOURCE_DIR, BUILD_DIR, SUITE (runtime or libfloor; default runtime), and for a run
+# SECONDS and, for the runtime's targets, MAPCOMPILER. Skipped without clang.
+
+if(NOT DEFINED SUITE)
+    set(SUITE runtime)
+endif()
+if(NOT SUITE MATCHES "^(runtime|libfloor)$")
+    message(FATAL_ERROR "run_fuzz.cmake: SUITE is runtime or libfloor, not '${SUITE}'")
+endif()
 
 foreach(variable SOURCE_DIR BUILD_DIR)
     if(NOT DEFINED ${variable})
@@ -20,7 +30,7 @@ if(NOT CLANGXX)
 endif()
 
 if(BUILD_ONLY)
-    execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/runtime/fuzz -B ${BUILD_DIR} -G Ninja
+    execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/${SUITE}/fuzz -B ${BUILD_DIR} -G Ninja
                             -DCMAKE_CXX_COMPILER=${CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
                     RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
     if(NOT code EQUAL 0)
@@ -34,13 +44,17 @@ if(BUILD_ONLY)
     return()
 endif()
 
-foreach(variable FUZZER MAPCOMPILER SECONDS)
+set(needed FUZZER SECONDS)
+if(SUITE STREQUAL "runtime")
+    list(APPEND needed MAPCOMPILER)  # the bundles among the seeds
+endif()
+foreach(variable IN LISTS needed)
     if(NOT DEFINED ${variable})
         message(FATAL_ERROR "run_fuzz.cmake needs -D${variable}=...")
     endif()
 endforeach()
 if(NOT EXISTS ${BUILD_DIR}/bin/${FUZZER})
-    message(FATAL_ERROR "${BUILD_DIR}/bin/${FUZZER} is missing: the fixture runtime.fuzz_build did not build it")
+    message(FATAL_ERROR "${BUILD_DIR}/bin/${FUZZER} is missing: the fixture ${SUITE}.fuzz_build did not build it")
 endif()
 
 set(seeds ${BUILD_DIR}/seeds/${FUZZER})
@@ -83,6 +97,61 @@ elseif(FUZZER STREQUAL "fuzz_native_log")
 elseif(FUZZER STREQUAL "fuzz_ilc_walk")
     file(GLOB_RECURSE files ${SOURCE_DIR}/tests/data/ilc/*/path_data_files/*.txt)
     file(COPY ${files} DESTINATION ${seeds})
+elseif(FUZZER STREQUAL "fuzz_floorplan")
+    # The samples, the broken-file corpus, and the floorplans that once broke the build.
+    file(GLOB files ${SOURCE_DIR}/samples/*/*.floorplan.json ${SOURCE_DIR}/tests/data/errors/*
+                    ${SOURCE_DIR}/tests/data/regressions/*.floorplan.json)
+    file(COPY ${files} DESTINATION ${seeds})
+    set(max_len 300000)
+elseif(FUZZER STREQUAL "fuzz_geojson")
+    # The GeoJSON fixtures, and the IMDF folder's files gathered into one FeatureCollection.
+    file(GLOB files ${SOURCE_DIR}/tests/data/geojson/*.geojson)
+    file(COPY ${files} DESTINATION ${seeds})
+    # Strings, not lists: JSON text may hold ';' and brackets, which CMake lists would split on.
+    set(joined "")
+    file(GLOB imdf_files ${SOURCE_DIR}/tests/data/geojson/imdf-venue/*.geojson)
+    foreach(imdf_file IN LISTS imdf_files)
+        file(READ ${imdf_file} text)
+        string(JSON count LENGTH "${text}" features)
+        if(count GREATER 0)
+            math(EXPR last "${count} - 1")
+            foreach(index RANGE ${last})
+                string(JSON feature GET "${text}" features ${index})
+                if(NOT joined STREQUAL "")
+                    string(APPEND joined ",\n")
+                endif()
+                string(APPEND joined "${feature}")
+            endforeach()
+        endif()
+    endforeach()
+    file(WRITE ${seeds}/imdf-venue.geojson "{\"type\": \"FeatureCollection\", \"features\": [\n${joined}\n]}\n")
+elseif(FUZZER STREQUAL "fuzz_ilc_layout")
+    # Each ILC fixture site as the target reads it (libfloor/fuzz/fuzz_ilc_layout.cpp): its floor
+    # folders' geojson_map.json and floor_info.json, separated by the byte 0x1e.
+    string(ASCII 30 separator)
+    file(GLOB sites LIST_DIRECTORIES true ${SOURCE_DIR}/tests/data/ilc/*)
+    foreach(site IN LISTS sites)
+        if(NOT IS_DIRECTORY ${site})
+            continue()
+        endif()
+        file(GLOB floors LIST_DIRECTORIES true ${site}/*)
+        set(joined "")
+        foreach(floor IN LISTS floors)
+            if(EXISTS ${floor}/geojson_map.json)
+                file(READ ${floor}/geojson_map.json map)
+                set(info "")
+                if(EXISTS ${floor}/floor_info.json)
+                    file(READ ${floor}/floor_info.json info)
+                endif()
+                if(NOT joined STREQUAL "")
+                    string(APPEND joined "${separator}")
+                endif()
+                string(APPEND joined "${map}${separator}${info}")
+            endif()
+        endforeach()
+        get_filename_component(site_name ${site} NAME)
+        file(WRITE ${seeds}/${site_name}.ilc "${joined}")
+    endforeach()
 else()
     message(FATAL_ERROR "run_fuzz.cmake knows no seeds for ${FUZZER}")
 endif()

@@ -178,7 +178,7 @@ set_tests_properties(runtime.floor_localize_evaluate_threads PROPERTIES
 set(fuzz_build_dir ${PROJECT_BINARY_DIR}/fuzz-runtime)
 add_test(NAME runtime.fuzz_build
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${FLOOR_SOURCE_DIR} -DBUILD_DIR=${fuzz_build_dir} -DBUILD_ONLY=ON
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+        -DSUITE=runtime -P ${FLOOR_SOURCE_DIR}/tests/run_fuzz.cmake)
 set_tests_properties(runtime.fuzz_build PROPERTIES FIXTURES_SETUP runtime_fuzzers SKIP_REGULAR_EXPRESSION "SKIPPED:"
                      TIMEOUT 1200)
 foreach(fuzzer fuzz_map_bundle fuzz_ipin_log fuzz_native_log fuzz_ilc_walk fuzz_c_api)
@@ -186,10 +186,11 @@ foreach(fuzzer fuzz_map_bundle fuzz_ipin_log fuzz_native_log fuzz_ilc_walk fuzz_
         COMMAND ${CMAKE_COMMAND}
             -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
             -DBUILD_DIR=${fuzz_build_dir}
+            -DSUITE=runtime
             -DFUZZER=${fuzzer}
             -DMAPCOMPILER=${floor_mapcompiler}
             -DSECONDS=30
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+            -P ${FLOOR_SOURCE_DIR}/tests/run_fuzz.cmake)
     set_tests_properties(runtime.${fuzzer} PROPERTIES FIXTURES_REQUIRED runtime_fuzzers
                          SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 600)
 endforeach()
