@@ -28,8 +28,10 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
     # tables only and -O1: CGAL's templates with full debug info at -O2 cost minutes more to
     # compile, and a sanitizer report needs no more than file and line. UBSan's vptr check is
     # off: CGAL's arrangement iterators (CGAL/Arrangement_2/Arrangement_2_iterators.h, behind
-    # every polygon Boolean) downcast a face to a derived type it is not, which the check reports
-    # on the first Boolean; suppressing it at run time instead made each Boolean 400 times slower.
+    # every polygon Boolean) downcast a DCEL face to the arrangement's derived Face type, which
+    # the check reports on the first Boolean; suppressed at run time instead (UBSAN_OPTIONS
+    # suppressions, vptr_check) it made the walkable surface of the nav-mesh-star-hole
+    # regression take 22.8 s.
     string(APPEND CMAKE_CXX_FLAGS " -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
     set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -gline-tables-only -DNDEBUG")
     add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../runtime runtime EXCLUDE_FROM_ALL)

@@ -201,7 +201,30 @@ std::optional<json> readJsonFile(const std::string& path, const std::string& fil
         d.column = static_cast<int>(offset - (lineStart == std::string::npos ? 0 : lineStart + 1)) + 1;
         log.add(std::move(d));
         return std::nullopt;
+    } catch (const json::out_of_range& e) {
+        log.add(numberOverflowDiagnostic(Severity::Error, fileName, *text, e));
+        return std::nullopt;
     }
+}
+
+Diagnostic numberOverflowDiagnostic(Severity severity, const std::string& subject, const std::string& text,
+                                    const json::out_of_range& error) {
+    Diagnostic d = makeDiagnostic(severity, "json-syntax", {}, {},
+                                  subject + ": holds a number too large for a double: " + error.what(),
+                                  "write a finite number (at most about 1.8e308)");
+    // The message quotes the literal: find it in the text for line and column.
+    const std::string_view what = error.what();
+    const std::size_t open = what.find('\'');
+    const std::size_t close = open == std::string_view::npos ? std::string_view::npos : what.find('\'', open + 1);
+    if (close != std::string_view::npos && close > open + 1) {
+        const std::size_t offset = text.find(what.substr(open + 1, close - open - 1));
+        if (offset != std::string::npos) {
+            d.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+            const std::size_t lineStart = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
+            d.column = static_cast<int>(offset - (lineStart == std::string::npos ? 0 : lineStart + 1)) + 1;
+        }
+    }
+    return d;
 }
 
 std::vector<SourceFeature> readFeatures(const json& document, const std::string& fileName, const std::string& featureType,

@@ -80,8 +80,15 @@ private:
 // "feature 3 (id 'abc')" or "feature 3" when it has no id.
 std::string describeFeature(const SourceFeature& feature);
 
-// Parses one file; nullopt after an error naming the file (with line and column for bad JSON).
+// Parses one file; nullopt after an error naming the file (with line and column for bad JSON,
+// and for a number literal beyond double, e.g. 1e999).
 std::optional<nlohmann::json> readJsonFile(const std::string& path, const std::string& fileName, ImportLog& log);
+
+// The one range error nlohmann's parser raises (out_of_range 406, "number overflow parsing
+// '1e999'") as a "json-syntax" diagnostic of `severity`: `subject` opens the message (e.g. the
+// file's name), line and column point at the literal in `text` (0 when it cannot be found).
+Diagnostic numberOverflowDiagnostic(Severity severity, const std::string& subject, const std::string& text,
+                                    const nlohmann::json::out_of_range& error);
 
 // The features of a FeatureCollection, geometry parsed and checked (`wgs84`: positions must be
 // longitude/latitude in range). `featureType` is given for IMDF files named after their type.

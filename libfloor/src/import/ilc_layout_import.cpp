@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/import/ilc_import.hpp>
 
+#include "geojson_source.hpp"
 #include "ilc_floor_elevation.hpp"
 #include "vertex_snapping.hpp"
 #include "web_mercator.hpp"
@@ -61,6 +62,9 @@ std::optional<json> readJsonFile(const fs::path& path, std::vector<Diagnostic>& 
         const std::size_t lineStart = text->rfind('\n', offset == 0 ? 0 : offset - 1);
         d.column = static_cast<int>(offset - (lineStart == std::string::npos || offset == 0 ? 0 : lineStart + 1)) + 1;
         diagnostics.push_back(std::move(d));
+        return std::nullopt;
+    } catch (const json::out_of_range& e) {
+        diagnostics.push_back(geojson::numberOverflowDiagnostic(severity, "'" + name + "'", *text, e));
         return std::nullopt;
     }
 }

@@ -397,6 +397,22 @@ TEST(GeoJsonImport, AnUnclosedRingIsClosedWithAWarning) {
     EXPECT_EQ(r.building->floors[0].rooms[0].points.size(), 4u);
 }
 
+// Found by fuzz_geojson (tests/data/regressions/fuzz/geojson/number-beyond-double.geojson): a
+// number literal beyond double escaped the reader as an exception (nlohmann's out_of_range 406)
+// and ended mapcompiler import. It is a json-syntax error naming the file, line and column now.
+TEST(GeoJsonImport, ANumberBeyondDoubleIsAnErrorNamingTheFileAndPosition) {
+    const std::string regression = FLOOR_SOURCE_DIR "/tests/data/regressions/fuzz/geojson/number-beyond-double.geojson";
+    const ImportResult r = importGeoJson(regression);
+    EXPECT_FALSE(r.building);
+    const Diagnostic* syntax = findCode(r.diagnostics, "json-syntax");
+    ASSERT_NE(syntax, nullptr);
+    EXPECT_EQ(syntax->severity, Severity::Error);
+    EXPECT_NE(syntax->message.find("number-beyond-double.geojson"), std::string::npos);
+    EXPECT_NE(syntax->message.find("47.000035e981000003"), std::string::npos);
+    EXPECT_EQ(syntax->line, 3);
+    EXPECT_EQ(syntax->column, 54);
+}
+
 TEST(GeoJsonImport, BadFilesGiveClearErrors) {
     const fs::path dir = scratch("bad-files");
     const ImportResult syntax = importGeoJson(write(dir / "syntax.geojson", "{\"type\": \"FeatureCollection\",\n  \"features\": [,]}"));

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace libfloor {
 namespace {
@@ -200,6 +201,54 @@ TEST(IlcLayoutImport, MissingFolderAndBrokenJsonAreErrorsNamingTheFile) {
     const fs::path empty = scratch("empty-geojson");
     write(empty / "F1" / "geojson_map.json", "");
     EXPECT_NE(findCode(importIlcLayout({(empty / "F1").string()}).diagnostics, "json-syntax"), nullptr);
+}
+
+// Found by fuzz_ilc_layout (tests/data/regressions/fuzz/ilc_layout/): a number literal beyond
+// double (1e400) in geojson_map.json or floor_info.json escaped the reader as an exception
+// (nlohmann's out_of_range 406) and ended the program. It is a json-syntax diagnostic naming
+// the file, line and column now: an error in the map, a warning in floor_info.json.
+TEST(IlcLayoutImport, ANumberBeyondDoubleIsADiagnosticNamingTheFile) {
+    const fs::path dir = scratch("number-beyond-double");
+    write(dir / "F1" / "geojson_map.json",
+          "{\"type\": \"FeatureCollection\", \"features\": [\n"
+          "{\"type\": \"Feature\", \"properties\": {\"type\": \"floor\"},\n"
+          " \"geometry\": {\"type\": \"Polygon\", \"coordinates\": [[[120.0, 30.0], [120.0001, 1e400], [120.0, 30.0]]]}}]}\n");
+    const ImportResult map = importIlcLayout({(dir / "F1").string()});
+    EXPECT_FALSE(map.building);
+    const Diagnostic* syntax = findCode(map.diagnostics, "json-syntax");
+    ASSERT_NE(syntax, nullptr);
+    EXPECT_EQ(syntax->severity, Severity::Error);
+    EXPECT_NE(syntax->message.find("F1/geojson_map.json"), std::string::npos);
+    EXPECT_NE(syntax->message.find("1e400"), std::string::npos);
+    EXPECT_EQ(syntax->line, 3);
+    EXPECT_EQ(syntax->column, 77);
+
+    const fs::path site = scratch("floor-info-number-beyond-double");
+    fs::create_directories(site / "F1");
+    fs::copy_file(kSite + "/F1/geojson_map.json", site / "F1" / "geojson_map.json");
+    write(site / "F1" / "floor_info.json", "{\"map_info\": {\"height\": 10, \"width\": 1e999}}\n");
+    const ImportResult info = importIlcLayout({(site / "F1").string()});
+    ASSERT_TRUE(info.building);
+    const Diagnostic* warning = findCode(info.diagnostics, "json-syntax");
+    ASSERT_NE(warning, nullptr);
+    EXPECT_EQ(warning->severity, Severity::Warning);
+    EXPECT_NE(warning->message.find("floor_info.json"), std::string::npos);
+    EXPECT_EQ(warning->line, 1);
+    EXPECT_EQ(warning->column, 38);
+
+    // The fuzzer's own reproducers: no exception, an error or warning naming the file.
+    const std::string kRegressions = FLOOR_SOURCE_DIR "/tests/data/regressions/fuzz/ilc_layout/";
+    for (const std::string name : {"map-number-beyond-double.ilc", "floor-info-number-beyond-double.ilc"}) {
+        std::ifstream in(kRegressions + name, std::ios::binary);
+        const std::string input((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_FALSE(input.empty()) << name;
+        const std::size_t separator = input.find('\x1e');
+        const fs::path folder = scratch("regression-" + name) / "F1";
+        write(folder / "geojson_map.json", input.substr(0, separator));
+        if (separator != std::string::npos) write(folder / "floor_info.json", input.substr(separator + 1));
+        const ImportResult r = importIlcLayout({folder.string()});
+        EXPECT_NE(findCode(r.diagnostics, "json-syntax"), nullptr) << name;
+    }
 }
 
 TEST(IlcLayoutImport, BadShapesNameTheFeatureAndItsPointer) {
