@@ -31,7 +31,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
     # every polygon Boolean) downcast a DCEL face to the arrangement's derived Face type, which
     # the check reports on the first Boolean; suppressed at run time instead (UBSAN_OPTIONS
     # suppressions, vptr_check) it made the walkable surface of the nav-mesh-star-hole
-    # regression take 22.8 s.
+    # regression take 22.8 s (0.56 s without the check).
     string(APPEND CMAKE_CXX_FLAGS " -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
     set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -gline-tables-only -DNDEBUG")
     add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../runtime runtime EXCLUDE_FROM_ALL)
