@@ -202,13 +202,13 @@ std::optional<json> readJsonFile(const std::string& path, const std::string& fil
         log.add(std::move(d));
         return std::nullopt;
     } catch (const json::out_of_range& e) {
-        log.add(numberOverflowDiagnostic(Severity::Error, fileName, *text, e));
+        log.add(numberOverflowDiagnostic(fileName, *text, e, Severity::Error));
         return std::nullopt;
     }
 }
 
-Diagnostic numberOverflowDiagnostic(Severity severity, const std::string& subject, const std::string& text,
-                                    const json::out_of_range& error) {
+Diagnostic numberOverflowDiagnostic(const std::string& subject, const std::string& text, const json::out_of_range& error,
+                                    Severity severity) {
     Diagnostic d = makeDiagnostic(severity, "json-syntax", {}, {},
                                   subject + ": holds a number too large for a double: " + error.what(),
                                   "write a finite number (at most about 1.8e308)");

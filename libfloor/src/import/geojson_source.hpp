@@ -87,8 +87,8 @@ std::optional<nlohmann::json> readJsonFile(const std::string& path, const std::s
 // The one range error nlohmann's parser raises (out_of_range 406, "number overflow parsing
 // '1e999'") as a "json-syntax" diagnostic of `severity`: `subject` opens the message (e.g. the
 // file's name), line and column point at the literal in `text` (0 when it cannot be found).
-Diagnostic numberOverflowDiagnostic(Severity severity, const std::string& subject, const std::string& text,
-                                    const nlohmann::json::out_of_range& error);
+Diagnostic numberOverflowDiagnostic(const std::string& subject, const std::string& text,
+                                    const nlohmann::json::out_of_range& error, Severity severity);
 
 // The features of a FeatureCollection, geometry parsed and checked (`wgs84`: positions must be
 // longitude/latitude in range). `featureType` is given for IMDF files named after their type.

@@ -64,7 +64,7 @@ std::optional<json> readJsonFile(const fs::path& path, std::vector<Diagnostic>& 
         diagnostics.push_back(std::move(d));
         return std::nullopt;
     } catch (const json::out_of_range& e) {
-        diagnostics.push_back(geojson::numberOverflowDiagnostic(severity, "'" + name + "'", *text, e));
+        diagnostics.push_back(geojson::numberOverflowDiagnostic("'" + name + "'", *text, e, severity));
         return std::nullopt;
     }
 }
