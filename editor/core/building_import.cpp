@@ -12,12 +12,13 @@
 namespace libfloor::editor {
 namespace {
 
-constexpr std::array<ImporterInfo, 6> kImporters{{
+constexpr std::array<ImporterInfo, 7> kImporters{{
     {ImportFormat::IlcLayout, "ILC layout", "import-ilc", true, false, "", "import ilc"},
     {ImportFormat::GeoJson, "GeoJSON / IMDF file", "import-geojson", false, false, "GeoJSON (*.geojson *.json)", "import geojson"},
     {ImportFormat::ImdfFolder, "IMDF folder", "import-imdf-folder", true, false, "", "import geojson"},
     {ImportFormat::Osm, "OpenStreetMap indoor", "import-osm", false, false, "OpenStreetMap (*.osm *.osm.pbf)", "import osm"},
     {ImportFormat::IndoorGml, "IndoorGML", "import-indoorgml", false, false, "IndoorGML (*.gml *.xml)", "import indoorgml"},
+    {ImportFormat::Dxf, "DXF plan", "import-dxf", false, false, "DXF (*.dxf)", "import dxf"},
     {ImportFormat::IlcWalks, "ILC walks", "import-ilc-walks", true, true, "", "import ilc-walks"},
 }};
 
@@ -65,6 +66,7 @@ BuildingImport importBuilding(const ImportRequest& request) {
     case ImportFormat::ImdfFolder: return fromResult(importGeoJson(file, request.geoJson));
     case ImportFormat::Osm: return fromResult(importOsm(file, request.osm));
     case ImportFormat::IndoorGml: return fromResult(importIndoorGml(file, request.indoorGml));
+    case ImportFormat::Dxf: return fromResult(importDxf(file, request.dxf));
     case ImportFormat::IlcWalks: {
         BuildingImport walks;
         walks.error = QStringLiteral("ILC walks are added to the open building, not imported as one");

@@ -10,6 +10,7 @@
 #include "core/element_value.hpp"
 
 #include <libfloor/diagnostics.hpp>
+#include <libfloor/import/dxf_import.hpp>
 #include <libfloor/import/geojson_import.hpp>
 #include <libfloor/import/ilc_import.hpp>
 #include <libfloor/import/indoorgml_import.hpp>
@@ -29,6 +30,7 @@ enum class ImportFormat {
     ImdfFolder,  // importGeoJson: an IMDF folder of level.geojson, unit.geojson, ... (import geojson)
     Osm,         // importOsm: .osm or .osm.pbf (mapcompiler import osm)
     IndoorGml,   // importIndoorGml: an IndoorGML 1.0 document (mapcompiler import indoorgml)
+    Dxf,         // importDxf: an ASCII DXF plan through a layers mapping (mapcompiler import dxf)
     IlcWalks,    // importIlcWalks: walk files added to the open building (mapcompiler import ilc-walks)
 };
 
@@ -54,6 +56,7 @@ struct ImportRequest {
     GeoJsonImportOptions geoJson;   // GeoJson and ImdfFolder
     OsmImportOptions osm;
     IndoorGmlImportOptions indoorGml;
+    DxfImportOptions dxf;           // layersFile: the layers mapping
     IlcWalkOptions walks;
 };
 

@@ -135,6 +135,21 @@ ImportDialog::ImportDialog(ImportFormat format, QWidget* parent) : QDialog(paren
                   "Corners closer than this become one point, metres (0: none)");
         break;
     }
+    case ImportFormat::Dxf: {
+        const DxfImportOptions defaults;
+        addFile("--layers", "Layers mapping", "Layers mapping (*.json)",
+                "A JSON file mapping layer names onto wall, door, window, room, corridor, stair, elevator, furniture, "
+                "outline or ignore (required)");
+        addName("the file name");
+        addLength("--floor-height", "Floor height", defaults.floorHeight, kAboveZero, kMaxFloorHeight,
+                  "Height of the drawing's floor, metres");
+        addMaterial("--wall-material", "Wall material", defaults.wallMaterial, "Material of the walls");
+        addLength("--wall-thickness", "Wall thickness", defaults.wallThickness, kAboveZero, kMaxLength,
+                  "Thickness of walls drawn as lines, and the depth of door blocks, metres");
+        addLength("--snap-tolerance", "Snap tolerance", defaults.snapTolerance, 0.0, kMaxSnap,
+                  "Corners closer than this become one point, metres (0: none)");
+        break;
+    }
     case ImportFormat::IlcWalks: {
         const IlcWalkOptions defaults;
         addLength("--phone-height", "Phone height", defaults.phoneHeight, 0.0, kMaxPhoneHeight,
@@ -329,6 +344,14 @@ ImportRequest ImportDialog::request() const {
         request.indoorGml.doorWidth = length("--door-width");
         request.indoorGml.storeyTolerance = length("--storey-tolerance");
         request.indoorGml.snapTolerance = length("--snap-tolerance");
+        break;
+    case ImportFormat::Dxf:
+        request.dxf.layersFile = text("--layers");
+        request.dxf.buildingName = text("--name");
+        request.dxf.floorHeight = length("--floor-height");
+        request.dxf.wallMaterial = material("--wall-material");
+        request.dxf.wallThickness = length("--wall-thickness");
+        request.dxf.snapTolerance = length("--snap-tolerance");
         break;
     case ImportFormat::IlcWalks:
         request.walks.phoneHeight = length("--phone-height");

@@ -135,7 +135,8 @@ private slots:
         }
         QCOMPARE(names, (QStringList{QStringLiteral("Import ILC layout…"), QStringLiteral("Import GeoJSON / IMDF file…"),
                                      QStringLiteral("Import IMDF folder…"), QStringLiteral("Import OpenStreetMap indoor…"),
-                                     QStringLiteral("Import IndoorGML…"), QStringLiteral("Import ILC walks…")}));
+                                     QStringLiteral("Import IndoorGML…"), QStringLiteral("Import DXF plan…"),
+                                     QStringLiteral("Import ILC walks…")}));
     }
 
     void ilcLayoutWithOptions() {
@@ -249,6 +250,39 @@ private slots:
         checkLinkedIssue(QStringLiteral("indoorgml-door-from-transition"), "F1-door-T102", "F1", QStringLiteral("two-storey.gml · T102"));
         const auto door = findElement(building(), "F1-door-T102");
         QCOMPARE(std::get<Door>(door->value).width, 1.2);
+    }
+
+    void dxfWithLayers() {
+        ImportRequest request;
+        request.format = ImportFormat::Dxf;
+        request.path = kData + QStringLiteral("/dxf/office-r2000.dxf");
+        request.dxf.layersFile = (kData + QStringLiteral("/dxf/office-r2000-layers.json")).toStdString();
+        request.dxf.wallThickness = 0.15;
+        QVERIFY(m_window->importBuilding(request));
+        const ImportResult direct = importDxf(request.path.toStdString(), request.dxf);
+        QVERIFY(direct.building);
+        QVERIFY(building() == *direct.building);
+        QCOMPARE(building().floors.size(), std::size_t{1});
+        QCOMPARE(building().floors[0].walls.size(), std::size_t{6});
+        checkAllListed(direct.diagnostics);
+        // The unmapped annotation layer: the row names the DXF entity it starts from.
+        QTreeWidgetItem* row = issueRow(QStringLiteral("dxf-unmapped-layer"));
+        QVERIFY(row);
+        QVERIFY2(row->text(IssuesPanel::kSource).contains(QStringLiteral("office-r2000.dxf")), qPrintable(row->text(IssuesPanel::kSource)));
+        // Without a layers mapping the importer refuses, and the open building stays.
+        ImportRequest noLayers = request;
+        noLayers.dxf.layersFile.clear();
+        const Building before = building();
+        QString text;
+        QTimer::singleShot(0, [&text] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            QVERIFY(box);
+            text = box->text();
+            box->button(QMessageBox::Ok)->click();
+        });
+        QVERIFY(!m_window->importBuilding(noLayers));
+        QVERIFY(building() == before);
+        QVERIFY2(text.contains(QStringLiteral("layers")), qPrintable(text));
     }
 
     void importNotesStayUntilAnotherBuildingIsSet() {
@@ -368,6 +402,19 @@ private slots:
         QCOMPARE(defaults.osm.wallThickness, osm.wallThickness);
         QCOMPARE(defaults.osm.doorWidth, osm.doorWidth);
         QCOMPARE(defaults.osm.snapTolerance, osm.snapTolerance);
+        // The DXF dialog: the layers mapping and the subcommand's options, its defaults untouched.
+        ImportDialog dxfDialog(ImportFormat::Dxf);
+        dxfDialog.setPath(kData + QStringLiteral("/dxf/office-r2000.dxf"));
+        dxfDialog.findChild<QLineEdit*>(QStringLiteral("--layers"))->setText(QStringLiteral("layers.json"));
+        dxfDialog.findChild<QDoubleSpinBox*>(QStringLiteral("--wall-thickness"))->setValue(0.2);
+        const ImportRequest dxf = dxfDialog.request();
+        const DxfImportOptions dxfDefaults;
+        QCOMPARE(dxf.format, ImportFormat::Dxf);
+        QCOMPARE(dxf.dxf.layersFile, std::string("layers.json"));
+        QCOMPARE(dxf.dxf.wallThickness, 0.2);
+        QCOMPARE(dxf.dxf.floorHeight, dxfDefaults.floorHeight);
+        QCOMPARE(dxf.dxf.wallMaterial, dxfDefaults.wallMaterial);
+        QCOMPARE(dxf.dxf.snapTolerance, dxfDefaults.snapTolerance);
     }
 
     // File > Import ILC walks…: no save question (the open building stays), the options read.
