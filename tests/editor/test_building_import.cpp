@@ -39,7 +39,8 @@ TEST(BuildingImport, TheImporterTableNamesEachFormatOnce) {
         formats.push_back(importer.format);
     }
     EXPECT_EQ(formats, (std::vector<ImportFormat>{ImportFormat::IlcLayout, ImportFormat::GeoJson, ImportFormat::ImdfFolder,
-                                                  ImportFormat::Osm, ImportFormat::IndoorGml, ImportFormat::IlcWalks}));
+                                                  ImportFormat::Osm, ImportFormat::IndoorGml, ImportFormat::Dxf,
+                                                  ImportFormat::IlcWalks}));
     for (const ImporterInfo& importer : importers()) EXPECT_EQ(importer.addsToOpenBuilding, importer.format == ImportFormat::IlcWalks);
 }
 
