@@ -59,6 +59,16 @@ QString wideDoorOsm(const QTemporaryDir& dir) {
     return path;
 }
 
+// Clicks OK on the next message box once it is shown, keeping its text.
+void closeNextMessageBox(QString& text) {
+    QTimer::singleShot(0, [&text] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box);
+        text = box->text();
+        box->button(QMessageBox::Ok)->click();
+    });
+}
+
 // FLOOR_EDITOR_IMPORT_GRABS=<folder>: the menu test saves what it shows there (dialog, window
 // with the Issues panel) as PNG files for a look; the checks are the same without it.
 void saveGrab(QWidget* widget, const char* name) {
@@ -274,12 +284,7 @@ private slots:
         noLayers.dxf.layersFile.clear();
         const Building before = building();
         QString text;
-        QTimer::singleShot(0, [&text] {
-            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-            QVERIFY(box);
-            text = box->text();
-            box->button(QMessageBox::Ok)->click();
-        });
+        closeNextMessageBox(text);
         QVERIFY(!m_window->importBuilding(noLayers));
         QVERIFY(building() == before);
         QVERIFY2(text.contains(QStringLiteral("layers")), qPrintable(text));
@@ -303,12 +308,7 @@ private slots:
         request.format = ImportFormat::GeoJson;
         request.path = kData + QStringLiteral("/geojson/broken-geometry.geojson");
         QString text;
-        QTimer::singleShot(0, [&text] {
-            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-            QVERIFY(box);
-            text = box->text();
-            box->button(QMessageBox::Ok)->click();
-        });
+        closeNextMessageBox(text);
         QVERIFY(!m_window->importBuilding(request));
         QVERIFY(building() == before);
         QVERIFY2(text.contains(QStringLiteral("element 'bowtie' at /features/1/geometry/coordinates/0")), qPrintable(text));
@@ -330,12 +330,7 @@ private slots:
         walks.format = ImportFormat::IlcWalks;
         walks.path = site + QStringLiteral("/F1/path_data_files");
         QString text;
-        QTimer::singleShot(0, [&text] {
-            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-            QVERIFY(box);
-            text = box->text();
-            box->button(QMessageBox::Ok)->click();
-        });
+        closeNextMessageBox(text);
         QVERIFY(!m_window->importBuilding(walks));
         QVERIFY(building() == before);
         QVERIFY2(text.contains(QStringLiteral("error [io] element 'walk-walk_empty'")), qPrintable(text));

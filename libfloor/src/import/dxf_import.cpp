@@ -61,20 +61,28 @@ private:
         m_log.file(Severity::Warning, code, m_path, {}, dxf::describe(e) + ": " + message, std::move(hint));
     }
 
-    void convert(const dxf::Entity& e) {
+    // The mapping's name for the entity's layer, marked used; nullptr (and the entity counted
+    // with its layer's unmapped ones) when the mapping does not name the layer.
+    const std::string* mappedLayer(const dxf::Entity& e) {
         const auto known = m_layers.find(upper(e.layer));
         if (known == m_layers.end()) {
             Unmapped& unmapped = m_unmapped[e.layer];
             if (unmapped.count++ == 0) unmapped.first = &e;
-            return;
+            return nullptr;
         }
         m_used.insert(known->second);
-        const FeatureRole role = m_mapping.values.at(known->second);
+        return &known->second;
+    }
+
+    void convert(const dxf::Entity& e) {
+        const std::string* layer = mappedLayer(e);
+        if (layer == nullptr) return;
+        const FeatureRole role = m_mapping.values.at(*layer);
         SourceFeature f;
         f.file = m_path;
         f.index = m_features.size();
         f.id = dxf::describe(e);
-        f.properties = {{"layer", known->second}, {"level", 0}};
+        f.properties = {{"layer", *layer}, {"level", 0}};
         if (!e.handle.empty()) f.properties["handle"] = e.handle;
         if (e.type == "INSERT") {
             if (role == FeatureRole::Ignore) return;
@@ -111,7 +119,7 @@ private:
             }
         }
         if (!polygon && needsPolygon(role)) {
-            warn("dxf-open-outline", e, "is on " + std::string(roleName(role)) + " layer '" + known->second + "' but is " +
+            warn("dxf-open-outline", e, "is on " + std::string(roleName(role)) + " layer '" + *layer + "' but is " +
                                             (e.closed ? "closed with under three corners" : "open") +
                                             "; a " + std::string(roleName(role)) + " needs a closed polyline or a circle" +
                                             (role == FeatureRole::Door || role == FeatureRole::Window ? " (or a door block INSERT)" : "") +
@@ -130,14 +138,8 @@ private:
 
     // TEXT, HATCH, DIMENSION, ...: counted with the unmapped layers, else reported once per type.
     void notRead(const dxf::Entity& e) {
-        const auto known = m_layers.find(upper(e.layer));
-        if (known == m_layers.end()) {
-            Unmapped& unmapped = m_unmapped[e.layer];
-            if (unmapped.count++ == 0) unmapped.first = &e;
-            return;
-        }
-        m_used.insert(known->second);
-        if (m_mapping.values.at(known->second) == FeatureRole::Ignore) return;
+        const std::string* layer = mappedLayer(e);
+        if (layer == nullptr || m_mapping.values.at(*layer) == FeatureRole::Ignore) return;
         Unmapped& unread = m_unread[e.type];
         if (unread.count++ == 0) unread.first = &e;
     }
