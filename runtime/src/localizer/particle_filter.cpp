@@ -299,7 +299,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
             }
             if (useWifi) {
                 double squared = 0.0;
-                ll += wifiLogLikelihood(p, squared);
+                ll += m_config.wifiLikelihoodExponent * wifiLogLikelihood(p, squared);
                 m_wifiRms[i] = std::sqrt(squared / apCount);
             }
             if (useBle) {

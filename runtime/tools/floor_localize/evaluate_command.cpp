@@ -46,6 +46,7 @@ struct EvaluateOptions {
     std::size_t particles = 5000;
     double wifiSigma = LocalizerConfig{}.wifiSigmaDb;
     double wifiUnheard = LocalizerConfig{}.wifiUnheardDbm;
+    double wifiExponent = LocalizerConfig{}.wifiLikelihoodExponent;
     std::uint64_t seed = 1;
     std::string start = "unknown";
     std::vector<std::string> disable;
@@ -238,6 +239,7 @@ ExitCode runEvaluateCommand(const EvaluateOptions& o) {
     c.config.seed = o.seed;
     c.config.wifiSigmaDb = o.wifiSigma;
     c.config.wifiUnheardDbm = o.wifiUnheard;
+    c.config.wifiLikelihoodExponent = o.wifiExponent;
     c.config.threads = 1;  // the workers run walks in parallel; each filter runs on one thread
     tool::applyDisable(o.disable, c.config);
     c.smoothing.mode = smoothingModeFromName(o.smooth).value_or(SmoothingMode::None);
@@ -310,6 +312,10 @@ void addEvaluateCommand(CLI::App& app) {
                     "An access point the map predicts above this many dBm but the scan did not hear counts as a "
                     "reading at it (-200: off)")
         ->check(CLI::Range(-200.0, 0.0))
+        ->capture_default_str();
+    cmd->add_option("--wifi-exponent", options->wifiExponent,
+                    "While tracking, each scan's Wi-Fi likelihood is raised to this power (1: every scan fully)")
+        ->check(CLI::Range(0.05, 1.0))
         ->capture_default_str();
     cmd->add_option("--disable", options->disable, tool::kDisableHelp)
         ->allow_extra_args(false)  // one comma-separated list, so that the logs after it stay logs

@@ -56,6 +56,7 @@ struct ReplayOptions {
     double wifiCap = LocalizerConfig{}.wifiOutlierCap;
     double wifiEffectiveAps = LocalizerConfig{}.wifiEffectiveAps;
     double wifiUnheard = LocalizerConfig{}.wifiUnheardDbm;
+    double wifiExponent = LocalizerConfig{}.wifiLikelihoodExponent;
     double wifiReseed = 0.02;
     std::string output;
     std::string plot;
@@ -126,6 +127,7 @@ ExitCode runReplayCommand(const ReplayOptions& o) {
     config.wifiOutlierCap = o.wifiCap;
     config.wifiEffectiveAps = o.wifiEffectiveAps;
     config.wifiUnheardDbm = o.wifiUnheard;
+    config.wifiLikelihoodExponent = o.wifiExponent;
     config.wifiReseedShare = o.wifiReseed;
     tool::applyDisable(o.disable, config);
     Localizer localizer(map, config);
@@ -293,6 +295,10 @@ void addReplayCommand(CLI::App& app) {
                     "An access point predicted above this many dBm but not heard counts as heard at it (-200: off)")
         ->capture_default_str()
         ->check(CLI::Range(-200.0, 0.0));
+    cmd->add_option("--wifi-exponent", options->wifiExponent,
+                    "While tracking, each scan's Wi-Fi likelihood is raised to this power (1: every scan fully)")
+        ->check(CLI::Range(0.05, 1.0))
+        ->capture_default_str();
     cmd->add_option("--wifi-reseed", options->wifiReseed, "Share of particles drawn from every Wi-Fi scan's likelihood (0: off)")
         ->check(CLI::Range(0.0, 0.5));
     cmd->add_option("--disable", options->disable, tool::kDisableHelp)->delimiter(',')->check(CLI::IsMember(tool::disableChoices()));

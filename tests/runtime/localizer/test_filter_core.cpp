@@ -380,6 +380,48 @@ TEST_F(OfficeFilter, ALostCloudIsReseededWhereTheWifiScanFits) {
     EXPECT_LT(std::hypot(filter.estimate().x - 26.0, filter.estimate().y - 7.5), 4.0);
 }
 
+TEST_F(OfficeFilter, TheWifiExponentTempersEachScanWhileTracking) {
+    // The same cloud weighed by the same scan: with exponent 0.5 every log-weight ratio is half
+    // of what the full likelihood gives.
+    WifiObservation scan;
+    const auto at = ParticleFilter(sample->map, LocalizerConfig{}).locator().locate({26.0, 7.5, 0.0});
+    ASSERT_TRUE(at);
+    const WifiPredictionView& view = sample->map.meshPredictions;
+    for (std::uint32_t ap = 0; ap < view.accessPointCount; ++ap) {
+        double v = 0.0;
+        for (int i = 0; i < 3; ++i) v += at->barycentric[i] * view.at(sample->map.mesh.triangles[at->triangle].v[i], ap);
+        scan.readings.push_back({ap, v + 3.0 * std::sin(ap), 1});
+    }
+    scan.tMs = 1000;
+    FilterObservations o;
+    o.tMs = scan.tMs;
+    o.wifi = &scan;
+    std::vector<std::vector<double>> logWeights;
+    for (const double exponent : {1.0, 0.5}) {
+        LocalizerConfig config;
+        config.particleCount = 400;
+        config.wifiLikelihoodExponent = exponent;
+        config.resampleRatio = 0.0;  // keep the particles in place, to compare them one by one
+        config.useFloorEvidence = false;
+        config.estimateRssiOffset = false;
+        ParticleFilter filter(sample->map, config);
+        ASSERT_TRUE(filter.initializeAt(20.0, 7.5, 0, 0.0, 6.0));
+        filter.update(o);
+        ASSERT_EQ(filter.lastReport().reseeded, 0u);
+        std::vector<double> w;
+        for (const Particle& p : filter.particles()) w.push_back(std::log(p.weight));
+        logWeights.push_back(w);
+    }
+    std::size_t compared = 0;
+    for (std::size_t i = 1; i < logWeights[0].size(); ++i) {
+        const double full = logWeights[0][i] - logWeights[0][0], tempered = logWeights[1][i] - logWeights[1][0];
+        if (!std::isfinite(full)) continue;
+        EXPECT_NEAR(tempered, 0.5 * full, 1e-6 * (1.0 + std::abs(full)));
+        ++compared;
+    }
+    EXPECT_GT(compared, 300u);
+}
+
 TEST_F(OfficeFilter, GridRandomWalksFollowTheHeadingWithErrorCompensation) {
     ASSERT_TRUE(sample->map.hasGrid);
     LocalizerConfig config;

@@ -85,6 +85,11 @@ struct LocalizerConfig {
     double activityMatch = 0.6;      // κ_match (L12686)
     bool useWifi = true;
     double wifiSigmaDb = 10.0;       // σ_rssi per AP (L12685)
+    // Ours: while tracking, each scan's Wi-Fi likelihood enters the weights raised to this power
+    // (0.5: as if σ were √2 times wider). The first draw from an unknown start and the recovery
+    // draws always use the full likelihood. 1 (the thesis's product): below 1 helped the sparse
+    // site-1 validation map and hurt the denser test map (docs/localizer.md).
+    double wifiLikelihoodExponent = 1.0;
     // Ours (localizer/wifi_residuals.hpp): the per-AP term r²/(2σ²) stops at this cap (0: none),
     // and a scan counts as at most this many independent APs (0: every AP fully).
     double wifiOutlierCap = 0.0;
