@@ -3,6 +3,8 @@
 
 #include "output.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace libfloor::cli {
 
 namespace {

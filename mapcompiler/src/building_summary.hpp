@@ -6,7 +6,7 @@
 
 #include <libfloor/model/building.hpp>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <optional>
 #include <ostream>

@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
 namespace libfloor::cli {
 
 namespace {

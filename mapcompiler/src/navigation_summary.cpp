@@ -8,6 +8,7 @@
 #include <libfloor/nav/nav_mesh_svg.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
 
+#include <nlohmann/json.hpp>
 
 namespace libfloor::cli {
 

@@ -12,7 +12,7 @@
 #include <libfloor/nav/nav_mesh_statistics.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <ostream>
 #include <string>

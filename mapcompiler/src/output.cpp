@@ -3,6 +3,8 @@
 
 #include <libfloor/io/number_format.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 
 namespace libfloor::cli {

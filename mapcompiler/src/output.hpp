@@ -8,7 +8,7 @@
 
 #include <libfloor/diagnostics.hpp>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <ostream>
 #include <string>

@@ -2,6 +2,7 @@
 #include "output.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <limits>
 #include <sstream>
