@@ -6,10 +6,10 @@
 #include "wifi_stage.hpp"
 
 #include <libfloor/bundle/bundle_writer.hpp>
+#include <libfloor/bundle/nav_grid_chunk.hpp>
 #include <libfloor/bundle/prediction_chunk.hpp>
 #include <libfloor/io/number_format.hpp>
 #include <libfloor/nav/nav_grid.hpp>
-#include <libfloor/nav/nav_grid_payload.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
 #include <libfloor/validate/validate.hpp>
@@ -303,7 +303,7 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
                  {rt::kChunkMetadata, rt::kChunkLayoutVersion, true, [&] { return metadataChunk(building, result.parameters); }},
                  {rt::kChunkDisplay, rt::kChunkLayoutVersion, true, [&] { return displayChunk(building); }},
                  {rt::kChunkNavMesh, rt::kChunkLayoutVersion, true, [&] { return navMeshChunk(*mesh, navElementsOf(building, *mesh)); }},
-                 {rt::kChunkNavGrid, rt::kNavGridLayoutVersion, options.includeGrid, [&] { return navGridPayload(grid); }},
+                 {rt::kChunkNavGrid, rt::kNavGridLayoutVersion, options.includeGrid, [&] { return navGridChunk(grid); }},
                  {rt::kChunkAccessPoints, rt::kChunkLayoutVersion, true, [&] { return accessPointsChunk(models->accessPoints); }},
                  {rt::kChunkWifiMesh, rt::kPredictionLayoutVersion, true,
                   [&] { return predictionsChunk(meshStored.predictions, options.predictionHeight, meshStored.stepDb); }},

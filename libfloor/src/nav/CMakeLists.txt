@@ -15,7 +15,6 @@ floor_component(nav
         nav_grid.cpp
         nav_grid_doors.cpp
         nav_grid_importance.cpp
-        nav_grid_payload.cpp
         nav_grid_raster.cpp
         nav_grid_sight.cpp
         nav_grid_stats.cpp

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/nav/nav_grid_stats.hpp>
 
-#include <libfloor/nav/nav_grid_payload.hpp>
-
 namespace libfloor {
+
+std::size_t navGridPayloadSize(const NavGrid& grid) {
+    if (grid.header.rowOffset == 0) return sizeof(rt::NavGridHeader);  // an empty grid: the header only
+    return grid.header.rowOffset + sizeof(std::uint32_t) * grid.rowStart.size();
+}
 
 NavGridStats navGridStats(const NavGrid& grid) {
     NavGridStats stats;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The navigation grid on hand-built walkable surfaces: every step of Algorithm G in isolation.
 
+#include <libfloor/bundle/nav_grid_chunk.hpp>
 #include <libfloor/nav/nav_grid.hpp>
-#include <libfloor/nav/nav_grid_payload.hpp>
 #include <libfloor/nav/nav_grid_stats.hpp>
 #include <libfloor/nav/nav_grid_svg.hpp>
 
@@ -401,7 +401,7 @@ TEST(NavGrid, BadInputGivesDiagnosticsNotCrashes) {
 TEST(NavGrid, PayloadRoundTripsThroughTheRuntimeParser) {
     const TwoStoreys s;
     const NavGrid grid = buildNavGrid(s.building, s.surface);
-    const std::vector<std::byte> bytes = navGridPayload(grid);
+    const std::vector<std::byte> bytes = navGridChunk(grid);
     EXPECT_EQ(bytes.size(), navGridPayloadSize(grid));
     std::vector<std::uint64_t> aligned((bytes.size() + 7) / 8);
     std::memcpy(aligned.data(), bytes.data(), bytes.size());

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The navigation grid of the office sample, built from its computed walkable surface.
 
+#include <libfloor/bundle/nav_grid_chunk.hpp>
 #include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/nav/nav_grid.hpp>
-#include <libfloor/nav/nav_grid_payload.hpp>
 #include <libfloor/nav/nav_grid_stats.hpp>
 #include <libfloor/nav/nav_grid_svg.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
@@ -275,7 +275,7 @@ TEST(NavGridOffice, DoorFlagIsSetInEveryDoor) {
 
 TEST(NavGridOffice, TwoRunsGiveIdenticalBytes) {
     const Office first, second;
-    EXPECT_EQ(navGridPayload(first.grid), navGridPayload(second.grid));
+    EXPECT_EQ(navGridChunk(first.grid), navGridChunk(second.grid));
     EXPECT_EQ(renderNavGridSvg(first.grid, "F0"), renderNavGridSvg(second.grid, "F0"));
 }
 

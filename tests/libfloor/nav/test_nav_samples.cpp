@@ -2,9 +2,9 @@
 // Connectivity of the navigation mesh and grid of both samples and of a generated building:
 // stairs, ramps and elevators join exactly the floors they serve, every walkable room is reached,
 // and two runs give the same bytes.
+#include <libfloor/bundle/nav_grid_chunk.hpp>
 #include <libfloor/generate/building_generator.hpp>
 #include <libfloor/nav/nav_grid.hpp>
-#include <libfloor/nav/nav_grid_payload.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
 
 #include <libfloor_rt/nav_mesh_locator.hpp>
@@ -244,7 +244,7 @@ TEST(NavSamples, TwoRunsGiveIdenticalRecords) {
                   0);
         EXPECT_EQ(again.mesh.cabinTriangles, s.mesh.cabinTriangles);
         EXPECT_EQ(again.mesh.smallAngleTriangles, s.mesh.smallAngleTriangles);
-        EXPECT_EQ(navGridPayload(again.grid), navGridPayload(s.grid)) << s.name;
+        EXPECT_EQ(navGridChunk(again.grid), navGridChunk(s.grid)) << s.name;
     }
 }
 

@@ -37,4 +37,8 @@ struct NavGridStats {
 
 NavGridStats navGridStats(const NavGrid& grid);
 
+// Bytes of the grid laid out as libfloor_rt/nav_grid.hpp describes (the bundle's NGRD payload,
+// libfloor/bundle/nav_grid_chunk.hpp), from the offsets in its header, without writing them.
+std::size_t navGridPayloadSize(const NavGrid& grid);
+
 }  // namespace libfloor

@@ -1,16 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <libfloor/nav/nav_grid_payload.hpp>
+#include <libfloor/bundle/nav_grid_chunk.hpp>
 
 #include <libfloor/bundle/byte_writer.hpp>
 
 namespace libfloor {
 
-std::size_t navGridPayloadSize(const NavGrid& grid) {
-    if (grid.header.rowOffset == 0) return sizeof(rt::NavGridHeader);  // an empty grid: the header only
-    return grid.header.rowOffset + sizeof(std::uint32_t) * grid.rowStart.size();
-}
-
-std::vector<std::byte> navGridPayload(const NavGrid& grid) {
+std::vector<std::byte> navGridChunk(const NavGrid& grid) {
     const rt::NavGridHeader& h = grid.header;
     ByteWriter out;
     out.put(h.originXCm);
