@@ -16,12 +16,24 @@ function(floor_component name)
     target_link_libraries(floor_${name} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
     floor_target(floor_${name})
     set_property(GLOBAL APPEND PROPERTY FLOOR_COMPONENTS floor_${name})
+    # The components it links, for the include check (tests/libfloor/component_includes.cmake).
+    set(links "")
+    foreach(dependency ${ARG_DEPENDS} ${ARG_PRIVATE_DEPENDS})
+        if(dependency MATCHES "^libfloor::(.+)$")
+            list(APPEND links ${CMAKE_MATCH_1})
+        endif()
+    endforeach()
+    set_property(GLOBAL APPEND_STRING PROPERTY FLOOR_COMPONENT_LINKS "set(FLOOR_LINKS_${name} \"${links}\")\n")
 endfunction()
 
 set(FLOOR_COMPONENT_DIRS model io validate import generate geometry wifi export bundle nav plan)
 foreach(component ${FLOOR_COMPONENT_DIRS})
     add_subdirectory(src/${component})
 endforeach()
+
+get_property(links GLOBAL PROPERTY FLOOR_COMPONENT_LINKS)
+file(WRITE ${PROJECT_BINARY_DIR}/libfloor_component_links.cmake
+     "set(FLOOR_COMPONENT_NAMES \"${FLOOR_COMPONENT_DIRS}\")\n${links}")
 
 get_property(components GLOBAL PROPERTY FLOOR_COMPONENTS)
 add_library(floor_core INTERFACE)

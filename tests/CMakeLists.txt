@@ -62,6 +62,9 @@ else()
                 libfloor/geometry libfloor/wifi libfloor/bundle libfloor/export libfloor/nav libfloor/plan libfloor/fuzz mapcompiler runtime docs)
         add_subdirectory(${dir})
     endforeach()
+    add_test(NAME libfloor.component_includes
+             COMMAND ${CMAKE_COMMAND} -DLINKS=${PROJECT_BINARY_DIR}/libfloor_component_links.cmake
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/libfloor/component_includes.cmake)
 endif()
 
 # The Python module's tests exist only when the module is built (pybind11 and NumPy found).
