@@ -8,6 +8,7 @@
 #include <libfloor/bundle/bundle_writer.hpp>
 #include <libfloor/bundle/nav_grid_chunk.hpp>
 #include <libfloor/bundle/prediction_chunk.hpp>
+#include <libfloor/geometry/building_geometry.hpp>
 #include <libfloor/io/number_format.hpp>
 #include <libfloor/nav/nav_grid.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
@@ -210,6 +211,7 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     const bool correcting = options.surveyCorrection && (!building.references.empty() || !building.walks.empty());
 
     // What the stages hand on to each other.
+    std::optional<BuildingGeometry> geometry;
     std::optional<WalkableSurface> surface;
     std::optional<NavMesh> mesh;
     NavGrid grid;
@@ -227,7 +229,12 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
         {"validate", true, [&] { return !take(result.diagnostics, validateBuilding(building)); }},
         {"walkable-surface", true,
          [&] {
-             surface = computeWalkableSurface(building, WalkableSurfaceOptions{.clearance = options.clearance}, clock->work());
+             // The walls are joined here, once: the 3D model extrudes the same footprints. The
+             // surface reports none of their diagnostics, the 3D model all of them.
+             const WorkProgress work = clock->work();
+             geometry = computeBuildingGeometry(building, work.part(0.0, 0.05));
+             surface = computeWalkableSurface(building, *geometry, WalkableSurfaceOptions{.clearance = options.clearance},
+                                              work.part(0.05, 1.0));
              return !take(result.diagnostics, surface->diagnostics);
          }},
         {"nav-mesh", true,
@@ -292,7 +299,7 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
         {"model-3d", options.embedGlb,
          [&] {
              std::vector<Diagnostic> diagnostics;
-             model3d = model3dChunk(building, diagnostics);
+             model3d = model3dChunk(building, *geometry, diagnostics);
              return !take(result.diagnostics, diagnostics);
          }},
         {"write", true,

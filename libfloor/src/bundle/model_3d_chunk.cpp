@@ -28,8 +28,9 @@ std::filesystem::path temporaryGlbPath() {
 
 }  // namespace
 
-std::vector<std::byte> model3dChunk(const Building& building, std::vector<Diagnostic>& diagnostics) {
-    const BuildingMesh mesh = buildBuildingMesh(building);
+std::vector<std::byte> model3dChunk(const Building& building, const BuildingGeometry& geometry,
+                                    std::vector<Diagnostic>& diagnostics) {
+    const BuildingMesh mesh = buildBuildingMesh(building, geometry);
     for (const Diagnostic& d : mesh.diagnostics) diagnostics.push_back(d);
     auto fail = [&](const std::string& message) {
         Diagnostic d;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <libfloor/diagnostics.hpp>
+#include <libfloor/geometry/building_geometry.hpp>
 #include <libfloor/model/building.hpp>
 
 #include <cstddef>
@@ -10,7 +11,8 @@
 namespace libfloor {
 
 // The GLB3 payload: the 3D building as binary glTF, as `mapcompiler export --format glb` writes
-// it. Empty with an error diagnostic when the mesh cannot be written.
-std::vector<std::byte> model3dChunk(const Building& building, std::vector<Diagnostic>& diagnostics);
+// it, from the build's `geometry`. Empty with an error diagnostic when the mesh cannot be written.
+std::vector<std::byte> model3dChunk(const Building& building, const BuildingGeometry& geometry,
+                                    std::vector<Diagnostic>& diagnostics);
 
 }  // namespace libfloor

@@ -2,6 +2,7 @@ find_package(CGAL REQUIRED)
 
 floor_component(geometry
     SOURCES
+        building_geometry.cpp
         building_mesh.cpp
         elevator_mesh.cpp
         mesh_builder.cpp

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/geometry/building_mesh.hpp>
 
-#include <libfloor/geometry/wall_footprints.hpp>
+#include <libfloor/geometry/building_geometry.hpp>
 
 #include "geometry/elevator_mesh.hpp"
 #include "geometry/mesh_builder.hpp"
@@ -264,6 +264,10 @@ std::string_view toString(MeshClass meshClass) {
 }
 
 BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& options) {
+    return buildBuildingMesh(building, computeBuildingGeometry(building), options);
+}
+
+BuildingMesh buildBuildingMesh(const Building& building, const BuildingGeometry& geometry, const GeometryOptions& options) {
     BuildingMesh result;
     auto& diagnostics = result.diagnostics;
 
@@ -292,7 +296,7 @@ BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& 
     for (std::size_t f = 0; f < building.floors.size(); ++f) {
         const Floor& floor = building.floors[f];
         const std::string floorPointer = "/floors/" + std::to_string(f);
-        const FloorFootprints footprints = computeWallFootprints(floor, floorPointer);
+        const FloorFootprints& footprints = floorFootprints(geometry, building, f);
         diagnostics.insert(diagnostics.end(), footprints.diagnostics.begin(), footprints.diagnostics.end());
         const std::vector<DrawnWall> walls =
             drawnWalls(floor, floorPointer, footprints, slabs, earlierWalls, options, diagnostics);

@@ -20,7 +20,7 @@ floor_component(nav
         nav_grid_stats.cpp
         nav_grid_svg.cpp
         nav_svg_legend.cpp
-    DEPENDS libfloor::model libfloor::runtime
-    PRIVATE_DEPENDS libfloor::geometry libfloor::io CGAL::CGAL)
+    DEPENDS libfloor::model libfloor::geometry libfloor::runtime
+    PRIVATE_DEPENDS libfloor::io CGAL::CGAL)
 
 set_source_files_properties(walkable_surface.cpp nav_mesh_constraints.cpp nav_mesh_triangulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

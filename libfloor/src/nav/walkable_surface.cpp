@@ -2,7 +2,7 @@
 // Step 1 of the spatial models: the walkable surface, with exact polygon Booleans (CGAL).
 #include <libfloor/nav/walkable_surface.hpp>
 
-#include <libfloor/geometry/wall_footprints.hpp>
+#include <libfloor/geometry/building_geometry.hpp>
 
 #include "nav/walkable_surface_stairs.hpp"
 
@@ -235,8 +235,8 @@ std::vector<Vec2> conformRing(const Polygon& ring, const std::vector<const Verte
 
 }  // namespace
 
-WalkableSurface computeWalkableSurface(const Building& building, const WalkableSurfaceOptions& options,
-                                       const WorkProgress& progress) {
+WalkableSurface computeWalkableSurface(const Building& building, const BuildingGeometry& geometry,
+                                       const WalkableSurfaceOptions& options, const WorkProgress& progress) {
     WalkableSurface surface;
     auto& diagnostics = surface.diagnostics;
     const double r = std::isfinite(options.clearance) ? std::max(0.0, options.clearance) : 0.0;
@@ -316,7 +316,7 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
         if (!removes.empty()) slab.difference(joined(removes));
 
         // Obstacles: walls (joined footprints), non-walkable rooms, elevator shafts.
-        const FloorFootprints footprints = computeWallFootprints(floor, floorPointer);
+        const FloorFootprints& footprints = floorFootprints(geometry, building, fi);
         std::vector<std::pair<std::size_t, Polygon>> wallPolygons;
         for (const WallFootprint& footprint : footprints.walls)
             if (auto exact = makePolygon(footprint.outline)) wallPolygons.emplace_back(footprint.wallIndex, *exact);
@@ -604,6 +604,11 @@ WalkableSurface computeWalkableSurface(const Building& building, const WalkableS
         }
     }
     return surface;
+}
+
+WalkableSurface computeWalkableSurface(const Building& building, const WalkableSurfaceOptions& options,
+                                       const WorkProgress& progress) {
+    return computeWalkableSurface(building, computeBuildingGeometry(building), options, progress);
 }
 
 }  // namespace libfloor

@@ -3,6 +3,7 @@ find_package(CGAL REQUIRED)
 floor_add_test(test_geometry
     SOURCES
         overlap_area.cpp
+        test_building_geometry.cpp
         test_wall_footprints.cpp
         test_wall_mesh.cpp
         test_slab_stair_elevator.cpp

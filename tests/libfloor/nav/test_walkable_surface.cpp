@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace libfloor {
 namespace {
@@ -212,6 +213,30 @@ TEST(WalkableSurface, Deterministic) {
         EXPECT_EQ(a.regions[i].area.holes, b.regions[i].area.holes);
     }
     EXPECT_EQ(a.diagnostics, b.diagnostics);
+}
+
+// The build hands the surface the building geometry it joined once: the surface from it is the
+// one the overload without it computes, and another building's geometry is refused.
+TEST(WalkableSurface, FromTheBuildingGeometryIsTheSurfaceThatComputesIt) {
+    const Building building = test::loadSample("samples/museum/museum.floorplan.json");
+    const BuildingGeometry geometry = computeBuildingGeometry(building);
+    const WalkableSurface given = computeWalkableSurface(building, geometry);
+    const WalkableSurface own = computeWalkableSurface(building);
+    ASSERT_EQ(given.regions.size(), own.regions.size());
+    ASSERT_FALSE(given.regions.empty());
+    for (std::size_t i = 0; i < given.regions.size(); ++i) {
+        EXPECT_EQ(given.regions[i].elementId, own.regions[i].elementId);
+        EXPECT_EQ(given.regions[i].surfaceClass, own.regions[i].surfaceClass);
+        EXPECT_EQ(given.regions[i].area.outer, own.regions[i].area.outer);
+        EXPECT_EQ(given.regions[i].area.holes, own.regions[i].area.holes);
+    }
+    ASSERT_EQ(given.joints.size(), own.joints.size());
+    for (std::size_t i = 0; i < given.joints.size(); ++i) EXPECT_EQ(given.joints[i].connected, own.joints[i].connected);
+    EXPECT_EQ(given.diagnostics, own.diagnostics);
+
+    Building renamed = building;
+    renamed.floors.back().id += "-renamed";
+    EXPECT_THROW(computeWalkableSurface(renamed, geometry), std::invalid_argument);
 }
 
 }  // namespace

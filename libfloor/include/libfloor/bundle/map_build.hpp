@@ -3,10 +3,11 @@
 
 // The build pipeline: a building model in, one map bundle (docs/bundle-format.md) out.
 //
-//   validate → walkable surface → navigation mesh → navigation grid → Wi-Fi (fit when there are
-//   references and no parameters; the empiric model for APs at known positions left without
-//   one; the survey correction when there are references or walks; predict at mesh and grid
-//   vertices; quantize) → 3D model (optional) → chunks → container
+//   validate → building geometry (the walls joined, once) and walkable surface → navigation mesh
+//   → navigation grid → Wi-Fi (fit when there are references and no parameters; the empiric
+//   model for APs at known positions left without one; the survey correction when there are
+//   references or walks; predict at mesh and grid vertices; quantize) → 3D model (optional,
+//   from the same building geometry) → chunks → container
 //
 // An error in any stage stops the build: `ok` is false, `bundle` is empty and the diagnostics
 // name the element at fault. The bundle depends only on the building and the options (no time

@@ -7,6 +7,7 @@
 // (z up, metres, absolute z = floor elevation + floor-local z).
 
 #include <libfloor/diagnostics.hpp>
+#include <libfloor/geometry/building_geometry.hpp>
 #include <libfloor/model/building.hpp>
 
 #include <array>
@@ -77,6 +78,11 @@ struct BuildingMesh {
 // scheme and so have T-junctions (a vertex of one face on an edge of the next); everything else
 // is closed with every edge shared by exactly two triangles. Stair treads are separate boxes
 // (8 vertices, 12 triangles each) inside the stair's part.
+//
+// The walls are `geometry`'s footprints (computeBuildingGeometry of this building, whose
+// diagnostics the mesh repeats; another building's throws std::invalid_argument); the overload
+// without it computes them.
+BuildingMesh buildBuildingMesh(const Building& building, const BuildingGeometry& geometry, const GeometryOptions& options = {});
 BuildingMesh buildBuildingMesh(const Building& building, const GeometryOptions& options = {});
 
 std::string_view toString(MeshClass meshClass);

@@ -8,6 +8,7 @@
 // floor do not overlap in 2D, and nothing is kept under a stair where the headroom is too low.
 
 #include <libfloor/diagnostics.hpp>
+#include <libfloor/geometry/building_geometry.hpp>
 #include <libfloor/model/building.hpp>
 #include <libfloor/work_progress.hpp>
 
@@ -90,8 +91,14 @@ struct WalkableSurface {
 // - The floor under a stair (its lower floor) is given to the stair. Any other floor loses the
 //   part of a stair's footprint where the stair is less than `headroom` above or below it.
 
+// Steps: the stairs' quads; per floor the slab, its obstacles, the stair cuts, the erosion, the
+// door openings, then the floor, door, stair and cabin regions; the stair joints; the shared
+// boundaries. The walls are `geometry`'s footprints (computeBuildingGeometry of this building;
+// another building's throws std::invalid_argument); the overload without it computes them.
 // `progress` gets a checkpoint per floor and, within a floor, after the erosion, per wall with
 // doors and per floor polygon (where the Booleans spend their time); a stop throws WorkCancelled.
+WalkableSurface computeWalkableSurface(const Building& building, const BuildingGeometry& geometry,
+                                       const WalkableSurfaceOptions& options = {}, const WorkProgress& progress = {});
 WalkableSurface computeWalkableSurface(const Building& building, const WalkableSurfaceOptions& options = {},
                                        const WorkProgress& progress = {});
 
