@@ -322,17 +322,42 @@ FootprintRemainder subtractFromFootprint(const std::vector<Vec2>& outline, const
     return result;
 }
 
-FloorFootprints computeWallFootprints(const Floor& floor, const std::string& floorPointer) {
-    FloorFootprints result;
-    result.floorId = floor.id;
-    const std::vector<Wall>& walls = floor.walls;
-    auto report = [&](Severity severity, const char* code, std::size_t wall, std::string message, std::string hint) {
-        result.diagnostics.push_back({severity, code, walls[wall].id,
-                                      floorPointer + "/walls/" + std::to_string(wall), 0, 0,
-                                      std::move(message), std::move(hint)});
-    };
+namespace {
 
-    // 1. Usable walls, endpoints snapped to join points.
+// The steps of computeWallFootprints, in the order it runs them. Each reports through one
+// FootprintReport, so the diagnostics keep the order of the steps.
+class FootprintReport {
+public:
+    FootprintReport(const std::vector<Wall>& walls, const std::string& floorPointer, std::vector<Diagnostic>& diagnostics)
+        : m_walls(walls), m_floorPointer(floorPointer), m_diagnostics(diagnostics) {}
+
+    void operator()(Severity severity, const char* code, std::size_t wall, std::string message, std::string hint) const {
+        m_diagnostics.push_back({severity, code, m_walls[wall].id, m_floorPointer + "/walls/" + std::to_string(wall), 0, 0,
+                                 std::move(message), std::move(hint)});
+    }
+
+private:
+    const std::vector<Wall>& m_walls;
+    const std::string& m_floorPointer;
+    std::vector<Diagnostic>& m_diagnostics;
+};
+
+// Endpoints within kJoinTolerance of each other, as sets: parent links towards the earliest
+// endpoint of the set, which names the join point. Endpoint ids are wall * 2 + atEnd.
+struct JoinPoints {
+    std::vector<std::size_t> endIds;  // the usable walls' endpoints, in wall order
+    std::vector<std::size_t> parent;
+
+    std::size_t root(std::size_t id) {
+        while (parent[id] != id) {
+            id = parent[id] = parent[parent[id]];
+        }
+        return id;
+    }
+};
+
+// Step 1a: walls with finite points, a positive thickness and at least 1 mm of length.
+std::vector<WallAxis> wallAxes(const std::vector<Wall>& walls, const FootprintReport& report) {
     std::vector<WallAxis> axes(walls.size());
     for (std::size_t i = 0; i < walls.size(); ++i) {
         const Wall& wall = walls[i];
@@ -348,36 +373,43 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
         }
         axes[i] = {true, wall.start, wall.end, {}, 0.5 * wall.thickness, 0.0};
     }
-    std::vector<std::size_t> endIds;  // wall * 2 + atEnd, in wall order
-    for (std::size_t i = 0; i < walls.size(); ++i) {
+    return axes;
+}
+
+// Step 1b: endpoints closer than 1 mm become one join point (small drawing gaps close).
+JoinPoints joinPoints(const std::vector<WallAxis>& axes) {
+    JoinPoints joins;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
         if (axes[i].usable) {
-            endIds.push_back(i * 2);
-            endIds.push_back(i * 2 + 1);
+            joins.endIds.push_back(i * 2);
+            joins.endIds.push_back(i * 2 + 1);
         }
     }
     auto endPoint = [&](std::size_t id) { return id % 2 ? axes[id / 2].end : axes[id / 2].start; };
-    std::vector<std::size_t> parent(walls.size() * 2);
-    std::iota(parent.begin(), parent.end(), std::size_t{0});
-    auto root = [&](std::size_t id) {
-        while (parent[id] != id) {
-            id = parent[id] = parent[parent[id]];
-        }
-        return id;
-    };
+    joins.parent.resize(axes.size() * 2);
+    std::iota(joins.parent.begin(), joins.parent.end(), std::size_t{0});
+    const std::vector<std::size_t>& endIds = joins.endIds;
     for (std::size_t a = 0; a < endIds.size(); ++a) {
         for (std::size_t b = a + 1; b < endIds.size(); ++b) {
             if (endIds[a] / 2 != endIds[b] / 2 && distance(endPoint(endIds[a]), endPoint(endIds[b])) <= kJoinTolerance) {
-                const std::size_t ra = root(endIds[a]);
-                const std::size_t rb = root(endIds[b]);
-                parent[std::max(ra, rb)] = std::min(ra, rb);  // the earliest endpoint names the join point
+                const std::size_t ra = joins.root(endIds[a]);
+                const std::size_t rb = joins.root(endIds[b]);
+                joins.parent[std::max(ra, rb)] = std::min(ra, rb);  // the earliest endpoint names the join point
             }
         }
     }
-    std::vector<Vec2> snapped(walls.size() * 2);
-    for (std::size_t id : endIds) {
-        snapped[id] = endPoint(root(id));
+    return joins;
+}
+
+// Step 1c: every axis runs between its join points; one that collapses to a point goes.
+void snapToJoinPoints(std::vector<WallAxis>& axes, JoinPoints& joins, const std::vector<Wall>& walls,
+                      const FootprintReport& report) {
+    std::vector<Vec2> snapped(axes.size() * 2);
+    for (std::size_t id : joins.endIds) {
+        const std::size_t r = joins.root(id);
+        snapped[id] = r % 2 ? axes[r / 2].end : axes[r / 2].start;
     }
-    for (std::size_t i = 0; i < walls.size(); ++i) {
+    for (std::size_t i = 0; i < axes.size(); ++i) {
         if (!axes[i].usable) {
             continue;
         }
@@ -392,140 +424,169 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
         }
         axes[i].direction = (axes[i].end - axes[i].start) * (1.0 / axes[i].length);
     }
+}
 
-    // 2. Caps: square by default, adjusted at join points and T-junctions.
-    std::vector<Cap> startCaps(walls.size());
-    std::vector<Cap> endCaps(walls.size());
-    auto capOf = [&](const WallEnd& end) -> Cap& { return end.atEnd ? endCaps[end.wall] : startCaps[end.wall]; };
+// The wall ends meeting at each join point, in the order the join points are first met.
+std::vector<std::vector<WallEnd>> joinGroups(const std::vector<WallAxis>& axes, JoinPoints& joins) {
     std::vector<std::vector<WallEnd>> groups;
-    {
-        std::vector<std::size_t> groupOfRoot(walls.size() * 2, SIZE_MAX);
-        for (std::size_t id : endIds) {
-            if (!axes[id / 2].usable) {
-                continue;
-            }
-            const std::size_t r = root(id);
-            if (groupOfRoot[r] == SIZE_MAX) {
-                groupOfRoot[r] = groups.size();
-                groups.emplace_back();
-            }
-            groups[groupOfRoot[r]].push_back(wallEnd(axes, id / 2, id % 2 == 1));
+    std::vector<std::size_t> groupOfRoot(axes.size() * 2, SIZE_MAX);
+    for (std::size_t id : joins.endIds) {
+        if (!axes[id / 2].usable) {
+            continue;
+        }
+        const std::size_t r = joins.root(id);
+        if (groupOfRoot[r] == SIZE_MAX) {
+            groupOfRoot[r] = groups.size();
+            groups.emplace_back();
+        }
+        groups[groupOfRoot[r]].push_back(wallEnd(axes, id / 2, id % 2 == 1));
+    }
+    return groups;
+}
+
+// The cap at each end of each wall.
+struct WallCaps {
+    std::vector<Cap> start;
+    std::vector<Cap> end;
+    Cap& of(const WallEnd& wallEnd) { return wallEnd.atEnd ? end[wallEnd.wall] : start[wallEnd.wall]; }
+};
+
+// A free end: a T-junction when it lies in (or within 1 mm of) another wall, whose near face it
+// then stops at; otherwise it stays square.
+void capFreeEnd(const WallEnd& end, const std::vector<WallAxis>& axes, WallCaps& caps) {
+    std::optional<std::size_t> host;
+    double hostDistance = INFINITY;
+    for (std::size_t other = 0; other < axes.size(); ++other) {
+        const WallAxis& axis = axes[other];
+        if (other == end.wall || !axis.usable) {
+            continue;
+        }
+        const Vec2 relative = end.point - axis.start;
+        const double along = dot(relative, axis.direction);
+        const double across = std::abs(cross(axis.direction, relative));
+        if (along >= -kJoinTolerance && along <= axis.length + kJoinTolerance && across <= axis.halfThickness + kJoinTolerance &&
+            across < hostDistance && std::abs(cross(axis.direction, end.outgoing)) >= kButtMinSine) {
+            host = other;
+            hostDistance = across;
         }
     }
+    if (host) {
+        // Stop at the host's face on the side the wall's body comes from.
+        const auto [facePoint, faceDirection] = faceLine(wallEnd(axes, *host, false), end.outgoing);
+        if (auto cap = capAtLine(end, facePoint, faceDirection)) {
+            caps.of(end) = *cap;
+        }
+    }
+}
+
+// Two walls at a point: one runs through when the join preferences say so and the angle allows,
+// otherwise they are mitered.
+void capPair(const std::vector<WallEnd>& group, const std::vector<Wall>& walls, WallCaps& caps, const FootprintReport& report) {
+    const Wall& wallA = walls[group[0].wall];
+    const Wall& wallB = walls[group[1].wall];
+    const WallJoin joinA = group[0].atEnd ? wallA.joinAtEnd : wallA.joinAtStart;
+    const WallJoin joinB = group[1].atEnd ? wallB.joinAtEnd : wallB.joinAtStart;
+    std::optional<std::size_t> runner;
+    if ((joinA == WallJoin::Through && joinB != WallJoin::Through) || (joinB == WallJoin::Butt && joinA != WallJoin::Butt)) {
+        runner = 0;
+    } else if ((joinB == WallJoin::Through && joinA != WallJoin::Through) ||
+               (joinA == WallJoin::Butt && joinB != WallJoin::Butt)) {
+        runner = 1;
+    }
+    if (runner) {
+        const WallEnd& run = group[*runner];
+        const WallEnd& stop = group[1 - *runner];
+        if (throughJoin(run, stop, caps.of(run), caps.of(stop))) {
+            return;
+        }
+        report(Severity::Info, "wall-join-mitered", run.wall,
+               "walls '" + walls[run.wall].id + "' and '" + walls[stop.wall].id +
+                   "' meet too flat for one to run through; they are mitered instead",
+               "");
+    }
+    std::vector<Cap*> pair{&caps.of(group[0]), &caps.of(group[1])};
+    miterAround(group, pair);
+}
+
+// Three or more walls at a point: a straight pair (opposite within 1°, equal thickness) runs
+// through and the others stop at its faces; without one, every neighbouring pair is mitered.
+void capCrossing(const std::vector<WallEnd>& group, WallCaps& caps) {
+    std::optional<std::pair<std::size_t, std::size_t>> straight;
+    double best = kStraightCosine;
+    for (std::size_t i = 0; i < group.size(); ++i) {
+        for (std::size_t j = i + 1; j < group.size(); ++j) {
+            const double opposite = -dot(group[i].outgoing, group[j].outgoing);
+            if (opposite > best && std::abs(group[i].halfThickness - group[j].halfThickness) < 1e-9) {
+                best = opposite;
+                straight = {i, j};
+            }
+        }
+    }
+    if (!straight) {
+        std::vector<Cap*> all;
+        for (const WallEnd& end : group) {
+            all.push_back(&caps.of(end));
+        }
+        miterAround(group, all);
+        return;
+    }
+    const WallEnd& first = group[straight->first];
+    const WallEnd& second = group[straight->second];
+    const GapCorner firstLeft = gapCorner(first, second);
+    const GapCorner secondLeft = gapCorner(second, first);
+    caps.of(first) = {firstLeft.kind == GapCorner::Kind::Shared ? firstLeft.shared : first.leftLinePoint(),
+                      secondLeft.kind == GapCorner::Kind::Shared ? secondLeft.shared : first.rightLinePoint()};
+    caps.of(second) = {secondLeft.kind == GapCorner::Kind::Shared ? secondLeft.shared : second.leftLinePoint(),
+                       firstLeft.kind == GapCorner::Kind::Shared ? firstLeft.shared : second.rightLinePoint()};
+    for (std::size_t i = 0; i < group.size(); ++i) {
+        if (i == straight->first || i == straight->second) {
+            continue;
+        }
+        const auto [facePoint, faceDirection] = faceLine(first, group[i].outgoing);
+        if (auto cap = capAtLine(group[i], facePoint, faceDirection)) {
+            caps.of(group[i]) = *cap;
+        }
+    }
+}
+
+// Step 2: caps, square by default, adjusted at join points and T-junctions.
+WallCaps wallCaps(const std::vector<std::vector<WallEnd>>& groups, const std::vector<WallAxis>& axes,
+                  const std::vector<Wall>& walls, const FootprintReport& report) {
+    WallCaps caps{std::vector<Cap>(walls.size()), std::vector<Cap>(walls.size())};
     for (const auto& group : groups) {
         for (const WallEnd& end : group) {
-            capOf(end) = squareCap(end);
+            caps.of(end) = squareCap(end);
         }
     }
     for (std::vector<WallEnd> group : groups) {
         if (group.size() == 1) {
-            // A free end: a T-junction when it lies in (or within 1 mm of) another wall.
-            const WallEnd& end = group.front();
-            std::optional<std::size_t> host;
-            double hostDistance = INFINITY;
-            for (std::size_t other = 0; other < walls.size(); ++other) {
-                const WallAxis& axis = axes[other];
-                if (other == end.wall || !axis.usable) {
-                    continue;
-                }
-                const Vec2 relative = end.point - axis.start;
-                const double along = dot(relative, axis.direction);
-                const double across = std::abs(cross(axis.direction, relative));
-                if (along >= -kJoinTolerance && along <= axis.length + kJoinTolerance &&
-                    across <= axis.halfThickness + kJoinTolerance && across < hostDistance &&
-                    std::abs(cross(axis.direction, end.outgoing)) >= kButtMinSine) {
-                    host = other;
-                    hostDistance = across;
-                }
-            }
-            if (host) {
-                // Stop at the host's face on the side the wall's body comes from.
-                const auto [facePoint, faceDirection] = faceLine(wallEnd(axes, *host, false), end.outgoing);
-                if (auto cap = capAtLine(end, facePoint, faceDirection)) {
-                    capOf(end) = *cap;
-                }
-            }
+            capFreeEnd(group.front(), axes, caps);
             continue;
         }
+        // Counter-clockwise by direction, as the miters go around the point.
         std::sort(group.begin(), group.end(), [](const WallEnd& a, const WallEnd& b) {
             const double angleA = std::atan2(a.outgoing.y, a.outgoing.x);
             const double angleB = std::atan2(b.outgoing.y, b.outgoing.x);
             return angleA != angleB ? angleA < angleB : a.id() < b.id();
         });
         if (group.size() == 2) {
-            const Wall& wallA = walls[group[0].wall];
-            const Wall& wallB = walls[group[1].wall];
-            const WallJoin joinA = group[0].atEnd ? wallA.joinAtEnd : wallA.joinAtStart;
-            const WallJoin joinB = group[1].atEnd ? wallB.joinAtEnd : wallB.joinAtStart;
-            std::optional<std::size_t> runner;
-            if ((joinA == WallJoin::Through && joinB != WallJoin::Through) ||
-                (joinB == WallJoin::Butt && joinA != WallJoin::Butt)) {
-                runner = 0;
-            } else if ((joinB == WallJoin::Through && joinA != WallJoin::Through) ||
-                       (joinA == WallJoin::Butt && joinB != WallJoin::Butt)) {
-                runner = 1;
-            }
-            if (runner) {
-                const WallEnd& run = group[*runner];
-                const WallEnd& stop = group[1 - *runner];
-                if (throughJoin(run, stop, capOf(run), capOf(stop))) {
-                    continue;
-                }
-                report(Severity::Info, "wall-join-mitered", run.wall,
-                       "walls '" + walls[run.wall].id + "' and '" + walls[stop.wall].id +
-                           "' meet too flat for one to run through; they are mitered instead",
-                       "");
-            }
-            std::vector<Cap*> caps{&capOf(group[0]), &capOf(group[1])};
-            miterAround(group, caps);
-            continue;
-        }
-        // Three or more walls: look for a straight pair that runs through.
-        std::optional<std::pair<std::size_t, std::size_t>> straight;
-        double best = kStraightCosine;
-        for (std::size_t i = 0; i < group.size(); ++i) {
-            for (std::size_t j = i + 1; j < group.size(); ++j) {
-                const double opposite = -dot(group[i].outgoing, group[j].outgoing);
-                if (opposite > best && std::abs(group[i].halfThickness - group[j].halfThickness) < 1e-9) {
-                    best = opposite;
-                    straight = {i, j};
-                }
-            }
-        }
-        if (!straight) {
-            std::vector<Cap*> caps;
-            for (const WallEnd& end : group) {
-                caps.push_back(&capOf(end));
-            }
-            miterAround(group, caps);
-            continue;
-        }
-        const WallEnd& first = group[straight->first];
-        const WallEnd& second = group[straight->second];
-        const GapCorner firstLeft = gapCorner(first, second);
-        const GapCorner secondLeft = gapCorner(second, first);
-        capOf(first) = {firstLeft.kind == GapCorner::Kind::Shared ? firstLeft.shared : first.leftLinePoint(),
-                        secondLeft.kind == GapCorner::Kind::Shared ? secondLeft.shared : first.rightLinePoint()};
-        capOf(second) = {secondLeft.kind == GapCorner::Kind::Shared ? secondLeft.shared : second.leftLinePoint(),
-                         firstLeft.kind == GapCorner::Kind::Shared ? firstLeft.shared : second.rightLinePoint()};
-        for (std::size_t i = 0; i < group.size(); ++i) {
-            if (i == straight->first || i == straight->second) {
-                continue;
-            }
-            const auto [facePoint, faceDirection] = faceLine(first, group[i].outgoing);
-            if (auto cap = capAtLine(group[i], facePoint, faceDirection)) {
-                capOf(group[i]) = *cap;
-            }
+            capPair(group, walls, caps, report);
+        } else {
+            capCrossing(group, caps);
         }
     }
+    return caps;
+}
 
-    // 3. Outlines; a join that gives a broken outline falls back to the plain quad.
+// Step 3: outlines; a join that gives a broken outline falls back to the plain quad.
+std::vector<Ring> wallOutlines(const std::vector<WallAxis>& axes, const WallCaps& caps, const std::vector<Wall>& walls,
+                               const FootprintReport& report) {
     std::vector<Ring> outlines(walls.size());
     for (std::size_t i = 0; i < walls.size(); ++i) {
         if (!axes[i].usable) {
             continue;
         }
-        Assembled joined = assemble(startCaps[i], endCaps[i]);
+        Assembled joined = assemble(caps.start[i], caps.end[i]);
         if (!joined.valid) {
             report(Severity::Warning, "wall-join-failed", i,
                    "the joins of wall '" + walls[i].id + "' give no simple outline; it is drawn square-ended and trimmed against earlier walls",
@@ -534,8 +595,13 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
         }
         outlines[i] = std::move(joined.outline);
     }
+    return outlines;
+}
 
-    // 4. Residual overlaps: subtract the earlier walls' footprints from each wall, in wall order.
+// Step 4: residual overlaps (X crossings, collinear overlaps, acute corners of short walls):
+// each wall loses what the earlier walls' final footprints cover, in wall order.
+std::vector<std::vector<Ring>> withoutOverlaps(const std::vector<Ring>& outlines, const std::vector<WallAxis>& axes,
+                                               const std::vector<Wall>& walls, const FootprintReport& report) {
     std::vector<std::vector<Ring>> pieces(walls.size());
     std::vector<Box> boxes;
     std::vector<Ring> placed;
@@ -557,9 +623,7 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
         }
         FootprintRemainder remainder = subtractFromFootprint(outlines[i], clips, axes[i].direction);
         std::vector<Ring> wallPieces = std::move(remainder.pieces);
-        const std::size_t slivers = remainder.slivers;
-        const std::size_t broken = remainder.broken;
-        if (broken > 0) {
+        if (remainder.broken > 0) {
             report(Severity::Warning, "wall-piece-invalid", i,
                    "part of the footprint of wall '" + walls[i].id + "' could not be made a simple polygon and is left out of the 3D model",
                    "check the walls overlapping it for points a fraction of a millimetre apart");
@@ -570,7 +634,7 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
                    "delete the duplicate wall");
             continue;
         }
-        if (slivers > 0) {
+        if (remainder.slivers > 0) {
             report(Severity::Info, "wall-sliver-dropped", i,
                    "slivers of wall '" + walls[i].id + "' left after subtracting earlier walls (under 0.01 mm²) are left out",
                    "");
@@ -581,7 +645,15 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
         }
         pieces[i] = std::move(wallPieces);
     }
+    return pieces;
+}
 
+// Step 5: the footprints, each piece with its wall's height (the floor's when it has none or a
+// bad one).
+std::vector<WallFootprint> footprintsWithHeights(const Floor& floor, std::vector<std::vector<Ring>> pieces,
+                                                 const FootprintReport& report) {
+    std::vector<WallFootprint> footprints;
+    const std::vector<Wall>& walls = floor.walls;
     const double topDefault = floor.height;
     for (std::size_t i = 0; i < walls.size(); ++i) {
         if (pieces[i].empty()) {
@@ -595,9 +667,28 @@ FloorFootprints computeWallFootprints(const Floor& floor, const std::string& flo
             top = topDefault;
         }
         for (Ring& ring : pieces[i]) {
-            result.walls.push_back({walls[i].id, i, std::move(ring), 0.0, top});
+            footprints.push_back({walls[i].id, i, std::move(ring), 0.0, top});
         }
     }
+    return footprints;
+}
+
+}  // namespace
+
+FloorFootprints computeWallFootprints(const Floor& floor, const std::string& floorPointer) {
+    FloorFootprints result;
+    result.floorId = floor.id;
+    const std::vector<Wall>& walls = floor.walls;
+    const FootprintReport report(walls, floorPointer, result.diagnostics);
+    // Join points first: every later step looks at the walls meeting there.
+    std::vector<WallAxis> axes = wallAxes(walls, report);
+    JoinPoints joins = joinPoints(axes);
+    snapToJoinPoints(axes, joins, walls, report);
+    const std::vector<std::vector<WallEnd>> groups = joinGroups(axes, joins);
+    // The joins shape the ends; only what they leave overlapping goes to the exact Booleans.
+    const WallCaps caps = wallCaps(groups, axes, walls, report);
+    const std::vector<Ring> outlines = wallOutlines(axes, caps, walls, report);
+    result.walls = footprintsWithHeights(floor, withoutOverlaps(outlines, axes, walls, report), report);
     return result;
 }
 

@@ -233,28 +233,35 @@ std::vector<Vec2> conformRing(const Polygon& ring, const std::vector<const Verte
     return result;
 }
 
-}  // namespace
+// The steps of computeWalkableSurface, in the order it runs them.
 
-WalkableSurface computeWalkableSurface(const Building& building, const BuildingGeometry& geometry,
-                                       const WalkableSurfaceOptions& options, const WorkProgress& progress) {
-    WalkableSurface surface;
-    auto& diagnostics = surface.diagnostics;
-    const double r = std::isfinite(options.clearance) ? std::max(0.0, options.clearance) : 0.0;
-    const double headroom = std::isfinite(options.headroom) ? std::max(0.0, options.headroom) : 0.0;
+// The clearance and headroom as used: not negative, 0 when not finite.
+struct SurfaceLimits {
+    double clearance = 0.0;
+    double headroom = 0.0;
+    double minDoorWidth = 0.0;
+};
 
-    auto floorIndex = [&](const std::string& id) -> std::optional<std::size_t> {
-        for (std::size_t i = 0; i < building.floors.size(); ++i)
-            if (building.floors[i].id == id) return i;
-        return std::nullopt;
-    };
+SurfaceLimits surfaceLimits(const WalkableSurfaceOptions& options) {
+    return {std::isfinite(options.clearance) ? std::max(0.0, options.clearance) : 0.0,
+            std::isfinite(options.headroom) ? std::max(0.0, options.headroom) : 0.0, options.minDoorWidth};
+}
 
-    // Stairs first: every floor needs their footprints.
+std::optional<std::size_t> floorIndexOf(const Building& building, const std::string& id) {
+    for (std::size_t i = 0; i < building.floors.size(); ++i)
+        if (building.floors[i].id == id) return i;
+    return std::nullopt;
+}
+
+// Step 1: the quads of every stair, ramp and escalator, checked. A stair with an unknown floor
+// or a folded quad is left out; one whose ends miss its floors' heights is kept with a warning.
+std::vector<StairWork> stairShapes(const Building& building, std::vector<Diagnostic>& diagnostics) {
     std::vector<StairWork> stairs;
     for (std::size_t s = 0; s < building.stairs.size(); ++s) {
         const Stair& stair = building.stairs[s];
         const std::string pointer = "/stairs/" + std::to_string(s);
-        const auto lower = floorIndex(stair.lowerFloor);
-        const auto upper = floorIndex(stair.upperFloor);
+        const auto lower = floorIndexOf(building, stair.lowerFloor);
+        const auto upper = floorIndexOf(building, stair.upperFloor);
         if (!lower || !upper) {
             diagnostics.push_back({Severity::Error, "stair-unknown-floor", stair.id, pointer, 0, 0,
                                    "stair '" + stair.id + "' refers to a floor that does not exist; it is left out",
@@ -282,265 +289,380 @@ WalkableSurface computeWalkableSurface(const Building& building, const BuildingG
             }
         if (!work.quads.empty()) stairs.push_back(std::move(work));
     }
+    return stairs;
+}
 
-    std::vector<FloorWork> floors(building.floors.size());
-    for (std::size_t fi = 0; fi < building.floors.size(); ++fi) {
-        const Floor& floor = building.floors[fi];
-        const std::string floorPointer = "/floors/" + std::to_string(fi);
-        FloorWork& work = floors[fi];
-        // The floors take all but the last 5 % (stair ends, shared boundaries).
-        const double floorCount = static_cast<double>(building.floors.size());
-        const WorkProgress floorProgress = progress.part(0.95 * static_cast<double>(fi) / floorCount,
-                                                         0.95 * static_cast<double>(fi + 1) / floorCount);
+// The floor's slab: its add polygons minus its remove polygons.
+struct Slab {
+    PolygonSet area;
+    std::vector<std::pair<const FloorPolygon*, Polygon>> addPolygons;  // in file order: each becomes ground regions
+};
 
-        // Slab: add polygons minus remove polygons.
-        std::vector<Polygon> adds, removes, outdoorAdds;
-        std::vector<std::pair<const FloorPolygon*, Polygon>> addPolygons;
-        for (std::size_t p = 0; p < floor.polygons.size(); ++p) {
-            const FloorPolygon& polygon = floor.polygons[p];
-            auto exact = makePolygon(polygon.points);
-            if (!exact) {
-                diagnostics.push_back({Severity::Warning, "polygon-degenerate", polygon.id, floorPointer + "/polygons/" + std::to_string(p), 0, 0,
-                                       "floor polygon '" + polygon.id + "' is not a simple polygon with an area; it is left out of the walkable surface",
-                                       "remove self-intersections and repeated points"});
-                continue;
-            }
-            if (polygon.role == PolygonRole::Add) {
-                adds.push_back(*exact);
-                addPolygons.emplace_back(&polygon, *exact);
-            } else {
-                removes.push_back(*exact);
-            }
+Slab floorSlab(const Floor& floor, const std::string& floorPointer, std::vector<Diagnostic>& diagnostics) {
+    Slab slab;
+    std::vector<Polygon> adds, removes;
+    for (std::size_t p = 0; p < floor.polygons.size(); ++p) {
+        const FloorPolygon& polygon = floor.polygons[p];
+        auto exact = makePolygon(polygon.points);
+        if (!exact) {
+            diagnostics.push_back({Severity::Warning, "polygon-degenerate", polygon.id, floorPointer + "/polygons/" + std::to_string(p), 0, 0,
+                                   "floor polygon '" + polygon.id + "' is not a simple polygon with an area; it is left out of the walkable surface",
+                                   "remove self-intersections and repeated points"});
+            continue;
         }
-        PolygonSet slab = joined(adds);
-        if (!removes.empty()) slab.difference(joined(removes));
-
-        // Obstacles: walls (joined footprints), non-walkable rooms, elevator shafts.
-        const FloorFootprints& footprints = floorFootprints(geometry, building, fi);
-        std::vector<std::pair<std::size_t, Polygon>> wallPolygons;
-        for (const WallFootprint& footprint : footprints.walls)
-            if (auto exact = makePolygon(footprint.outline)) wallPolygons.emplace_back(footprint.wallIndex, *exact);
-        std::vector<Polygon> obstacleList, roomObstacles, shafts, servedShafts;
-        std::vector<const Elevator*> servedElevators;
-        for (const auto& [index, polygon] : wallPolygons) obstacleList.push_back(polygon);
-        for (std::size_t ri = 0; ri < floor.rooms.size(); ++ri) {
-            const Room& room = floor.rooms[ri];
-            if (room.walkable) continue;
-            if (auto exact = makePolygon(room.points)) {
-                obstacleList.push_back(*exact);
-                roomObstacles.push_back(*exact);
-            } else {
-                diagnostics.push_back({Severity::Warning, "room-degenerate", room.id, floorPointer + "/rooms/" + std::to_string(ri), 0, 0,
-                                       "non-walkable room '" + room.id + "' is not a simple polygon; it does not block the walkable surface",
-                                       "remove self-intersections and repeated points"});
-            }
+        if (polygon.role == PolygonRole::Add) {
+            adds.push_back(*exact);
+            slab.addPolygons.emplace_back(&polygon, *exact);
+        } else {
+            removes.push_back(*exact);
         }
-        for (std::size_t ei = 0; ei < building.elevators.size(); ++ei) {
-            const Elevator& elevator = building.elevators[ei];
-            if (!shaftPasses(building, elevator, floor)) continue;
-            auto exact = makePolygon(elevator.shaft);
-            if (!exact) {
-                if (servesFloor(elevator, floor))
-                    diagnostics.push_back({Severity::Warning, "elevator-shaft-degenerate", elevator.id, "/elevators/" + std::to_string(ei), 0, 0,
-                                           "elevator '" + elevator.id + "' has no simple shaft polygon; it is left out",
-                                           "draw the shaft as a simple polygon"});
-                continue;
-            }
-            shafts.push_back(*exact);
-            // A served shaft is walkable ground (its cabin), so it must not erode the floor
-            // around it: drawn without walls, the cabin would be cut off by the clearance.
-            if (servesFloor(elevator, floor)) {
-                servedShafts.push_back(*exact);
-                servedElevators.push_back(&elevator);
-            } else {
-                obstacleList.push_back(*exact);
-            }
-        }
-        const PolygonSet obstacles = joined(obstacleList);
-        const PolygonSet shaftSet = joined(shafts);
-
-        // Stair footprints: the lower floor gives its whole area to the stair; any other floor
-        // loses the part within `headroom` of the stair's height.
-        std::vector<Polygon> stairCuts;
-        for (const StairWork& stair : stairs) {
-            for (const detail::StairQuadShape& quad : stair.quads) {
-                if (stair.lowerFloor == fi) {
-                    stairCuts.push_back(quadPolygon(quad));
-                    continue;
-                }
-                if (auto band = bandPolygon(quad, floor.elevation - headroom, floor.elevation + headroom)) {
-                    stairCuts.push_back(*band);
-                    PolygonSet covered = slab;
-                    covered.intersection(*band);
-                    const bool above = stair.upperFloor != fi && quad.corners[0].z > floor.elevation;
-                    if (stair.upperFloor != fi && area(covered) > kMinRegionArea)
-                        diagnostics.push_back({Severity::Info, above ? "floor-under-stair" : "stair-under-slab", stair.stair->id,
-                                               "/stairs/" + std::to_string(stair.index), 0, 0,
-                                               "floor '" + floor.id + "' is less than the headroom " + (above ? "below" : "above") +
-                                                   " stair '" + stair.stair->id + "'; that part of the floor is not walkable",
-                                               above ? "" : "cut the stairwell out of the floor with a remove polygon"});
-                }
-            }
-        }
-        const PolygonSet stairCut = joined(stairCuts);
-
-        // Free space, with the stair openings and served shafts filled so that they do not erode
-        // the floor; the cabins are taken out again after erosion and become their own regions.
-        PolygonSet fill = slab;
-        if (!stairCuts.empty()) fill.join(stairCut);
-        const PolygonSet servedShaftSet = joined(servedShafts);
-        if (!servedShafts.empty()) fill.join(servedShaftSet);
-        PolygonSet free = fill;
-        if (!obstacleList.empty()) free.difference(obstacles);
-        PolygonSet eroded = erode(free, r);
-        if (!servedShafts.empty()) eroded.difference(servedShaftSet);
-        floorProgress.checkpoint(0.3);
-
-        // Door openings.
-        std::vector<Polygon> otherWallsBuffer;
-        PolygonSet doorsSoFar;
-        std::vector<ExactRegion> doorRegions;
-        PolygonSet doorReach = slab;
-        if (!servedShafts.empty()) doorReach.join(servedShaftSet);
-        PolygonSet erodedPlusElevators = eroded;
-        if (!servedShafts.empty()) erodedPlusElevators.join(servedShaftSet);
-        for (std::size_t wi = 0; wi < floor.walls.size(); ++wi) {
-            floorProgress.checkpoint(0.3 + 0.5 * static_cast<double>(wi) / static_cast<double>(floor.walls.size()));
-            const Wall& wall = floor.walls[wi];
-            const double wallLength = distance(wall.start, wall.end);
-            if (wall.doors.empty() || !isFinite(wall.start) || !isFinite(wall.end) || wallLength < 1e-6) continue;
-            const Vec2 along = (wall.end - wall.start) * (1.0 / wallLength);
-            const Vec2 across = perpendicularLeft(along);
-            const double half = std::max(0.0, wall.thickness) / 2.0;
-            // Only obstacles near this wall can cut its doors.
-            const double reachOut = half + r + kDoorOverlap + 1e-3;
-            const CGAL::Bbox_2 near(std::min(wall.start.x, wall.end.x) - reachOut, std::min(wall.start.y, wall.end.y) - reachOut,
-                                    std::max(wall.start.x, wall.end.x) + reachOut, std::max(wall.start.y, wall.end.y) + reachOut);
-            std::vector<Polygon> blockers;
-            for (const Polygon& room : roomObstacles)
-                if (CGAL::do_overlap(room.bbox(), near)) blockers.push_back(room);
-            for (const auto& [index, polygon] : wallPolygons)
-                if (index != wi && CGAL::do_overlap(polygon.bbox(), near)) blockers.push_back(polygon);
-            const PolygonSet blockerSet = joined(blockers);
-            // Crop the floor-wide sets to the wall's neighbourhood once: the per-door Booleans
-            // then cost as much as the door, not as much as the floor.
-            Polygon window;
-            for (Vec2 p : {Vec2{near.xmin(), near.ymin()}, Vec2{near.xmax(), near.ymin()}, Vec2{near.xmax(), near.ymax()},
-                           Vec2{near.xmin(), near.ymax()}})
-                window.push_back(Point(p.x, p.y));
-            PolygonSet localEroded = eroded;
-            localEroded.intersection(window);
-            PolygonSet localReach = doorReach;
-            localReach.intersection(window);
-            PolygonSet localWalkable = erodedPlusElevators;
-            localWalkable.intersection(window);
-            for (std::size_t di = 0; di < wall.doors.size(); ++di) {
-                const Door& door = wall.doors[di];
-                const std::string pointer = floorPointer + "/walls/" + std::to_string(wi) + "/doors/" + std::to_string(di);
-                if (!std::isfinite(door.width) || !std::isfinite(door.offset)) continue;
-                if (door.width < options.minDoorWidth) {
-                    diagnostics.push_back({Severity::Warning, "door-too-narrow", door.id, pointer, 0, 0,
-                                           "door '" + door.id + "' is " + std::to_string(door.width) + " m wide, less than " +
-                                               std::to_string(options.minDoorWidth) + " m; it stays closed in the walkable surface",
-                                           "widen the door or lower minDoorWidth"});
-                    continue;
-                }
-                const double from = std::clamp(door.offset, 0.0, wallLength);
-                const double to = std::clamp(door.offset + door.width, 0.0, wallLength);
-                if (to - from < options.minDoorWidth) {
-                    diagnostics.push_back({Severity::Warning, "door-outside-wall", door.id, pointer, 0, 0,
-                                           "door '" + door.id + "' lies (partly) beyond the end of wall '" + wall.id + "'; too little of it is left to pass",
-                                           "move the door inside the wall"});
-                    continue;
-                }
-                PolygonSet opening(rectangle(wall.start, along, across, from, to, half + r + kDoorOverlap));
-                opening.intersection(localReach);
-                if (!blockers.empty()) opening.difference(blockerSet);
-                if (!shafts.empty()) opening.difference(shaftSet);
-                if (!stairCuts.empty()) opening.difference(stairCut);
-                opening.difference(doorsSoFar);
-                // The eroded floor keeps what it has: the opening only fills the gap through the
-                // wall, so both share their boundary exactly (no centimetre steps to mesh).
-                opening.difference(localEroded);
-                // Which sides reach walkable ground?
-                int sidesOpen = 0, sidesOutside = 0;
-                for (double side : {-1.0, 1.0}) {
-                    const Vec2 shifted = wall.start + across * (side * (half + (r + kDoorOverlap) / 2.0));
-                    Polygon strip = rectangle(shifted, along, across, from, to, (r + kDoorOverlap) / 2.0);
-                    PolygonSet reach = localWalkable;
-                    reach.intersection(strip);
-                    PolygonSet onSlab = localReach;
-                    onSlab.intersection(strip);
-                    if (area(reach) > 1e-6) ++sidesOpen;
-                    else if (area(onSlab) < 1e-6) ++sidesOutside;
-                }
-                if (sidesOpen < 2) {
-                    const bool outside = sidesOpen == 1 && sidesOutside == 1;
-                    diagnostics.push_back({outside ? Severity::Info : Severity::Warning, outside ? "door-leads-outside" : "door-blocked",
-                                           door.id, pointer, 0, 0,
-                                           outside ? "door '" + door.id + "' leads off the floor polygons (an exit without an outdoor area)"
-                                                   : "door '" + door.id + "' does not join walkable ground on both sides after erosion",
-                                           outside ? "add an outdoor polygon in front of it if people walk there"
-                                                   : "move the door or the obstacle behind it"});
-                }
-                doorsSoFar.join(opening);
-                for (PolygonWH& piece : pieces(opening)) {
-                    SurfaceRegion region{floor.id, SurfaceClass::Door, door.id, {}, floor.elevation, std::nullopt};
-                    doorRegions.push_back({std::move(region), std::move(piece)});
-                }
-            }
-        }
-
-        // Floor and outdoor ground, one region per add polygon piece.
-        PolygonSet ground = eroded;
-        if (!stairCuts.empty()) ground.difference(stairCut);
-        PolygonSet claimed;
-        for (std::size_t ai = 0; ai < addPolygons.size(); ++ai) {
-            floorProgress.checkpoint(0.8 + 0.15 * static_cast<double>(ai) / static_cast<double>(addPolygons.size()));
-            const auto& [polygon, exact] = addPolygons[ai];
-            PolygonSet part = ground;
-            part.intersection(exact);
-            part.difference(claimed);
-            claimed.join(exact);
-            for (PolygonWH& piece : pieces(part)) {
-                SurfaceRegion region{floor.id, polygon->outdoor ? SurfaceClass::Outdoor : SurfaceClass::Floor, polygon->id, {},
-                                     floor.elevation, std::nullopt};
-                work.regions.push_back({std::move(region), std::move(piece)});
-            }
-        }
-        work.flatWalkable = ground;
-        work.flatWalkable.join(doorsSoFar);
-        for (ExactRegion& door : doorRegions) work.regions.push_back(std::move(door));
-
-        // Stairs, ramps and escalators whose lower floor this is.
-        for (const StairWork& stair : stairs) {
-            if (stair.lowerFloor != fi) continue;
-            for (const detail::StairQuadShape& quad : stair.quads) {
-                SurfaceClass surfaceClass = quad.sloped ? SurfaceClass::Stair : SurfaceClass::Landing;
-                if (stair.stair->kind == StairKind::Escalator) surfaceClass = SurfaceClass::Escalator;
-                else if (stair.stair->kind == StairKind::Ramp && quad.sloped) surfaceClass = SurfaceClass::Ramp;
-                SurfaceRegion region{floor.id, surfaceClass, stair.stair->id, {}, std::min(quad.corners[0].z, quad.corners[1].z),
-                                     std::nullopt};
-                if (quad.sloped) region.slope = quad.corners;
-                work.regions.push_back({std::move(region), PolygonWH(quadPolygon(quad))});
-            }
-        }
-
-        // Elevator cabins on the floors they serve.
-        for (std::size_t e = 0; e < servedElevators.size(); ++e) {
-            PolygonSet cabin(servedShafts[e]);
-            for (const auto& [index, polygon] : wallPolygons) cabin.difference(polygon);
-            if (!stairCuts.empty()) cabin.difference(stairCut);
-            work.flatWalkable.join(cabin);
-            for (PolygonWH& piece : pieces(cabin)) {
-                SurfaceRegion region{floor.id, SurfaceClass::Elevator, servedElevators[e]->id, {}, floor.elevation, std::nullopt};
-                work.regions.push_back({std::move(region), std::move(piece)});
-            }
-        }
-        floorProgress.checkpoint(1.0);
     }
+    slab.area = joined(adds);
+    if (!removes.empty()) slab.area.difference(joined(removes));
+    return slab;
+}
 
-    // Stair ends: do they touch their floors?
+// What stands on the floor: walls (their joined footprints), non-walkable rooms, elevator shafts.
+struct Obstacles {
+    std::vector<std::pair<std::size_t, Polygon>> walls;  // wall index, footprint piece
+    std::vector<Polygon> rooms;                          // the non-walkable rooms
+    std::vector<Polygon> shafts;                         // every shaft passing the floor
+    // Shafts of the elevators stopping here: their cabins are walkable, so they are no obstacle.
+    std::vector<Polygon> servedShafts;
+    std::vector<const Elevator*> servedElevators;  // by servedShafts
+    bool any = false;     // `blocking` is not empty
+    PolygonSet blocking;  // walls, rooms and the shafts not served
+    PolygonSet shaftSet;
+    PolygonSet servedShaftSet;
+};
+
+Obstacles floorObstacles(const Building& building, const Floor& floor, const std::string& floorPointer,
+                         const FloorFootprints& footprints, std::vector<Diagnostic>& diagnostics) {
+    Obstacles obstacles;
+    for (const WallFootprint& footprint : footprints.walls)
+        if (auto exact = makePolygon(footprint.outline)) obstacles.walls.emplace_back(footprint.wallIndex, *exact);
+    std::vector<Polygon> blocking;
+    for (const auto& [index, polygon] : obstacles.walls) blocking.push_back(polygon);
+    for (std::size_t ri = 0; ri < floor.rooms.size(); ++ri) {
+        const Room& room = floor.rooms[ri];
+        if (room.walkable) continue;
+        if (auto exact = makePolygon(room.points)) {
+            blocking.push_back(*exact);
+            obstacles.rooms.push_back(*exact);
+        } else {
+            diagnostics.push_back({Severity::Warning, "room-degenerate", room.id, floorPointer + "/rooms/" + std::to_string(ri), 0, 0,
+                                   "non-walkable room '" + room.id + "' is not a simple polygon; it does not block the walkable surface",
+                                   "remove self-intersections and repeated points"});
+        }
+    }
+    for (std::size_t ei = 0; ei < building.elevators.size(); ++ei) {
+        const Elevator& elevator = building.elevators[ei];
+        if (!shaftPasses(building, elevator, floor)) continue;
+        auto exact = makePolygon(elevator.shaft);
+        if (!exact) {
+            if (servesFloor(elevator, floor))
+                diagnostics.push_back({Severity::Warning, "elevator-shaft-degenerate", elevator.id, "/elevators/" + std::to_string(ei), 0, 0,
+                                       "elevator '" + elevator.id + "' has no simple shaft polygon; it is left out",
+                                       "draw the shaft as a simple polygon"});
+            continue;
+        }
+        obstacles.shafts.push_back(*exact);
+        // A served shaft is walkable ground (its cabin), so it must not erode the floor
+        // around it: drawn without walls, the cabin would be cut off by the clearance.
+        if (servesFloor(elevator, floor)) {
+            obstacles.servedShafts.push_back(*exact);
+            obstacles.servedElevators.push_back(&elevator);
+        } else {
+            blocking.push_back(*exact);
+        }
+    }
+    obstacles.any = !blocking.empty();
+    obstacles.blocking = joined(blocking);
+    obstacles.shaftSet = joined(obstacles.shafts);
+    obstacles.servedShaftSet = joined(obstacles.servedShafts);
+    return obstacles;
+}
+
+// Stair footprints on a floor: the lower floor gives its whole area to the stair; any other
+// floor loses the part within `headroom` of the stair's height.
+struct StairCuts {
+    std::vector<Polygon> polygons;
+    PolygonSet set;
+};
+
+StairCuts stairCuts(const Floor& floor, std::size_t fi, const std::vector<StairWork>& stairs, const PolygonSet& slab,
+                    double headroom, std::vector<Diagnostic>& diagnostics) {
+    StairCuts cuts;
+    for (const StairWork& stair : stairs) {
+        for (const detail::StairQuadShape& quad : stair.quads) {
+            if (stair.lowerFloor == fi) {
+                cuts.polygons.push_back(quadPolygon(quad));
+                continue;
+            }
+            if (auto band = bandPolygon(quad, floor.elevation - headroom, floor.elevation + headroom)) {
+                cuts.polygons.push_back(*band);
+                PolygonSet covered = slab;
+                covered.intersection(*band);
+                const bool above = stair.upperFloor != fi && quad.corners[0].z > floor.elevation;
+                if (stair.upperFloor != fi && area(covered) > kMinRegionArea)
+                    diagnostics.push_back({Severity::Info, above ? "floor-under-stair" : "stair-under-slab", stair.stair->id,
+                                           "/stairs/" + std::to_string(stair.index), 0, 0,
+                                           "floor '" + floor.id + "' is less than the headroom " + (above ? "below" : "above") +
+                                               " stair '" + stair.stair->id + "'; that part of the floor is not walkable",
+                                           above ? "" : "cut the stairwell out of the floor with a remove polygon"});
+            }
+        }
+    }
+    cuts.set = joined(cuts.polygons);
+    return cuts;
+}
+
+// The free space eroded by the clearance. Stair openings and served shafts are filled first so
+// that they do not erode the floor around them; the cabins are taken out again after erosion
+// and become their own regions.
+PolygonSet erodedFloor(const PolygonSet& slab, const Obstacles& obstacles, const StairCuts& cuts, double clearance) {
+    PolygonSet fill = slab;
+    if (!cuts.polygons.empty()) fill.join(cuts.set);
+    if (!obstacles.servedShafts.empty()) fill.join(obstacles.servedShaftSet);
+    PolygonSet free = fill;
+    if (obstacles.any) free.difference(obstacles.blocking);
+    PolygonSet eroded = erode(free, clearance);
+    if (!obstacles.servedShafts.empty()) eroded.difference(obstacles.servedShaftSet);
+    return eroded;
+}
+
+// The floor-wide sets door openings are cut from.
+struct DoorGround {
+    const PolygonSet& eroded;
+    PolygonSet reach;     // the slab and the served shafts: an opening stays on them
+    PolygonSet walkable;  // the eroded floor and the served shafts: what a door's sides must reach
+};
+
+DoorGround doorGround(const PolygonSet& slab, const PolygonSet& eroded, const Obstacles& obstacles) {
+    DoorGround ground{eroded, slab, eroded};
+    if (!obstacles.servedShafts.empty()) ground.reach.join(obstacles.servedShaftSet);
+    if (!obstacles.servedShafts.empty()) ground.walkable.join(obstacles.servedShaftSet);
+    return ground;
+}
+
+// One wall with doors: its frame, the obstacles near it, and the door ground cropped to its
+// neighbourhood, so that the per-door Booleans cost as much as the door, not as the floor.
+struct WallSurroundings {
+    const Wall* wall = nullptr;
+    std::size_t index = 0;
+    double length = 0.0;
+    Vec2 along;
+    Vec2 across;
+    double half = 0.0;  // half the wall's thickness
+    std::vector<Polygon> blockers;
+    PolygonSet blockerSet;
+    PolygonSet eroded;
+    PolygonSet reach;
+    PolygonSet walkable;
+};
+
+// Nothing when the wall has no doors or no usable axis.
+std::optional<WallSurroundings> wallSurroundings(const Floor& floor, std::size_t wi, const Obstacles& obstacles,
+                                                 const DoorGround& ground, double clearance) {
+    const Wall& wall = floor.walls[wi];
+    const double wallLength = distance(wall.start, wall.end);
+    if (wall.doors.empty() || !isFinite(wall.start) || !isFinite(wall.end) || wallLength < 1e-6) return std::nullopt;
+    WallSurroundings s;
+    s.wall = &wall;
+    s.index = wi;
+    s.length = wallLength;
+    s.along = (wall.end - wall.start) * (1.0 / wallLength);
+    s.across = perpendicularLeft(s.along);
+    s.half = std::max(0.0, wall.thickness) / 2.0;
+    // Only obstacles near this wall can cut its doors.
+    const double reachOut = s.half + clearance + kDoorOverlap + 1e-3;
+    const CGAL::Bbox_2 near(std::min(wall.start.x, wall.end.x) - reachOut, std::min(wall.start.y, wall.end.y) - reachOut,
+                            std::max(wall.start.x, wall.end.x) + reachOut, std::max(wall.start.y, wall.end.y) + reachOut);
+    for (const Polygon& room : obstacles.rooms)
+        if (CGAL::do_overlap(room.bbox(), near)) s.blockers.push_back(room);
+    for (const auto& [index, polygon] : obstacles.walls)
+        if (index != wi && CGAL::do_overlap(polygon.bbox(), near)) s.blockers.push_back(polygon);
+    s.blockerSet = joined(s.blockers);
+    Polygon window;
+    for (Vec2 p : {Vec2{near.xmin(), near.ymin()}, Vec2{near.xmax(), near.ymin()}, Vec2{near.xmax(), near.ymax()},
+                   Vec2{near.xmin(), near.ymax()}})
+        window.push_back(Point(p.x, p.y));
+    s.eroded = ground.eroded;
+    s.eroded.intersection(window);
+    s.reach = ground.reach;
+    s.reach.intersection(window);
+    s.walkable = ground.walkable;
+    s.walkable.intersection(window);
+    return s;
+}
+
+// The door regions of a floor and their union.
+struct DoorOpenings {
+    PolygonSet area;
+    std::vector<ExactRegion> regions;
+};
+
+// One door's opening through its wall, added to `doors`; a door too narrow or beyond its wall
+// stays closed, one that reaches walkable ground on fewer than two sides is reported.
+void openDoor(const Floor& floor, const WallSurroundings& wall, const Door& door, const std::string& pointer,
+              const Obstacles& obstacles, const StairCuts& cuts, const SurfaceLimits& limits, DoorOpenings& doors,
+              std::vector<Diagnostic>& diagnostics) {
+    const double r = limits.clearance;
+    if (!std::isfinite(door.width) || !std::isfinite(door.offset)) return;
+    if (door.width < limits.minDoorWidth) {
+        diagnostics.push_back({Severity::Warning, "door-too-narrow", door.id, pointer, 0, 0,
+                               "door '" + door.id + "' is " + std::to_string(door.width) + " m wide, less than " +
+                                   std::to_string(limits.minDoorWidth) + " m; it stays closed in the walkable surface",
+                               "widen the door or lower minDoorWidth"});
+        return;
+    }
+    const double from = std::clamp(door.offset, 0.0, wall.length);
+    const double to = std::clamp(door.offset + door.width, 0.0, wall.length);
+    if (to - from < limits.minDoorWidth) {
+        diagnostics.push_back({Severity::Warning, "door-outside-wall", door.id, pointer, 0, 0,
+                               "door '" + door.id + "' lies (partly) beyond the end of wall '" + wall.wall->id + "'; too little of it is left to pass",
+                               "move the door inside the wall"});
+        return;
+    }
+    const Vec2 start = wall.wall->start;
+    PolygonSet opening(rectangle(start, wall.along, wall.across, from, to, wall.half + r + kDoorOverlap));
+    opening.intersection(wall.reach);
+    if (!wall.blockers.empty()) opening.difference(wall.blockerSet);
+    if (!obstacles.shafts.empty()) opening.difference(obstacles.shaftSet);
+    if (!cuts.polygons.empty()) opening.difference(cuts.set);
+    opening.difference(doors.area);
+    // The eroded floor keeps what it has: the opening only fills the gap through the wall, so
+    // both share their boundary exactly (no centimetre steps to mesh).
+    opening.difference(wall.eroded);
+    // Which sides reach walkable ground?
+    int sidesOpen = 0, sidesOutside = 0;
+    for (double side : {-1.0, 1.0}) {
+        const Vec2 shifted = start + wall.across * (side * (wall.half + (r + kDoorOverlap) / 2.0));
+        Polygon strip = rectangle(shifted, wall.along, wall.across, from, to, (r + kDoorOverlap) / 2.0);
+        PolygonSet reach = wall.walkable;
+        reach.intersection(strip);
+        PolygonSet onSlab = wall.reach;
+        onSlab.intersection(strip);
+        if (area(reach) > 1e-6) ++sidesOpen;
+        else if (area(onSlab) < 1e-6) ++sidesOutside;
+    }
+    if (sidesOpen < 2) {
+        const bool outside = sidesOpen == 1 && sidesOutside == 1;
+        diagnostics.push_back({outside ? Severity::Info : Severity::Warning, outside ? "door-leads-outside" : "door-blocked",
+                               door.id, pointer, 0, 0,
+                               outside ? "door '" + door.id + "' leads off the floor polygons (an exit without an outdoor area)"
+                                       : "door '" + door.id + "' does not join walkable ground on both sides after erosion",
+                               outside ? "add an outdoor polygon in front of it if people walk there"
+                                       : "move the door or the obstacle behind it"});
+    }
+    doors.area.join(opening);
+    for (PolygonWH& piece : pieces(opening)) {
+        SurfaceRegion region{floor.id, SurfaceClass::Door, door.id, {}, floor.elevation, std::nullopt};
+        doors.regions.push_back({std::move(region), std::move(piece)});
+    }
+}
+
+// Every door of the floor, in wall order: earlier doors keep what they took.
+DoorOpenings doorOpenings(const Floor& floor, const std::string& floorPointer, const DoorGround& ground,
+                          const Obstacles& obstacles, const StairCuts& cuts, const SurfaceLimits& limits,
+                          const WorkProgress& progress, std::vector<Diagnostic>& diagnostics) {
+    DoorOpenings doors;
+    for (std::size_t wi = 0; wi < floor.walls.size(); ++wi) {
+        progress.checkpoint(static_cast<double>(wi) / static_cast<double>(floor.walls.size()));
+        const std::optional<WallSurroundings> wall = wallSurroundings(floor, wi, obstacles, ground, limits.clearance);
+        if (!wall) continue;
+        for (std::size_t di = 0; di < wall->wall->doors.size(); ++di)
+            openDoor(floor, *wall, wall->wall->doors[di],
+                     floorPointer + "/walls/" + std::to_string(wi) + "/doors/" + std::to_string(di), obstacles, cuts, limits,
+                     doors, diagnostics);
+    }
+    return doors;
+}
+
+// Floor and outdoor ground, one region per piece of each add polygon (an earlier polygon keeps
+// what it shares with a later one). Returns the ground they were cut from.
+PolygonSet groundRegions(const Floor& floor, const Slab& slab, const PolygonSet& eroded, const StairCuts& cuts,
+                         const WorkProgress& progress, std::vector<ExactRegion>& regions) {
+    PolygonSet ground = eroded;
+    if (!cuts.polygons.empty()) ground.difference(cuts.set);
+    PolygonSet claimed;
+    for (std::size_t ai = 0; ai < slab.addPolygons.size(); ++ai) {
+        progress.checkpoint(static_cast<double>(ai) / static_cast<double>(slab.addPolygons.size()));
+        const auto& [polygon, exact] = slab.addPolygons[ai];
+        PolygonSet part = ground;
+        part.intersection(exact);
+        part.difference(claimed);
+        claimed.join(exact);
+        for (PolygonWH& piece : pieces(part)) {
+            SurfaceRegion region{floor.id, polygon->outdoor ? SurfaceClass::Outdoor : SurfaceClass::Floor, polygon->id, {},
+                                 floor.elevation, std::nullopt};
+            regions.push_back({std::move(region), std::move(piece)});
+        }
+    }
+    return ground;
+}
+
+// The quads of the stairs, ramps and escalators whose lower floor this is, one region each.
+void stairRegions(const Floor& floor, std::size_t fi, const std::vector<StairWork>& stairs, std::vector<ExactRegion>& regions) {
+    for (const StairWork& stair : stairs) {
+        if (stair.lowerFloor != fi) continue;
+        for (const detail::StairQuadShape& quad : stair.quads) {
+            SurfaceClass surfaceClass = quad.sloped ? SurfaceClass::Stair : SurfaceClass::Landing;
+            if (stair.stair->kind == StairKind::Escalator) surfaceClass = SurfaceClass::Escalator;
+            else if (stair.stair->kind == StairKind::Ramp && quad.sloped) surfaceClass = SurfaceClass::Ramp;
+            SurfaceRegion region{floor.id, surfaceClass, stair.stair->id, {}, std::min(quad.corners[0].z, quad.corners[1].z),
+                                 std::nullopt};
+            if (quad.sloped) region.slope = quad.corners;
+            regions.push_back({std::move(region), PolygonWH(quadPolygon(quad))});
+        }
+    }
+}
+
+// The cabins of the elevators serving the floor: their shafts without walls and stairs.
+void cabinRegions(const Floor& floor, const Obstacles& obstacles, const StairCuts& cuts, FloorWork& work) {
+    for (std::size_t e = 0; e < obstacles.servedElevators.size(); ++e) {
+        PolygonSet cabin(obstacles.servedShafts[e]);
+        for (const auto& [index, polygon] : obstacles.walls) cabin.difference(polygon);
+        if (!cuts.polygons.empty()) cabin.difference(cuts.set);
+        work.flatWalkable.join(cabin);
+        for (PolygonWH& piece : pieces(cabin)) {
+            SurfaceRegion region{floor.id, SurfaceClass::Elevator, obstacles.servedElevators[e]->id, {}, floor.elevation,
+                                 std::nullopt};
+            work.regions.push_back({std::move(region), std::move(piece)});
+        }
+    }
+}
+
+// Step 2, per floor: its regions in their order (floor and outdoor ground, doors, stairs,
+// cabins) and the flat ground a stair end must touch.
+FloorWork floorSurface(const Building& building, std::size_t fi, const FloorFootprints& footprints,
+                       const std::vector<StairWork>& stairs, const SurfaceLimits& limits, const WorkProgress& progress,
+                       std::vector<Diagnostic>& diagnostics) {
+    const Floor& floor = building.floors[fi];
+    const std::string floorPointer = "/floors/" + std::to_string(fi);
+    const Slab slab = floorSlab(floor, floorPointer, diagnostics);
+    const Obstacles obstacles = floorObstacles(building, floor, floorPointer, footprints, diagnostics);
+    const StairCuts cuts = stairCuts(floor, fi, stairs, slab.area, limits.headroom, diagnostics);
+    const PolygonSet eroded = erodedFloor(slab.area, obstacles, cuts, limits.clearance);
+    progress.checkpoint(0.3);
+    // Doors bridge the gap the erosion left in their walls.
+    DoorOpenings doors = doorOpenings(floor, floorPointer, doorGround(slab.area, eroded, obstacles), obstacles, cuts, limits,
+                                      progress.part(0.3, 0.8), diagnostics);
+    FloorWork work;
+    work.flatWalkable = groundRegions(floor, slab, eroded, cuts, progress.part(0.8, 0.95), work.regions);
+    work.flatWalkable.join(doors.area);
+    for (ExactRegion& door : doors.regions) work.regions.push_back(std::move(door));
+    stairRegions(floor, fi, stairs, work.regions);
+    cabinRegions(floor, obstacles, cuts, work);
+    progress.checkpoint(1.0);
+    return work;
+}
+
+// Step 3: where each stair end meets its floor, and whether walkable ground of that floor
+// touches it there (a probe 2 cm deep beyond the end).
+std::vector<SurfaceJoint> stairJoints(const Building& building, const std::vector<StairWork>& stairs,
+                                      const std::vector<FloorWork>& floors, std::vector<Diagnostic>& diagnostics) {
+    std::vector<SurfaceJoint> joints;
     for (const StairWork& stair : stairs) {
         const detail::StairQuadShape& first = stair.quads.front();
         const detail::StairQuadShape& last = stair.quads.back();
@@ -563,7 +685,7 @@ WalkableSurface computeWalkableSurface(const Building& building, const BuildingG
             PolygonSet touch = floors[end.floor].flatWalkable;
             touch.intersection(probe);
             const bool connected = std::abs(end.z - floor.elevation) <= kStairHeightTolerance && area(touch) > 1e-6;
-            surface.joints.push_back({stair.stair->id, floor.id, end.a, end.b, end.z, connected});
+            joints.push_back({stair.stair->id, floor.id, end.a, end.b, end.z, connected});
             if (!connected)
                 diagnostics.push_back({Severity::Warning, "stair-end-unconnected", stair.stair->id, "/stairs/" + std::to_string(stair.index), 0, 0,
                                        "the " + std::string(end.floor == stair.lowerFloor ? "lower" : "upper") + " end of stair '" +
@@ -571,8 +693,14 @@ WalkableSurface computeWalkableSurface(const Building& building, const BuildingG
                                        "move the stair end onto the floor, out of walls and obstacles"});
         }
     }
-    // Shared boundaries get the same vertices on both sides: within a floor, and between a
-    // stair (kept with its lower floor) and its upper floor.
+    return joints;
+}
+
+// Step 4: the regions as doubles, in floor order, with shared boundaries carrying the same
+// vertices on both sides: within a floor, and between a stair (kept with its lower floor) and
+// its upper floor.
+std::vector<SurfaceRegion> conformedRegions(const std::vector<FloorWork>& floors, const std::vector<StairWork>& stairs,
+                                            const WorkProgress& progress) {
     std::vector<std::vector<const ExactRegion*>> poolMembers(floors.size());
     std::vector<std::optional<std::size_t>> arrivesAt;  // per region, flattened in floor order
     for (std::size_t fi = 0; fi < floors.size(); ++fi)
@@ -589,10 +717,11 @@ WalkableSurface computeWalkableSurface(const Building& building, const BuildingG
         }
     std::vector<VertexPool> pools;
     for (const auto& members : poolMembers) pools.push_back(makePool(members));
+    std::vector<SurfaceRegion> regions;
     std::size_t flat = 0;
     for (std::size_t fi = 0; fi < floors.size(); ++fi) {
-        progress.checkpoint(0.95 + 0.05 * static_cast<double>(fi) / static_cast<double>(floors.size()));
-        for (ExactRegion& exact : floors[fi].regions) {
+        progress.checkpoint(static_cast<double>(fi) / static_cast<double>(floors.size()));
+        for (const ExactRegion& exact : floors[fi].regions) {
             std::vector<const VertexPool*> use{&pools[fi]};
             if (arrivesAt[flat]) use.push_back(&pools[*arrivesAt[flat]]);
             ++flat;
@@ -600,9 +729,31 @@ WalkableSurface computeWalkableSurface(const Building& building, const BuildingG
             region.area.outer = conformRing(exact.shape.outer_boundary(), use);
             for (auto h = exact.shape.holes_begin(); h != exact.shape.holes_end(); ++h)
                 region.area.holes.push_back(conformRing(*h, use));
-            surface.regions.push_back(std::move(region));
+            regions.push_back(std::move(region));
         }
     }
+    return regions;
+}
+
+}  // namespace
+
+WalkableSurface computeWalkableSurface(const Building& building, const BuildingGeometry& geometry,
+                                       const WalkableSurfaceOptions& options, const WorkProgress& progress) {
+    WalkableSurface surface;
+    const SurfaceLimits limits = surfaceLimits(options);
+    // Stairs first: every floor needs their footprints.
+    const std::vector<StairWork> stairs = stairShapes(building, surface.diagnostics);
+    // The floors take all but the last 5 % of the work (stair ends, shared boundaries).
+    std::vector<FloorWork> floors;
+    const double floorCount = static_cast<double>(building.floors.size());
+    for (std::size_t fi = 0; fi < building.floors.size(); ++fi)
+        floors.push_back(floorSurface(building, fi, floorFootprints(geometry, building, fi), stairs, limits,
+                                      progress.part(0.95 * static_cast<double>(fi) / floorCount,
+                                                    0.95 * static_cast<double>(fi + 1) / floorCount),
+                                      surface.diagnostics));
+    // Only now can a stair end see the floor ground it should meet.
+    surface.joints = stairJoints(building, stairs, floors, surface.diagnostics);
+    surface.regions = conformedRegions(floors, stairs, progress.part(0.95, 1.0));
     return surface;
 }
 
