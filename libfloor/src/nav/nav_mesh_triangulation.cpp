@@ -278,6 +278,19 @@ NavMesh buildNavMesh(const Building& building, const WalkableSurface& surface, c
     if (!std::isfinite(options.shapeBound) || options.shapeBound <= 0.0 || options.shapeBound > 0.125) options.shapeBound = 0.125;
 
     for (const Floor& floor : building.floors) mesh.floorIds.push_back(floor.id);
+    // Regions name their floor by id: two floors of one id would put both floors' regions into
+    // one triangulation, overlapping, which CGAL's mesher does not survive.
+    for (std::size_t i = 0; i < building.floors.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (building.floors[i].id == building.floors[j].id) {
+                mesh.diagnostics.push_back({Severity::Error, "navmesh-duplicate-floor", building.floors[i].id,
+                                            "/floors/" + std::to_string(i), 0, 0,
+                                            "floors " + std::to_string(j) + " and " + std::to_string(i) + " are both called '" +
+                                                building.floors[i].id + "'; no navigation mesh is built",
+                                            "Give every floor its own id (validate reports it as duplicate-id)."});
+                mesh.floorIds.clear();
+                return mesh;
+            }
     auto floorIndex = [&](const std::string& id) -> std::optional<std::size_t> {
         for (std::size_t i = 0; i < mesh.floorIds.size(); ++i)
             if (mesh.floorIds[i] == id) return i;

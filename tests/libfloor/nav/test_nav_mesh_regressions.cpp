@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Inputs that once crashed the navigation mesh's refinement (tests/data/regressions/README.md).
+#include <libfloor/nav/nav_grid.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
+#include <libfloor/nav/nav_mesh_svg.hpp>
 #include <libfloor/validate/validate.hpp>
 
 #include "nav_test_buildings.hpp"
@@ -62,6 +64,24 @@ TEST(NavMeshRegressions, StairStretchedAcrossTheFloorDoesNotCrashTheRefinement) 
     building.stairs[0].quads.back().end.y = 12000.0;
     // Float coordinates 12 km out are 1 mm apart: the area is only known to that.
     expectSoundMesh(building, 1e-3);
+}
+
+TEST(NavMeshRegressions, TwoFloorsOfOneIdAreRefusedNotMeshedIntoOneTriangulation) {
+    // `mapcompiler info --nav` of this corpus file crashed in CGAL's mesher: both floors' regions
+    // went into the first floor's triangulation, overlapping.
+    const Building building = test::loadSample("tests/data/errors/duplicate-id--two-floors-named-alike.floorplan.json");
+    ASSERT_EQ(building.floors.size(), 2u);
+    ASSERT_EQ(building.floors[0].id, building.floors[1].id);
+    const WalkableSurface surface = computeWalkableSurface(building);
+    const NavMesh mesh = buildNavMesh(building, surface);
+    ASSERT_EQ(mesh.diagnostics.size(), 1u);
+    EXPECT_EQ(mesh.diagnostics[0].code, "navmesh-duplicate-floor");
+    EXPECT_EQ(mesh.diagnostics[0].elementId, "f0");
+    EXPECT_EQ(mesh.diagnostics[0].pointer, "/floors/1");
+    EXPECT_TRUE(mesh.triangles.empty());
+    EXPECT_FALSE(renderNavMeshSvg(mesh, "f0").empty());
+    const NavGrid grid = buildNavGrid(building, surface);  // the grid keeps its floors apart by index
+    EXPECT_FALSE(hasErrors(grid.diagnostics));
 }
 
 }  // namespace
