@@ -11,6 +11,7 @@
 #include "output.hpp"
 
 #include <libfloor/io/atomic_file.hpp>
+#include <libfloor/validate/input_limits.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -59,6 +60,11 @@ public:
         const BuildingSummary summary = summarizeBuilding(building);
         std::optional<NavigationSummary> navigation;
         if (m_nav) {
+            // The navigation stages are the build's first ones: they refuse what the build refuses (docs/limits.md).
+            if (const std::vector<Diagnostic> refused = checkInputLimits(building); hasErrors(refused)) {
+                printDiagnostics(streams.err, refused, m_file);
+                return ExitCode::InvalidInput;
+            }
             navigation = summarizeNavigation(building, m_navigation);
             printDiagnostics(streams.err, navigation->diagnostics, m_file);
             for (const NavigationPicture& picture : navigation->pictures) {

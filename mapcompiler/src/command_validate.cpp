@@ -5,6 +5,7 @@
 #include "output.hpp"
 
 #include <libfloor/io/floorplan_json.hpp>
+#include <libfloor/validate/input_limits.hpp>
 #include <libfloor/validate/validate.hpp>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +29,11 @@ public:
         if (loaded.building) {
             std::vector<Diagnostic> found = validateBuilding(*loaded.building);
             diagnostics.insert(diagnostics.end(), found.begin(), found.end());
+            // What the build would refuse up front (docs/limits.md), counted only on a building without errors.
+            if (!hasErrors(found)) {
+                const std::vector<Diagnostic> limits = checkInputLimits(*loaded.building);
+                diagnostics.insert(diagnostics.end(), limits.begin(), limits.end());
+            }
         }
         const ExitCode code = exitCodeFor(diagnostics);
         // A document that could not be read at all is never valid, even without an error listed.

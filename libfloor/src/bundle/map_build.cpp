@@ -12,6 +12,7 @@
 #include <libfloor/nav/nav_grid_payload.hpp>
 #include <libfloor/nav/nav_mesh.hpp>
 #include <libfloor/nav/walkable_surface.hpp>
+#include <libfloor/validate/input_limits.hpp>
 #include <libfloor/validate/validate.hpp>
 #include <libfloor/wifi/model_kind.hpp>
 #include <libfloor/wifi/wifi_environment.hpp>
@@ -224,7 +225,12 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
     std::optional<StageClock> clock;
 
     const std::vector<BuildStage> stages{
-        {"validate", true, [&] { return !take(result.diagnostics, validateBuilding(building)); }},
+        {"validate", true,
+         [&] {
+             // The limits after the validator, so that they are only counted on a building that can be read through.
+             if (take(result.diagnostics, validateBuilding(building))) return false;
+             return !take(result.diagnostics, checkInputLimits(building, options.limits));
+         }},
         {"walkable-surface", true,
          [&] {
              surface = computeWalkableSurface(building, WalkableSurfaceOptions{.clearance = options.clearance}, clock->work());
@@ -267,6 +273,12 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
          }},
         {"wifi-predict", true,
          [&] {
+             // Refused before any of it is computed: the work and the block buffers grow with APs x points.
+             if (std::optional<Diagnostic> tooMany = checkPredictionLimit(building, models->models.size(), mesh->vertices.size(),
+                                                                           grid.vertices.size(), options.includeGrid, options.limits)) {
+                 result.diagnostics.push_back(std::move(*tooMany));
+                 return false;
+             }
              const ResidualKriging* kriging = correction ? &correction->kriging : nullptr;
              // The two point sets share the stage by their sizes.
              const WorkProgress predictProgress = clock->work();
@@ -329,7 +341,12 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
                  // The last share is the container's checksums and copy.
                  writeProgress.checkpoint(0.9 * static_cast<double>(result.chunks.size()) / chunkCount);
              }
-             result.bundle = writer.finish(bundleProducer());
+             std::vector<std::byte> bundle = writer.finish(bundleProducer());
+             if (std::optional<Diagnostic> tooLarge = checkBundleLimit(building, bundle.size(), options.includeGrid, options.limits)) {
+                 result.diagnostics.push_back(std::move(*tooLarge));
+                 return false;
+             }
+             result.bundle = std::move(bundle);
              return true;
          }},
     };

@@ -18,5 +18,6 @@ floor_component(validate
         check_radio.cpp
         check_measurements.cpp
         check_georeference.cpp
+        input_limits.cpp
     DEPENDS libfloor::model
     PRIVATE_DEPENDS CGAL::CGAL)

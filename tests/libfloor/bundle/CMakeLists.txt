@@ -2,7 +2,7 @@ floor_add_test(test_bundle
     SOURCES test_bundle_container.cpp
     LIBS libfloor::bundle libfloor::runtime libfloor::runtime_tools)
 floor_add_test(test_map_build
-    SOURCES test_map_build.cpp test_map_build_cancel.cpp test_map_build_empiric.cpp
+    SOURCES test_map_build.cpp test_map_build_cancel.cpp test_map_build_empiric.cpp test_map_build_limits.cpp
     LIBS libfloor::bundle libfloor::io libfloor::nav libfloor::wifi libfloor::generate libfloor::runtime libfloor::runtime_tools)
 floor_add_test(test_map_bundle_damage
     SOURCES test_map_bundle_damage.cpp

@@ -7,6 +7,7 @@ floor_add_test(test_validate
         test_validate_measurements.cpp
         test_validate_robustness.cpp
         test_validate_ranges.cpp
+        test_input_limits.cpp
     LIBS libfloor::validate)
 
 # The broken-file corpus goes through the reader first.

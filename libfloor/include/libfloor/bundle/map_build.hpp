@@ -14,6 +14,7 @@
 
 #include <libfloor/diagnostics.hpp>
 #include <libfloor/model/building.hpp>
+#include <libfloor/validate/input_limits.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -49,6 +50,9 @@ struct MapBuildOptions {
     std::size_t predictionBudgetBytes = 0;
     double predictionHeight = 1.2;      // metres above the walking surface (a phone in the hand)
     bool embedGlb = false;              // GLB3 chunk: the 3D building as binary glTF
+    // What the build refuses up front ("floor-too-many-segments", ...; docs/limits.md). Not stored
+    // in the bundle: the limits decide whether a bundle is made, never what is in it.
+    InputLimits limits;
 };
 
 // What one stage took, for the summary; not part of the bundle.
@@ -114,7 +118,7 @@ struct MapBuildProgress {
 using MapBuildProgressCallback = std::function<void(const MapBuildProgress&)>;
 
 // Never throws for bad input or options: they give error diagnostics ("build-option-invalid",
-// the validation codes, the navigation and Wi-Fi stages' codes).
+// the validation codes, the input limits' codes, the navigation and Wi-Fi stages' codes).
 // `stop` is checked before every stage, after its start is reported, so a progress callback may
 // request the stop and the stage it announced does not run; and at every intermediate report,
 // after it is made, so a stop ends a running stage at its next step (result.cancelled).
