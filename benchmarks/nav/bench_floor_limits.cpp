@@ -5,6 +5,7 @@
 //
 //   bench_floor_limits crossing N   N walls of 1-4 m at random (seeded) on a 30 x 15 m floor
 //   bench_floor_limits grid N       a 200 x 100 m office of 3 m rooms, wall lines cut into ~N pieces
+//   bench_floor_limits mixed N K    grid N, plus crossing K in its corner (both limits at once)
 //   bench_floor_limits outline N    a 100 m round floor polygon of N points, and one wall
 //   bench_floor_limits build FILE   the whole map build with every limit lifted: stage times,
 //                                   APs x prediction points, bundle bytes
@@ -95,6 +96,17 @@ libfloor::Building grid(std::size_t count) {
     return building;
 }
 
+libfloor::Building mixed(std::size_t count, std::size_t crossingCount) {
+    libfloor::Building building = grid(count - crossingCount);
+    building.id = "mixed";
+    libfloor::Floor& floor = building.floors[0];
+    for (libfloor::Wall& w : crossing(crossingCount).floors[0].walls) {
+        w.id = "c" + w.id;
+        floor.walls.push_back(std::move(w));
+    }
+    return building;
+}
+
 libfloor::Building outline(std::size_t count) {
     libfloor::Floor floor;
     floor.id = "F0";
@@ -177,12 +189,14 @@ void measureBuild(const std::string& file) {
     options.limits = {.maxSegmentsPerFloor = SIZE_MAX, .maxWallOverlapsPerFloor = SIZE_MAX, .maxPolygonPoints = SIZE_MAX,
                       .maxPredictionValues = SIZE_MAX, .maxBundleBytes = SIZE_MAX};
     GiveUp giveUp;
+    std::string stage;  // the one running when the stop came (a cancelled result has no timings)
     const auto t0 = Clock::now();
-    const libfloor::MapBuildResult result = libfloor::buildMapBundle(*loaded.building, options, {}, giveUp.token());
+    const libfloor::MapBuildResult result = libfloor::buildMapBundle(
+        *loaded.building, options, [&](const libfloor::MapBuildProgress& p) { if (!p.intermediate) stage = p.stage; }, giveUp.token());
     const double seconds = secondsSince(t0);
     if (result.cancelled) {
-        std::printf("%s: gave up after %.0f s in stage %s, peak RSS %.0f MiB\n", file.c_str(), seconds,
-                    result.timings.empty() ? "validate" : result.timings.back().stage.c_str(), libfloor::bench::peakResidentMiB());
+        std::printf("%s: gave up after %.0f s in stage %s, peak RSS %.0f MiB\n", file.c_str(), seconds, stage.c_str(),
+                    libfloor::bench::peakResidentMiB());
         return;
     }
     const libfloor::MapBuildCounts& c = result.counts;
@@ -200,6 +214,8 @@ int main(int argc, char** argv) {
         measure("crossing", crossing(std::stoul(argv[2])));
     } else if (argc == 3 && std::string(argv[1]) == "grid") {
         measure("grid", grid(std::stoul(argv[2])));
+    } else if (argc == 4 && std::string(argv[1]) == "mixed") {
+        measure("mixed", mixed(std::stoul(argv[2]), std::stoul(argv[3])));
     } else if (argc == 3 && std::string(argv[1]) == "build") {
         measureBuild(argv[2]);
     } else if (argc == 3 && std::string(argv[1]) == "outline") {

@@ -58,8 +58,9 @@ std::string missingReason(const Building& building, const WifiStageOptions& opti
     return "none given, and the building has no references or walks to fit one";
 }
 
-Diagnostic fallbackNote(const Building& building, const AccessPoint& ap, const AccessPointModel& model,
+Diagnostic fallbackNote(const Building& building, std::size_t apIndex, const AccessPointModel& model,
                         const WifiStageOptions& options, bool fitted) {
+    const AccessPoint& ap = building.accessPoints[apIndex];
     // Regional eld-empiric entries have no building-wide set: name the first floor's.
     const PropagationParams* params = model.everywhere ? &*model.everywhere : nullptr;
     for (std::size_t f = 0; params == nullptr && f < model.perFloor.size(); ++f)
@@ -68,7 +69,7 @@ Diagnostic fallbackNote(const Building& building, const AccessPoint& ap, const A
     d.severity = Severity::Info;
     d.code = "wifi-model-empiric";
     d.elementId = ap.id;
-    d.pointer = jsonPointerOf(building, ap.id);
+    d.pointer = "/accessPoints/" + std::to_string(apIndex);  // not jsonPointerOf: that walks every element, per AP
     d.message = "access point '" + ap.id + "' has no '" + std::string(toString(options.kind)) + "' model (" +
                 missingReason(building, options, fitted) + "); it is predicted with the empiric model '" +
                 std::string(toString(WifiModelKind::EmpiricLd)) + "' (P0 " + decibels(params->txPower) + " dBm, exponent " +
@@ -156,7 +157,7 @@ WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& en
             model = empiricModelOf(environment, source, i, diagnostics);
             if (model) {
                 diagnostics.clear();
-                result.diagnostics.push_back(fallbackNote(source, source.accessPoints[i], *model, options, result.fitted));
+                result.diagnostics.push_back(fallbackNote(source, i, *model, options, result.fitted));
                 ++result.empiricFallbacks;
             }
         }

@@ -68,7 +68,8 @@ std::optional<AccessPointModel> compileAccessPointModel(const WifiEnvironment& e
                                                         std::size_t accessPointIndex, WifiModelKind kind,
                                                         std::vector<Diagnostic>& diagnostics) {
     const AccessPoint& ap = building.accessPoints.at(accessPointIndex);
-    const std::string apPointer = jsonPointerOf(building, ap.id);
+    // From the index: jsonPointerOf walks every element, once per access point a quadratic cost.
+    const std::string apPointer = "/accessPoints/" + std::to_string(accessPointIndex);
     auto fail = [&](std::size_t entry, const std::string& message) {
         Diagnostic d;
         d.code = "wifi-model-unusable";

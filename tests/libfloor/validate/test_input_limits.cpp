@@ -176,14 +176,14 @@ TEST(InputLimits, PredictionsJustOverTheLimitAreRefusedWithTheOptionsThatLowerTh
     EXPECT_EQ(meshOnly->code, "build-too-many-predictions");
     EXPECT_EQ(meshOnly->elementId, "limits");
     EXPECT_EQ(meshOnly->pointer, "/accessPoints");
-    EXPECT_NE(meshOnly->message.find("1000 access points x 150001 mesh vertices = 150001000 values, more than the limit of 150000000"),
+    EXPECT_NE(meshOnly->message.find("1000 access points x 125001 mesh vertices = 125001000 values, more than the limit of 125000000"),
               std::string::npos)
         << meshOnly->message;
     EXPECT_EQ(meshOnly->hint.find("--no-grid"), std::string::npos) << meshOnly->hint;
     EXPECT_NE(meshOnly->hint.find("--prediction-budget"), std::string::npos) << meshOnly->hint;
     const std::optional<Diagnostic> withGrid = checkPredictionLimit(building, aps, vertices - 10, 11, true);
     ASSERT_TRUE(withGrid);
-    EXPECT_NE(withGrid->message.find("149990 mesh vertices + 11 grid vertices"), std::string::npos) << withGrid->message;
+    EXPECT_NE(withGrid->message.find("124990 mesh vertices + 11 grid vertices"), std::string::npos) << withGrid->message;
     EXPECT_NE(withGrid->hint.find("--no-grid"), std::string::npos) << withGrid->hint;
     EXPECT_FALSE(checkPredictionLimit(building, 0, SIZE_MAX, 0, false));
     EXPECT_TRUE(checkPredictionLimit(building, SIZE_MAX, SIZE_MAX, 0, false));  // the product does not fit: still refused

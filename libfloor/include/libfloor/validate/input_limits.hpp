@@ -30,7 +30,7 @@ struct InputLimits {
     // Points of one floor polygon, room or elevator shaft.
     std::size_t maxPolygonPoints = 10000;
     // Modelled access points times prediction points (mesh vertices, plus grid vertices with the grid).
-    std::size_t maxPredictionValues = 150'000'000;
+    std::size_t maxPredictionValues = 125'000'000;
     // The bundle file.
     std::size_t maxBundleBytes = std::size_t{1} << 30;
 };
