@@ -107,8 +107,8 @@ TEST(InputLimits, FloorJustOverTheOverlapLimitIsRefused) {
     EXPECT_EQ(d.code, "floor-too-many-wall-overlaps");
     EXPECT_EQ(d.elementId, "F0");
     EXPECT_EQ(d.pointer, "/floors/0");
-    EXPECT_NE(d.message.find("5001 pairs of its 10002 walls overlap"), std::string::npos) << d.message;
-    EXPECT_NE(d.message.find("limit of 5000"), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("4001 pairs of its 8002 walls overlap"), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("limit of 4000"), std::string::npos) << d.message;
 }
 
 TEST(InputLimits, FloorAtTheOverlapLimitIsAccepted) {

@@ -26,7 +26,7 @@ struct InputLimits {
     // Per floor: walls plus the edges of its floor polygons and rooms.
     std::size_t maxSegmentsPerFloor = 20000;
     // Per floor: pairs of walls whose footprints overlap, other than walls joined at an end.
-    std::size_t maxWallOverlapsPerFloor = 5000;
+    std::size_t maxWallOverlapsPerFloor = 4000;
     // Points of one floor polygon, room or elevator shaft.
     std::size_t maxPolygonPoints = 10000;
     // Modelled access points times prediction points (mesh vertices, plus grid vertices with the grid).
