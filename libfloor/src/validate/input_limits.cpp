@@ -161,7 +161,8 @@ std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLi
             checkPolygonPoints(diagnostics, floor.rooms[r].points, floor.rooms[r].id, "room " + quoted(floor.rooms[r].id),
                                pointer + "/rooms/" + std::to_string(r) + "/points", limits);
 
-        // The segment count comes first and is cheap; the overlaps are counted only on floors within it.
+        // Both counts, so that a floor of crossing walls hears about its overlaps too; the overlap count
+        // stops at its cap however many walls there are.
         const FloorSize size = countSegments(floor);
         if (size.segments() > limits.maxSegmentsPerFloor) {
             diagnostics.push_back(makeDiagnostic(
@@ -172,7 +173,6 @@ std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLi
                     " per floor (docs/limits.md).",
                 "Merge collinear wall pieces into one wall (a CAD import often splits each wall into many short lines), "
                 "leave out hatching and furniture layers, or split the floor into several floors."));
-            continue;
         }
         // Counted on to a multiple of the limit, so that the message can say how far beyond it the floor is.
         const std::size_t cap = kOverlapCountFactor * limits.maxWallOverlapsPerFloor;

@@ -115,6 +115,14 @@ TEST(InputLimits, FloorAtTheOverlapLimitIsAccepted) {
     EXPECT_TRUE(checkInputLimits(oneFloor(crosses(kLimits.maxWallOverlapsPerFloor))).empty());
 }
 
+TEST(InputLimits, FloorOverBothLimitsHearsOfBoth) {
+    const std::vector<Diagnostic> found = checkInputLimits(oneFloor(crosses(kLimits.maxSegmentsPerFloor / 2 + 1)));
+    ASSERT_EQ(found.size(), 2u) << listing(found);
+    EXPECT_EQ(found[0].code, "floor-too-many-segments");
+    EXPECT_EQ(found[1].code, "floor-too-many-wall-overlaps");
+    EXPECT_NE(found[1].message.find("10001 pairs of its 20002 walls overlap"), std::string::npos) << found[1].message;
+}
+
 TEST(InputLimits, JoinedWallsDoNotOverlapButATeeAndACopyDo) {
     Floor floor;
     // A room's four walls joined at their ends, and a wall split in two collinear pieces.
