@@ -157,7 +157,7 @@ void measure(const std::string& name, const libfloor::Building& building) {
         std::size_t largest = 0;
         for (const auto& p : floor.polygons) largest = std::max(largest, p.points.size());
         for (const auto& r : floor.rooms) largest = std::max(largest, r.points.size());
-        std::printf("%s floor %s: %zu segments (%zu walls, %zu polygon edges, %zu room edges), %zu wall overlaps, largest polygon %zu points; counted in %.3f s\n",
+        std::printf("%s floor %s: %zu segments (%zu walls, %zu polygon edges, %zu non-walkable room edges), %zu wall overlaps, largest polygon %zu points; counted in %.3f s\n",
                     name.c_str(), floor.id.c_str(), size.segments(), size.walls, size.polygonEdges, size.roomEdges, size.wallOverlaps,
                     largest, countSeconds);
     }

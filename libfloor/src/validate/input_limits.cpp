@@ -131,8 +131,11 @@ void checkPolygonPoints(std::vector<Diagnostic>& diagnostics, const std::vector<
 FloorSize countSegments(const Floor& floor) {
     FloorSize size;
     size.walls = floor.walls.size();
+    for (const Wall& wall : floor.walls) size.doors += wall.doors.size();
     for (const FloorPolygon& polygon : floor.polygons) size.polygonEdges += polygon.points.size();
-    for (const Room& room : floor.rooms) size.roomEdges += room.points.size();
+    // Walkable rooms are only labels to the walkable surface; the others are obstacles in it.
+    for (const Room& room : floor.rooms)
+        if (!room.walkable) size.roomEdges += room.points.size();
     return size;
 }
 
@@ -169,10 +172,18 @@ std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLi
                 Severity::Error, "floor-too-many-segments", floor.id, pointer,
                 owner + " has " + std::to_string(size.segments()) + " segments (" + std::to_string(size.walls) + " walls, " +
                     std::to_string(size.polygonEdges) + " floor polygon edges, " + std::to_string(size.roomEdges) +
-                    " room edges), more than the limit of " + std::to_string(limits.maxSegmentsPerFloor) +
+                    " non-walkable room edges), more than the limit of " + std::to_string(limits.maxSegmentsPerFloor) +
                     " per floor (docs/limits.md).",
                 "Merge collinear wall pieces into one wall (a CAD import often splits each wall into many short lines), "
                 "leave out hatching and furniture layers, or split the floor into several floors."));
+        }
+        if (size.doors > limits.maxDoorsPerFloor) {
+            diagnostics.push_back(makeDiagnostic(
+                Severity::Error, "floor-too-many-doors", floor.id, pointer,
+                owner + " has " + std::to_string(size.doors) + " doors, more than the limit of " +
+                    std::to_string(limits.maxDoorsPerFloor) + " per floor (docs/limits.md).",
+                "Split the floor into several floors (one per wing or building part), or leave out doors that are "
+                "never closed (an opening in a wall can be a gap between two walls instead)."));
         }
         // Counted on to a multiple of the limit, so that the message can say how far beyond it the floor is.
         const std::size_t cap = kOverlapCountFactor * limits.maxWallOverlapsPerFloor;

@@ -30,15 +30,15 @@ std::vector<std::string> stagesRun(const MapBuildResult& result) {
 MapBuildOptions withGrid(InputLimits limits) { return MapBuildOptions{.includeGrid = true, .limits = limits}; }
 
 TEST(MapBuildLimits, FloorOverTheSegmentLimitStopsInTheValidateStage) {
-    // Office F0: 17 walls, one 4-point outline, rooms with 52 edges.
-    const MapBuildResult refused = buildMapBundle(officeBuilding(), withGrid(InputLimits{.maxSegmentsPerFloor = 72}));
+    // Office F0: 17 walls, one 4-point outline, one non-walkable room of 4 points (the others are walkable).
+    const MapBuildResult refused = buildMapBundle(officeBuilding(), withGrid(InputLimits{.maxSegmentsPerFloor = 24}));
     EXPECT_FALSE(refused.ok);
     EXPECT_TRUE(refused.bundle.empty());
     const Diagnostic* d = errorOf(refused, "floor-too-many-segments");
     ASSERT_NE(d, nullptr);
     EXPECT_EQ(d->elementId, "F0");
     EXPECT_EQ(d->pointer, "/floors/0");
-    EXPECT_NE(d->message.find("73 segments (17 walls, 4 floor polygon edges, 52 room edges), more than the limit of 72"),
+    EXPECT_NE(d->message.find("25 segments (17 walls, 4 floor polygon edges, 4 non-walkable room edges), more than the limit of 24"),
               std::string::npos)
         << d->message;
     EXPECT_EQ(stagesRun(refused), std::vector<std::string>{"validate"});

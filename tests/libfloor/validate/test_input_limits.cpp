@@ -75,7 +75,7 @@ TEST(InputLimits, FloorJustOverTheSegmentLimitIsRefused) {
     EXPECT_EQ(d.code, "floor-too-many-segments");
     EXPECT_EQ(d.elementId, "F0");
     EXPECT_EQ(d.pointer, "/floors/0");
-    EXPECT_NE(d.message.find("20001 segments (20001 walls, 0 floor polygon edges, 0 room edges)"), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("20001 segments (20001 walls, 0 floor polygon edges, 0 non-walkable room edges)"), std::string::npos) << d.message;
     EXPECT_NE(d.message.find("limit of 20000"), std::string::npos) << d.message;
     EXPECT_FALSE(d.hint.empty());
 }
@@ -87,12 +87,13 @@ TEST(InputLimits, FloorAtTheSegmentLimitIsAccepted) {
 TEST(InputLimits, RoomAndPolygonEdgesCountAsSegments) {
     Floor floor = separateWalls(kLimits.maxSegmentsPerFloor - 10);
     floor.polygons.push_back(FloorPolygon{.id = "outline", .points = {{-1, -1}, {300, -1}, {300, 300}, {-1, 300}}});
-    floor.rooms.push_back(Room{.id = "room", .points = {{-1, -1}, {2, -1}, {2, 2}, {-1, 2}}});
+    floor.rooms.push_back(Room{.id = "room", .points = {{-1, -1}, {2, -1}, {2, 2}, {-1, 2}}, .walkable = false});
+    floor.rooms.push_back(Room{.id = "hall", .points = {{10, 10}, {20, 10}, {20, 20}, {10, 20}}});  // walkable: a label only
     EXPECT_TRUE(checkInputLimits(oneFloor(floor)).empty());
-    floor.rooms.push_back(Room{.id = "room-2", .points = {{5, 5}, {6, 5}, {6, 6}}});
+    floor.rooms.push_back(Room{.id = "room-2", .points = {{5, 5}, {6, 5}, {6, 6}}, .walkable = false});
     const std::vector<Diagnostic> found = checkInputLimits(oneFloor(floor));
     ASSERT_EQ(found.size(), 1u) << listing(found);
-    EXPECT_NE(found[0].message.find("20001 segments (19990 walls, 4 floor polygon edges, 7 room edges)"), std::string::npos)
+    EXPECT_NE(found[0].message.find("20001 segments (19990 walls, 4 floor polygon edges, 7 non-walkable room edges)"), std::string::npos)
         << found[0].message;
 }
 
@@ -121,6 +122,20 @@ TEST(InputLimits, FloorOverBothLimitsHearsOfBoth) {
     EXPECT_EQ(found[0].code, "floor-too-many-segments");
     EXPECT_EQ(found[1].code, "floor-too-many-wall-overlaps");
     EXPECT_NE(found[1].message.find("10001 pairs of its 20002 walls overlap"), std::string::npos) << found[1].message;
+}
+
+TEST(InputLimits, FloorJustOverTheDoorLimitIsRefused) {
+    Floor floor = separateWalls(10);
+    for (std::size_t d = 0; d < kLimits.maxDoorsPerFloor; ++d)
+        floor.walls[d % 10].doors.push_back(Door{.id = "d" + std::to_string(d), .offset = 0.0, .width = 0.01});
+    EXPECT_TRUE(checkInputLimits(oneFloor(floor)).empty());
+    floor.walls[3].doors.push_back(Door{.id = "one-more", .offset = 0.0, .width = 0.01});
+    const std::vector<Diagnostic> found = checkInputLimits(oneFloor(floor));
+    ASSERT_EQ(found.size(), 1u) << listing(found);
+    EXPECT_EQ(found[0].code, "floor-too-many-doors");
+    EXPECT_EQ(found[0].elementId, "F0");
+    EXPECT_EQ(found[0].pointer, "/floors/0");
+    EXPECT_NE(found[0].message.find("floor 'F0' has 801 doors, more than the limit of 800"), std::string::npos) << found[0].message;
 }
 
 TEST(InputLimits, JoinedWallsDoNotOverlapButATeeAndACopyDo) {

@@ -23,10 +23,13 @@
 namespace libfloor {
 
 struct InputLimits {
-    // Per floor: walls plus the edges of its floor polygons and rooms.
+    // Per floor: walls plus the edges of its floor polygons and non-walkable rooms (the obstacles).
     std::size_t maxSegmentsPerFloor = 20000;
     // Per floor: pairs of walls whose footprints overlap, other than walls joined at an end.
     std::size_t maxWallOverlapsPerFloor = 4000;
+    // Per floor: doors. The walkable surface cuts each door's opening against those before it on
+    // the floor, so the time grows with the square of this count.
+    std::size_t maxDoorsPerFloor = 800;
     // Points of one floor polygon, room or elevator shaft.
     std::size_t maxPolygonPoints = 10000;
     // Modelled access points times prediction points (mesh vertices, plus grid vertices with the grid).
@@ -39,7 +42,8 @@ struct InputLimits {
 struct FloorSize {
     std::size_t walls = 0;
     std::size_t polygonEdges = 0;  // of its floor polygons
-    std::size_t roomEdges = 0;
+    std::size_t roomEdges = 0;     // of its non-walkable rooms
+    std::size_t doors = 0;
     std::size_t wallOverlaps = 0;  // counted up to `overlapCountCap`, then it stops
     std::size_t segments() const { return walls + polygonEdges + roomEdges; }
 };
@@ -49,7 +53,8 @@ struct FloorSize {
 // passes `overlapCountCap`, so even a floor of walls all on top of each other is counted quickly.
 FloorSize measureFloor(const Floor& floor, std::size_t overlapCountCap);
 
-// Errors "floor-too-many-segments", "floor-too-many-wall-overlaps" and "polygon-too-many-points";
+// Errors "floor-too-many-segments", "floor-too-many-wall-overlaps", "floor-too-many-doors" and
+// "polygon-too-many-points";
 // empty when the building is within the limits. Points that are not finite are skipped (the
 // validator reports them).
 std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLimits& limits = {});
