@@ -61,7 +61,7 @@ public:
         std::optional<NavigationSummary> navigation;
         if (m_nav) {
             // The navigation stages are the build's first ones: they refuse what the build refuses (docs/limits.md).
-            if (const std::vector<Diagnostic> refused = checkInputLimits(building); hasErrors(refused)) {
+            if (const std::vector<Diagnostic> refused = checkInputLimits(building, {}, m_navigation.mesh.maxEdgeLength); hasErrors(refused)) {
                 printDiagnostics(streams.err, refused, m_file);
                 return ExitCode::InvalidInput;
             }

@@ -229,7 +229,7 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
          [&] {
              // The limits after the validator, so that they are only counted on a building that can be read through.
              if (take(result.diagnostics, validateBuilding(building))) return false;
-             return !take(result.diagnostics, checkInputLimits(building, options.limits));
+             return !take(result.diagnostics, checkInputLimits(building, options.limits, options.maxEdgeLength));
          }},
         {"walkable-surface", true,
          [&] {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/validate/input_limits.hpp>
 
+#include "diagnostic_sink.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -151,7 +153,30 @@ FloorSize measureFloor(const Floor& floor, std::size_t overlapCountCap) {
     return size;
 }
 
-std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLimits& limits) {
+namespace {
+
+// The summed area of the add polygons; polygons with a point that is not finite are the validator's.
+double addArea(const Floor& floor) {
+    double total = 0.0;
+    for (const FloorPolygon& polygon : floor.polygons) {
+        if (polygon.role != PolygonRole::Add) continue;
+        double twice = 0.0;
+        bool finite = true;
+        for (std::size_t i = 0; i < polygon.points.size(); ++i) {
+            const Vec2 a = polygon.points[i], b = polygon.points[(i + 1) % polygon.points.size()];
+            finite = finite && isFinite(a);
+            twice += a.x * b.y - b.x * a.y;
+        }
+        if (finite && std::isfinite(twice)) total += std::fabs(twice) / 2.0;
+    }
+    return total;
+}
+
+std::string wholeNumber(double value) { return std::to_string(static_cast<long long>(std::llround(std::min(value, 9e18)))); }
+
+}  // namespace
+
+std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLimits& limits, double maxEdgeLength) {
     std::vector<Diagnostic> diagnostics;
     for (std::size_t f = 0; f < building.floors.size(); ++f) {
         const Floor& floor = building.floors[f];
@@ -176,6 +201,16 @@ std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLi
                     " per floor (docs/limits.md).",
                 "Merge collinear wall pieces into one wall (a CAD import often splits each wall into many short lines), "
                 "leave out hatching and furniture layers, or split the floor into several floors."));
+        }
+        const double area = addArea(floor);
+        const double allowed = limits.maxFloorArea * (maxEdgeLength / 2.0) * (maxEdgeLength / 2.0);
+        if (area > allowed) {
+            diagnostics.push_back(makeDiagnostic(
+                Severity::Error, "floor-too-large", floor.id, pointer + "/polygons",
+                owner + " covers " + wholeNumber(area) + " m² (its add polygons), more than the limit of " + wholeNumber(allowed) +
+                    " m² at a longest mesh edge of " + validation::formatMetres(maxEdgeLength) + " (docs/limits.md).",
+                "Check the unit (millimetres read as metres make a floor a million times larger), split the floor, or "
+                "build with a longer --max-edge: the limit grows with its square."));
         }
         if (size.doors > limits.maxDoorsPerFloor) {
             diagnostics.push_back(makeDiagnostic(

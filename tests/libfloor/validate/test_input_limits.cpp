@@ -138,6 +138,25 @@ TEST(InputLimits, FloorJustOverTheDoorLimitIsRefused) {
     EXPECT_NE(found[0].message.find("floor 'F0' has 801 doors, more than the limit of 800"), std::string::npos) << found[0].message;
 }
 
+TEST(InputLimits, FloorJustOverTheAreaLimitIsRefusedAndALongerEdgeAllowsMore) {
+    Floor floor;
+    floor.polygons.push_back(FloorPolygon{.id = "outline", .points = {{0, 0}, {500, 0}, {500, 500}, {0, 500}}});
+    floor.polygons.push_back(FloorPolygon{.id = "shaft", .role = PolygonRole::Remove, .points = {{1, 1}, {2, 1}, {2, 2}}});
+    EXPECT_TRUE(checkInputLimits(oneFloor(floor)).empty());  // 250 000 m², the limit
+    floor.polygons.push_back(FloorPolygon{.id = "terrace", .points = {{600, 0}, {601, 0}, {601, 1}}});
+    const std::vector<Diagnostic> found = checkInputLimits(oneFloor(floor));
+    ASSERT_EQ(found.size(), 1u) << listing(found);
+    EXPECT_EQ(found[0].code, "floor-too-large");
+    EXPECT_EQ(found[0].elementId, "F0");
+    EXPECT_EQ(found[0].pointer, "/floors/0/polygons");
+    EXPECT_NE(found[0].message.find("floor 'F0' covers 250001 m² (its add polygons), more than the limit of 250000 m² at a longest mesh edge of 2 m"),
+              std::string::npos)
+        << found[0].message;
+    EXPECT_TRUE(checkInputLimits(oneFloor(floor), kLimits, 2.01).empty());
+    floor.polygons[0].points = {{0, 0}, {50000, 0}, {50000, 50000}, {0, 50000}};  // 50 km square: millimetres read as metres
+    EXPECT_EQ(checkInputLimits(oneFloor(floor), kLimits, 100.0).size(), 1u);
+}
+
 TEST(InputLimits, JoinedWallsDoNotOverlapButATeeAndACopyDo) {
     Floor floor;
     // A room's four walls joined at their ends, and a wall split in two collinear pieces.

@@ -30,6 +30,10 @@ struct InputLimits {
     // Per floor: doors. The walkable surface cuts each door's opening against those before it on
     // the floor, so the time grows with the square of this count.
     std::size_t maxDoorsPerFloor = 800;
+    // Per floor: the area of its add polygons (summed), in m², at the mesh's default longest edge of
+    // 2 m. The navigation mesh has about 0.6 vertices per m² there, and 4/e² at a longest edge of
+    // e metres, so the build allows this times (e/2)².
+    double maxFloorArea = 250000.0;
     // Points of one floor polygon, room or elevator shaft.
     std::size_t maxPolygonPoints = 10000;
     // Modelled access points times prediction points (mesh vertices, plus grid vertices with the grid).
@@ -53,11 +57,13 @@ struct FloorSize {
 // passes `overlapCountCap`, so even a floor of walls all on top of each other is counted quickly.
 FloorSize measureFloor(const Floor& floor, std::size_t overlapCountCap);
 
-// Errors "floor-too-many-segments", "floor-too-many-wall-overlaps", "floor-too-many-doors" and
-// "polygon-too-many-points";
+// Errors "floor-too-many-segments", "floor-too-many-wall-overlaps", "floor-too-many-doors",
+// "floor-too-large" and "polygon-too-many-points";
 // empty when the building is within the limits. Points that are not finite are skipped (the
 // validator reports them).
-std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLimits& limits = {});
+// `maxEdgeLength` is the build's longest mesh edge (MapBuildOptions::maxEdgeLength), which scales
+// the area limit; validate uses the build's default.
+std::vector<Diagnostic> checkInputLimits(const Building& building, const InputLimits& limits = {}, double maxEdgeLength = 2.0);
 
 // Error "build-too-many-predictions" when accessPoints × points exceeds the limit; `gridIncluded`
 // says whether the points include the navigation grid's, for the hint.
