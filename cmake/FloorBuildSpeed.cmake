@@ -26,7 +26,7 @@ endif()
 
 # Debug info without GCC's variable-tracking assignments, which cost a sixth of the compile of the
 # CGAL units (libfloor/src/nav/walkable_surface.cpp: 52.7 s of CPU with, 43.5 s without;
-# benchmarks/build/compile-units.sh). The code is the same, and the debug info keeps every type,
+# benchmarks/build_time/compile-units.sh). The code is the same, and the debug info keeps every type,
 # function and line; only where an optimized-out variable lives is known less often.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options($<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CONFIG:RelWithDebInfo>>:-fno-var-tracking-assignments>)
