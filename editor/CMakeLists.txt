@@ -30,8 +30,10 @@ add_library(floor_editor_core STATIC
     core/id_allocator.cpp
     core/ilc_site_import.cpp
     core/import_issues.cpp
+    core/proposed_devices.cpp
     core/recovery_store.cpp
     core/remove_elements_command.cpp
+    core/set_proposal_state_command.cpp
     core/wifi_model_text.cpp)
 target_include_directories(floor_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(floor_editor_core PUBLIC libfloor::core Qt6::Core Qt6::Gui)
@@ -57,6 +59,9 @@ add_library(floor_editor_gui STATIC
     gui/main_window_files.cpp
     gui/main_window_import.cpp
     gui/opening_tool.cpp
+    gui/plan_controller.cpp
+    gui/plan_dialog.cpp
+    gui/plan_panel.cpp
     gui/plan_label.cpp
     gui/point_tool.cpp
     gui/point_chain_tool.cpp

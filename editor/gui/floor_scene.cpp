@@ -42,6 +42,8 @@ constexpr int kRoomLabel = 0, kPoiLabel = 1, kAccessPointLabel = 2, kBeaconLabel
 constexpr double kSmallestLabelledMarkerPixels = 8.0;
 // Marker sizes (metres), shared by the marker drawing and the labels beside the markers.
 constexpr double kMarkerRadius = 0.25;
+// Proposed devices (deployment planning), as `mapcompiler plan --accuracy-svg` draws them.
+const QColor kProposedColour(212, 0, 212);
 constexpr double kAccessPointRadius = kMarkerRadius * 1.3, kBeaconRadius = kMarkerRadius * 1.2;
 
 constexpr int kSelectionRole = 1;  // marks the highlight items
@@ -389,9 +391,11 @@ void FloorScene::addElements() {
         }
         grow(addShape(*this, path, cosmetic(kindColour(ElementKind::Elevator), 1.5), QColor(90, 90, 90, 50), kStairZ, elevator.id));
     }
-    auto addPoint = [&](const std::string& id, const std::string& floorId, Vec2 at, ElementKind kind) {
+    // `proposed`: suggested by deployment planning and not yet installed, outlined in magenta.
+    auto addPoint = [&](const std::string& id, const std::string& floorId, Vec2 at, ElementKind kind, bool proposed = false) {
         if (floorId != m_floorId) return;
-        auto* marker = addShape(*this, markerPath(at, kind), cosmetic(Qt::white), kindColour(kind), kPointZ, id);
+        auto* marker = addShape(*this, markerPath(at, kind), proposed ? cosmetic(kProposedColour, 2.5) : cosmetic(Qt::white),
+                                kindColour(kind), kPointZ, id);
         grow(marker);
         m_markerRects.push_back(marker->path().boundingRect());  // without the pen, which counts as a metre
         // Radio transmitters carry their ids: the heatmap and the Wi-Fi diagnostics name them.
@@ -401,8 +405,9 @@ void FloorScene::addElements() {
             addLabel(QString::fromStdString(id), toScene(at), kindColour(kind).darker(150), kBeaconLabel, kBeaconRadius);
     };
     for (const AccessPoint& ap : building.accessPoints)
-        if (ap.position) addPoint(ap.id, ap.floor, xy(*ap.position), ElementKind::AccessPoint);
-    for (const Beacon& beacon : building.beacons) addPoint(beacon.id, beacon.floor, xy(beacon.position), ElementKind::Beacon);
+        if (ap.position) addPoint(ap.id, ap.floor, xy(*ap.position), ElementKind::AccessPoint, ap.proposed);
+    for (const Beacon& beacon : building.beacons)
+        addPoint(beacon.id, beacon.floor, xy(beacon.position), ElementKind::Beacon, beacon.proposed);
     for (const ReferenceMeasurement& ref : building.references) addPoint(ref.id, ref.floor, xy(ref.position), ElementKind::Reference);
     for (const ReferenceWalk& walk : building.walks)  // over walls and doors, under the point markers
         if (walk.floor == m_floorId)
@@ -469,6 +474,21 @@ void FloorScene::addOverlays() {
         QPainterPath path;
         path.addPolygon(m_route);
         m_overlayItems.push_back(addShape(*this, path, cosmetic(QColor(230, 0, 120), 4), Qt::NoBrush, kOverlayZ + 1, {}));
+    }
+    for (const ProposalMarker& marker : m_proposals) {
+        // Hollow and dashed: a place to put a device, not one that is there.
+        QPainterPath path;
+        const double r = kMarkerRadius * 1.6;
+        if (marker.beacon) path.addRect(QRectF(marker.at - QPointF(r, r), marker.at + QPointF(r, r)));
+        else path.addEllipse(marker.at, r, r);
+        m_overlayItems.push_back(addShape(*this, path, cosmetic(kProposedColour, 2.5, Qt::DashLine), QColor(212, 0, 212, 50),
+                                          kOverlayZ + 2, {}));
+        auto* label = addSimpleText(marker.label);
+        label->setBrush(kProposedColour.darker(130));
+        label->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        label->setPos(marker.at + QPointF(r, -r));
+        label->setZValue(kOverlayZ + 3);
+        m_overlayItems.push_back(label);
     }
 }
 
@@ -549,6 +569,17 @@ void FloorScene::setRouteOverlay(const QPolygonF& route) {
     if (route.isEmpty() && m_route.isEmpty()) return;
     m_route = route;
     rebuildOverlays();
+}
+
+void FloorScene::setProposalOverlay(std::vector<ProposalMarker> markers) {
+    if (markers.empty() && m_proposals.empty()) return;
+    m_proposals = std::move(markers);
+    rebuildOverlays();
+}
+
+void FloorScene::setAccuracyLegend(std::optional<AccuracyLegend> legend) {
+    m_accuracyLegend = std::move(legend);
+    update();  // the legend is the views' foreground
 }
 
 void FloorScene::setShowFaintFloors(bool show) {

@@ -7,6 +7,7 @@
 // edit goes through the document's commands. The selection is kept as element ids so that it
 // survives rebuilds.
 
+#include <QColor>
 #include <QFutureWatcher>
 #include <QGraphicsScene>
 #include <QHash>
@@ -60,6 +61,27 @@ public:
     void setNavGridOverlay(std::vector<QPointF> points);
     void setHeatmapOverlay(std::vector<std::pair<QPolygonF, QColor>> cells);
     void setRouteOverlay(const QPolygonF& route);
+    // The pending devices of Build ▸ Plan… on this floor: magenta markers (circle: access point,
+    // square: beacon) with their ids and p90 before → after.
+    struct ProposalMarker {
+        QPointF at;
+        bool beacon = false;
+        QString label;
+    };
+    void setProposalOverlay(std::vector<ProposalMarker> markers);
+    const std::vector<ProposalMarker>& proposalOverlay() const { return m_proposals; }
+    // The legend of the expected-accuracy overlay (the view draws it in a corner): the colour
+    // scale in metres and the floor's figures; unset when the overlay is off.
+    struct AccuracyLegend {
+        double scaleMaxM = 10.0;
+        std::vector<QColor> bar;     // the colour bar, left to right: bar[i] is the colour of scaleMaxM * (i + 0.5) / size
+        std::vector<double> ticksM;  // labelled ticks, metres (the last reads "≥")
+        QString figures;             // the floor's figures, "median 2.10 m, p90 4.00 m, 80.0 % within 3.00 m"
+    };
+    void setAccuracyLegend(std::optional<AccuracyLegend> legend);
+    const std::optional<AccuracyLegend>& accuracyLegend() const { return m_accuracyLegend; }
+    // The colour of every heatmap-layer cell, in drawing order.
+    const std::vector<std::pair<QPolygonF, QColor>>& heatmapOverlay() const { return m_heatCells; }
     void setShowFaintFloors(bool show);
     const std::vector<QPolygonF>& navMeshOverlay() const { return m_navTriangles; }
     const QPolygonF& routeOverlay() const { return m_route; }
@@ -109,6 +131,8 @@ private:
     std::vector<QPointF> m_gridPoints;
     std::vector<std::pair<QPolygonF, QColor>> m_heatCells;
     QPolygonF m_route;
+    std::vector<ProposalMarker> m_proposals;
+    std::optional<AccuracyLegend> m_accuracyLegend;
     bool m_showFaint = true;
     bool m_built = false;
     bool m_wallsAsQuads = false;  // the last rebuild had no joins for the walls yet

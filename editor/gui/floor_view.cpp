@@ -7,6 +7,9 @@
 #include "gui/scene_coordinates.hpp"
 #include "gui/tool.hpp"
 
+#include <libfloor/io/number_format.hpp>
+
+#include <QFontMetricsF>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -232,6 +235,38 @@ void FloorView::drawForeground(QPainter* painter, const QRectF& rect) {
     painter->drawLine(origin, origin + QPointF(0, -6));
     painter->drawLine(origin + QPointF(pixels, 0), origin + QPointF(pixels, -6));
     painter->drawText(origin + QPointF(0, -9), QStringLiteral("%1 m").arg(QString::fromStdString(formatNumber(metres))));
+    painter->restore();
+    if (const auto& legend = m_scene->accuracyLegend()) drawAccuracyLegend(painter, *legend);
+}
+
+// The expected-accuracy overlay's legend, top right on a light plate: the colour bar with its
+// ticks in metres (the last one "≥") and the floor's figures.
+void FloorView::drawAccuracyLegend(QPainter* painter, const FloorScene::AccuracyLegend& legend) {
+    if (legend.bar.empty() || legend.scaleMaxM <= 0.0) return;
+    painter->save();
+    painter->resetTransform();
+    constexpr double barWidth = 240.0, barHeight = 12.0;
+    const QFontMetricsF metrics(painter->font());
+    const double width = std::max(barWidth + 40.0, metrics.horizontalAdvance(legend.figures) + 16.0);
+    const QPointF origin(viewport()->width() - width - 12.0, 12.0);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(QColor(255, 255, 255, 220));
+    painter->drawRoundedRect(QRectF(origin, QSizeF(width, 78)), 3, 3);
+    painter->setPen(Qt::black);
+    painter->drawText(origin + QPointF(8, 16), QStringLiteral("Expected accuracy (RMS error bound)"));
+    const QPointF bar = origin + QPointF(20, 24);
+    const double step = barWidth / static_cast<double>(legend.bar.size());
+    for (std::size_t i = 0; i < legend.bar.size(); ++i)
+        painter->fillRect(QRectF(bar + QPointF(step * static_cast<double>(i), 0), QSizeF(step + 0.5, barHeight)), legend.bar[i]);
+    painter->setPen(QPen(Qt::black, 1));
+    for (std::size_t i = 0; i < legend.ticksM.size(); ++i) {
+        const double x = bar.x() + barWidth * legend.ticksM[i] / legend.scaleMaxM;
+        painter->drawLine(QPointF(x, bar.y() + barHeight), QPointF(x, bar.y() + barHeight + 3));
+        const QString text = QStringLiteral("%1%2 m").arg(i + 1 == legend.ticksM.size() ? QStringLiteral("≥ ") : QString(),
+                                                          QString::fromStdString(libfloor::formatNumber(legend.ticksM[i], 1, TrailingZeros::Trim)));
+        painter->drawText(QPointF(x - metrics.horizontalAdvance(text) / 2, bar.y() + barHeight + 15), text);
+    }
+    painter->drawText(origin + QPointF(8, 70), legend.figures);
     painter->restore();
 }
 

@@ -4,6 +4,7 @@
 // The view of one floor: zoom with the wheel (about the mouse), pan with the middle button
 // (or Space + drag), a metric grid and a scale bar, and the active tool's rubber lines.
 
+#include "gui/floor_scene.hpp"
 #include "gui/snapping.hpp"
 #include "gui/tool.hpp"
 
@@ -59,6 +60,7 @@ protected:
 
 private:
     ToolEvent makeEvent(QMouseEvent* event) const;
+    void drawAccuracyLegend(QPainter* painter, const FloorScene::AccuracyLegend& legend);
 
     FloorScene* m_scene;
     SnapSettings* m_snap;

@@ -5,6 +5,7 @@
 #include "core/building_import.hpp"
 #include "core/document.hpp"
 #include "core/element_store.hpp"
+#include "core/proposed_devices.hpp"
 #include "core/recovery_store.hpp"
 #include "gui/build_controller.hpp"
 #include "gui/building_view_3d.hpp"
@@ -16,6 +17,9 @@
 #include "gui/floors_panel.hpp"
 #include "gui/issues_panel.hpp"
 #include "gui/opening_tool.hpp"
+#include "gui/plan_controller.hpp"
+#include "gui/plan_dialog.hpp"
+#include "gui/plan_panel.hpp"
 #include "gui/point_tool.hpp"
 #include "gui/polygon_tool.hpp"
 #include "gui/property_panel.hpp"
@@ -25,6 +29,7 @@
 #include "gui/walk_tool.hpp"
 #include "gui/wall_tool.hpp"
 
+#include <libfloor/io/number_format.hpp>
 #include <libfloor/model/enum_names.hpp>
 
 #include <QActionGroup>
@@ -54,7 +59,7 @@ MainWindow::MainWindow(QString recoveryDirectory, QWidget* parent)
       m_tabs(new QTabWidget(this)), m_stack(new QStackedWidget), m_view3d(nullptr), m_page3d(new QWidget),
       m_isolateFloor(new QComboBox), m_floors(new FloorsPanel), m_properties(new PropertyPanel),
       m_issues(new IssuesPanel), m_validationTimer(new QTimer(this)), m_toolActions(new QActionGroup(this)),
-      m_build(new BuildController(this)) {
+      m_build(new BuildController(this)), m_plan(new PlanController(this)), m_planPanel(new PlanPanel) {
     auto* layout3d = new QVBoxLayout(m_page3d);
     layout3d->setContentsMargins(0, 0, 0, 0);
     layout3d->addWidget(m_isolateFloor);
@@ -79,6 +84,21 @@ MainWindow::MainWindow(QString recoveryDirectory, QWidget* parent)
     createDocks();
     connect(m_build, &BuildController::finished, this, [this](std::shared_ptr<BuiltMap> map) { applyBuiltMap(std::move(map)); });
     connect(m_build, &BuildController::canceled, this, [this] { showStatus(QStringLiteral("Build canceled")); });
+    connect(m_plan, &PlanController::accuracyFinished, this,
+            [this](std::shared_ptr<const AccuracyOverlay> overlay, std::shared_ptr<const BuiltMap> source) {
+                if (source == m_builtMap) {
+                    m_accuracy = std::move(overlay);
+                    m_accuracySource = std::move(source);
+                    refreshOverlays();
+                    showStatus(QStringLiteral("Expected-accuracy map computed"));
+                }
+                ensureAccuracy();  // a newer build came in meanwhile
+            });
+    connect(m_plan, &PlanController::planFinished, this,
+            [this](std::shared_ptr<const PlanResult> result, const Building& building) {
+                applyPlan(std::move(result), building);
+                ensureAccuracy();
+            });
     resize(1400, 900);
     setDocument(std::make_unique<Document>());
 }
@@ -201,11 +221,21 @@ void MainWindow::createActions() {
     view->actions().back()->setObjectName(QStringLiteral("heatmap"));
     toggle(QStringLiteral("Wi-Fi &coverage (access points above -80 dBm)"), &m_showCoverage);
     view->actions().back()->setObjectName(QStringLiteral("coverage"));
+    QAction* accuracy = view->addAction(QStringLiteral("Expected &accuracy (deployment planning)"));
+    accuracy->setObjectName(QStringLiteral("accuracy"));
+    accuracy->setCheckable(true);
+    connect(accuracy, &QAction::toggled, this, [this](bool on) {
+        m_showAccuracy = on;
+        ensureAccuracy();
+        refreshOverlays();
+    });
 
     QMenu* build = menuBar()->addMenu(QStringLiteral("&Build"));
     build->addAction(QStringLiteral("&Build map"), QKeySequence(Qt::CTRL | Qt::Key_B), this, &MainWindow::startBuild)
         ->setObjectName(QStringLiteral("buildMap"));
     build->addAction(QStringLiteral("&Save map bundle…"), this, &MainWindow::saveBundle);
+    build->addSeparator();
+    build->addAction(QStringLiteral("&Plan…"), this, &MainWindow::planDevices)->setObjectName(QStringLiteral("planDevices"));
 
     QToolBar* tools = addToolBar(QStringLiteral("Tools"));
     tools->setObjectName(QStringLiteral("tools"));
@@ -297,8 +327,24 @@ void MainWindow::createDocks() {
         return d;
     };
     dock(QStringLiteral("Floors"), m_floors, Qt::LeftDockWidgetArea);
-    dock(QStringLiteral("Properties"), m_properties, Qt::RightDockWidgetArea);
+    QDockWidget* properties = dock(QStringLiteral("Properties"), m_properties, Qt::RightDockWidgetArea);
     dock(QStringLiteral("Issues"), m_issues, Qt::BottomDockWidgetArea);
+    m_planDock = dock(QStringLiteral("Plan"), m_planPanel, Qt::RightDockWidgetArea);
+    tabifyDockWidget(properties, m_planDock);  // the table needs the dock's full height and width
+    m_planDock->hide();  // until Build ▸ Plan… has proposals
+    connect(m_planPanel, &PlanPanel::acceptRequested, this, [this](std::size_t index) {
+        const QString error = acceptProposal(*m_document, m_proposals, index);
+        showStatus(error.isEmpty() ? QStringLiteral("Accepted %1").arg(QString::fromStdString(m_proposals->proposals()[index].device.id))
+                                   : error);
+    });
+    connect(m_planPanel, &PlanPanel::dropRequested, this, [this](std::size_t index) {
+        const QString error = dropProposal(*m_document, m_proposals, index);
+        showStatus(error.isEmpty() ? QStringLiteral("Dropped %1").arg(QString::fromStdString(m_proposals->proposals()[index].device.id))
+                                   : error);
+    });
+    connect(m_planPanel, &PlanPanel::proposalActivated, this, [this](std::size_t index) {
+        if (m_proposals && index < m_proposals->size()) setCurrentFloor(m_proposals->proposals()[index].floorId);
+    });
     connect(m_floors, &FloorsPanel::currentFloorChanged, this, [this](const std::string& id) { setCurrentFloor(id); });
     connect(m_floors, &FloorsPanel::status, this, &MainWindow::showStatus);
     connect(m_floors, &FloorsPanel::backgroundRequested, this, &MainWindow::setBackground);
@@ -317,6 +363,10 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     m_views.clear();
     m_builtMap.reset();
     m_routeByFloor.clear();
+    m_accuracy.reset();
+    m_accuracySource.reset();
+    m_proposals.reset();  // undo commands of the old document keep their list
+    m_planPanel->setProposals(nullptr, QStringLiteral("Build ▸ Plan… proposes beacons and access points here."));
     m_document = std::move(document);
     connect(m_document.get(), &Document::changed, this, &MainWindow::onDocumentChanged);
     connect(m_document.get(), &Document::dirtyChanged, this, &MainWindow::updateTitle);
@@ -459,10 +509,38 @@ void MainWindow::refreshOverlays() {
         scene->setNavMeshOverlay(built && m_showNavMesh ? m_builtMap->navTriangles(id) : std::vector<QPolygonF>{});
         scene->setNavGridOverlay(built && m_showNavGrid ? m_builtMap->gridPoints(id) : std::vector<QPointF>{});
         // One colour layer: the selected access point's heatmap when asked for, else the coverage.
+        // One colour layer: the selected access point's heatmap when asked for, else the expected
+        // accuracy, else the coverage.
         std::vector<std::pair<QPolygonF, QColor>> cells;
+        std::optional<FloorScene::AccuracyLegend> legend;
+        const bool accuracy = built && m_showAccuracy && m_accuracy && m_accuracySource == m_builtMap;
         if (built && m_showHeatmap && !heatmapAp.empty()) cells = m_builtMap->heatmap(id, heatmapAp);
-        else if (built && m_showCoverage) cells = m_builtMap->coverage(id);
+        else if (accuracy && m_accuracy->figures(id)) {
+            cells = m_accuracy->cells(id);
+            const FloorAccuracy& f = *m_accuracy->figures(id);
+            FloorScene::AccuracyLegend l;
+            l.scaleMaxM = kAccuracyScaleMaxM;
+            for (int i = 0; i < 20; ++i) l.bar.push_back(accuracyColour(kAccuracyScaleMaxM * (i + 0.5) / 20));
+            for (int i = 0; i <= 4; ++i) l.ticksM.push_back(kAccuracyScaleMaxM * i / 4);
+            l.figures = QStringLiteral("%1: median %2 m, p90 %3 m, %4 % within %5 m")
+                            .arg(QString::fromStdString(id), QString::fromStdString(libfloor::formatNumber(f.medianM, 2)),
+                                 QString::fromStdString(libfloor::formatNumber(f.p90M, 2)),
+                                 QString::fromStdString(libfloor::formatNumber(100.0 * f.shareUnderTarget, 1)),
+                                 QString::fromStdString(libfloor::formatNumber(m_accuracy->map.targetM, 2)));
+            legend = std::move(l);
+        } else if (built && m_showCoverage) cells = m_builtMap->coverage(id);
         scene->setHeatmapOverlay(std::move(cells));
+        scene->setAccuracyLegend(std::move(legend));
+        std::vector<FloorScene::ProposalMarker> markers;
+        if (m_proposals)
+            for (const Proposal& p : m_proposals->proposals())
+                if (p.state == ProposalState::Pending && p.floorId == id)
+                    markers.push_back({QPointF(p.device.position.x, -p.device.position.y), p.device.beacon,
+                                       QStringLiteral("%1\np90 %2 → %3 m")
+                                           .arg(QString::fromStdString(p.device.id),
+                                                QString::fromStdString(libfloor::formatNumber(p.device.p90BeforeM, 2)),
+                                                QString::fromStdString(libfloor::formatNumber(p.device.p90AfterM, 2)))});
+        scene->setProposalOverlay(std::move(markers));
         const auto route = m_routeByFloor.find(id);
         scene->setRouteOverlay(route == m_routeByFloor.end() ? QPolygonF() : route->second);
     }
@@ -495,6 +573,62 @@ void MainWindow::applyBuiltMap(std::shared_ptr<BuiltMap> map) {
     m_issues->setDiagnostics(diagnostics);
     refreshOverlays();
     showStatus(QString::fromStdString(m_builtMap->summary));
+}
+
+void MainWindow::ensureAccuracy() {
+    if (!m_showAccuracy || !m_builtMap || !m_builtMap->ok || m_accuracySource == m_builtMap || m_plan->isRunning()) return;
+    if (m_plan->startAccuracy(m_builtMap)) showStatus(QStringLiteral("Computing the expected-accuracy map…"));
+}
+
+void MainWindow::planDevices() {
+    if (m_plan->isRunning()) {
+        showStatus(QStringLiteral("Planning is busy; try again when it is done."));
+        return;
+    }
+    PlanDialog dialog(this);
+    dialog.setOptions(m_planOptions);
+    if (dialog.exec() != QDialog::Accepted) return;
+    startPlan(dialog.options());
+}
+
+bool MainWindow::startPlan(const PlacementOptions& options) {
+    if (const std::string problem = checkPlacementOptions(options); !problem.empty()) {
+        showStatus(QString::fromStdString("Plan: " + problem));
+        return false;
+    }
+    if (!m_plan->startPlan(m_document->building(), options)) return false;
+    m_planOptions = options;
+    showStatus(QStringLiteral("Planning: building the map and searching for places…"));
+    return true;
+}
+
+void MainWindow::applyPlan(std::shared_ptr<const PlanResult> result, const Building& building) {
+    std::vector<Diagnostic> diagnostics = m_document->diagnostics();
+    for (const Diagnostic& d : result->diagnostics)
+        if (std::find(diagnostics.begin(), diagnostics.end(), d) == diagnostics.end()) diagnostics.push_back(d);
+    m_issues->setDiagnostics(diagnostics);
+    if (!result->ok) {
+        showStatus(QString::fromStdString(result->message));
+        return;
+    }
+    if (m_proposals) disconnect(m_proposals.get(), nullptr, this, nullptr);
+    m_proposals = std::make_shared<ProposalList>(building, result->devices, result->options);
+    connect(m_proposals.get(), &ProposalList::changed, this, &MainWindow::refreshOverlays);
+    QStringList floors;
+    for (std::size_t f = 0; f < result->before.map.floors.size() && f < result->after.map.floors.size(); ++f) {
+        const FloorAccuracy& before = result->before.map.floors[f];
+        const FloorAccuracy& after = result->after.map.floors[f];
+        floors << QStringLiteral("%1: p90 %2 → %3 m").arg(QString::fromStdString(before.floorId),
+                                                         QString::fromStdString(libfloor::formatNumber(before.p90M, 2)),
+                                                         QString::fromStdString(libfloor::formatNumber(after.p90M, 2)));
+    }
+    m_planPanel->setProposals(m_proposals, QStringLiteral("%1 proposed devices; with all of them, %2")
+                                               .arg(result->devices.size())
+                                               .arg(floors.join(QStringLiteral(", "))));
+    m_planDock->show();
+    m_planDock->raise();
+    refreshOverlays();
+    showStatus(QString::fromStdString(result->message));
 }
 
 void MainWindow::activateElement(const std::string& id) {

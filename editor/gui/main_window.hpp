@@ -9,6 +9,8 @@
 #include "gui/draw_defaults.hpp"
 #include "gui/snapping.hpp"
 
+#include <libfloor/plan/device_placement.hpp>
+
 #include <QMainWindow>
 #include <QPolygonF>
 
@@ -22,6 +24,7 @@ class QLabel;
 class QStackedWidget;
 class QTabWidget;
 class QComboBox;
+class QDockWidget;
 class QTimer;
 
 namespace libfloor::editor {
@@ -35,6 +38,11 @@ class FloorScene;
 class FloorView;
 class FloorsPanel;
 class IssuesPanel;
+class PlanController;
+class PlanPanel;
+class ProposalList;
+struct AccuracyOverlay;
+struct PlanResult;
 class PropertyPanel;
 class Tool;
 struct BuiltMap;
@@ -85,6 +93,16 @@ public:
 
     void startBuild();
     void applyBuiltMap(std::shared_ptr<BuiltMap> map);
+    // Build ▸ Plan… after its dialog: proposes devices for the document as it is now, in the
+    // background; the Plan dock then lists them to accept or drop. False while a plan or an
+    // accuracy map is being computed, or when the options are out of range.
+    bool startPlan(const PlacementOptions& options);
+    void applyPlan(std::shared_ptr<const PlanResult> result, const Building& building);
+    PlanController* planController() const { return m_plan; }
+    PlanPanel* planPanel() const { return m_planPanel; }
+    std::shared_ptr<ProposalList> proposals() const { return m_proposals; }
+    // The expected-accuracy map of the current built map, once computed (View ▸ Expected accuracy).
+    std::shared_ptr<const AccuracyOverlay> accuracyOverlay() const { return m_accuracy; }
     // File > Import <format> after its dialog: the file or folder becomes a new unsaved document
     // and the importer's notes go to the Issues panel, each linked to the element it concerns.
     // On failure the importer's errors are shown and nothing changes.
@@ -106,6 +124,9 @@ private:
     void onDocumentChanged(const ChangeEvent& event);
     void onSelectionChanged();
     void refreshOverlays();
+    // Starts the expected-accuracy map of the built map when the overlay is on and it is missing.
+    void ensureAccuracy();
+    void planDevices();
     void updateTitle();
     void update3d();
     void showStatus(const QString& message);
@@ -161,6 +182,14 @@ private:
     bool m_showHeatmap = false;
     bool m_showCoverage = false;
     std::map<std::string, QPolygonF> m_routeByFloor;
+    PlanController* m_plan;
+    PlanPanel* m_planPanel;
+    QDockWidget* m_planDock = nullptr;
+    bool m_showAccuracy = false;
+    std::shared_ptr<const AccuracyOverlay> m_accuracy;
+    std::shared_ptr<const BuiltMap> m_accuracySource;  // the built map m_accuracy is of
+    std::shared_ptr<ProposalList> m_proposals;
+    PlacementOptions m_planOptions;
 };
 
 }  // namespace libfloor::editor

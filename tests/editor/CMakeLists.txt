@@ -27,6 +27,18 @@ if(TARGET floor_editor_gui)
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/editor/runtime"
         TIMEOUT 300)  # the real ILC site (when present) is opened and built: ~35 s on 2 busy cores
 
+    # Deployment planning: the expected-accuracy overlay and Build > Plan (about 2 s).
+    add_executable(test_editor_plan test_editor_plan.cpp)
+    set_target_properties(test_editor_plan PROPERTIES AUTOMOC ON)
+    target_include_directories(test_editor_plan PRIVATE ${FLOOR_SOURCE_DIR}/tests/libfloor/plan)
+    target_link_libraries(test_editor_plan PRIVATE floor_editor_gui Qt6::Test)
+    target_compile_features(test_editor_plan PRIVATE cxx_std_20)
+    target_compile_definitions(test_editor_plan PRIVATE
+        FLOOR_SOURCE_DIR="${FLOOR_SOURCE_DIR}" FLOOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_test(NAME test_editor_plan COMMAND test_editor_plan)
+    set_tests_properties(test_editor_plan PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/editor/runtime")
+
     # File > Import: every importer on the fixtures, the dialog, the notes in the Issues panel.
     add_executable(test_editor_import test_editor_import.cpp)
     set_target_properties(test_editor_import PROPERTIES AUTOMOC ON)
