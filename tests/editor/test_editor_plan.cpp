@@ -14,6 +14,7 @@
 #include "gui/floor_view.hpp"
 #include "gui/main_window.hpp"
 #include "gui/plan_controller.hpp"
+#include "gui/plan_dialog.hpp"
 #include "gui/plan_panel.hpp"
 
 #include "plan_test_support.hpp"
@@ -23,12 +24,18 @@
 #include <libfloor/plan/accuracy_svg.hpp>
 
 #include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTest>
+#include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace libfloor;
@@ -87,19 +94,16 @@ private slots:
         const auto& cells = scene->heatmapOverlay();
         QCOMPARE(static_cast<qsizetype>(cells.size()), svgFills.size());
         QVERIFY(cells.size() > 100);
-        std::size_t green = 0, red = 0;
-        for (std::size_t i = 0; i < cells.size(); ++i) {
-            QCOMPARE(cells[i].second.name(), svgFills[static_cast<qsizetype>(i)]);
-            green += cells[i].second == QColor(26, 150, 65);
-            red += cells[i].second == QColor(215, 25, 28);
-        }
-        std::size_t t = 0, i = 0;
-        for (; t < model.floor.size(); ++t)
+        for (std::size_t i = 0; i < cells.size(); ++i) QCOMPARE(cells[i].second.name(), svgFills[static_cast<qsizetype>(i)]);
+        double lowest = 1e9, highest = 0.0;
+        for (std::size_t t = 0, i = 0; t < model.floor.size(); ++t)
             if (model.floor[t] == floor) {
                 QCOMPARE(cells[i].second, accuracyColour(map.boundM[t]));
+                lowest = std::min(lowest, map.boundM[t]);
+                highest = std::max(highest, map.boundM[t]);
                 ++i;
             }
-        qInfo("floor %s: %zu triangles, %zu at 0 m green, %zu at >= 10 m red", floorId.c_str(), cells.size(), green, red);
+        qInfo("floor %s: %zu triangles, bounds %.2f .. %.2f m", floorId.c_str(), cells.size(), lowest, highest);
 
         // The legend: the scale 0 .. 10 m in the same colours, and the floor's figures.
         const auto& legend = scene->accuracyLegend();
@@ -215,6 +219,39 @@ private slots:
         const QString shot = QStringLiteral(FLOOR_BINARY_DIR "/tests/editor/editor-plan-corridor.png");
         QVERIFY(m_window->grab().save(shot));
         qInfo("screenshot: %s", qPrintable(shot));
+    }
+
+    void planDialogAsksForTheCountsAndTheMount() {
+        m_window->setDocument(std::make_unique<Document>(test::corridorBuilding()));
+        bool answered = false;
+        QTimer::singleShot(0, [&] {
+            auto* dialog = qobject_cast<PlanDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            auto* beacons = dialog->findChild<QSpinBox*>(QStringLiteral("planBeacons"));
+            auto* accessPoints = dialog->findChild<QSpinBox*>(QStringLiteral("planAccessPoints"));
+            auto* mount = dialog->findChild<QComboBox*>(QStringLiteral("planMount"));
+            QVERIFY(beacons && accessPoints && mount);
+            beacons->setValue(0);
+            auto* ok = dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+            QVERIFY(!ok->isEnabled());  // nothing to propose
+            accessPoints->setValue(1);
+            mount->setCurrentText(QStringLiteral("ceiling"));
+            QVERIFY(ok->isEnabled());
+            answered = true;
+            ok->click();
+        });
+        trigger("planDevices");
+        QVERIFY(answered);
+        m_window->planController()->waitForFinished();
+        QTRY_VERIFY(m_window->proposals() != nullptr);
+        QCOMPARE(m_window->proposals()->size(), std::size_t{1});
+        const ProposedDevice& d = m_window->proposals()->proposals()[0].device;
+        QCOMPARE(d.id, std::string("proposed-ap-1"));
+        QVERIFY(!d.beacon);
+        QCOMPARE(d.position.z, 3.0 - 0.3);  // under the ceiling: the storey's height less 0.3 m
+        QVERIFY(d.position.x > 0.75 * test::kCorridorLengthM);
+        qInfo("ceiling %s at (%.2f, %.2f, %.2f): p90 %.2f -> %.2f m", d.id.c_str(), d.position.x, d.position.y, d.position.z,
+              d.p90BeforeM, d.p90AfterM);
     }
 
     void acceptRefusesAnIdTakenSinceThePlan() {
