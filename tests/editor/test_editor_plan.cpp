@@ -28,6 +28,8 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QElapsedTimer>
+#include <QGraphicsPathItem>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSpinBox>
@@ -72,7 +74,10 @@ private slots:
         QVERIFY(!scene->accuracyLegend());
         trigger("accuracy");
         QVERIFY(!m_window->accuracyOverlay());  // computed off the GUI thread, delivered through the event loop
+        QElapsedTimer clock;
+        clock.start();
         m_window->planController()->waitForFinished();
+        qInfo("accuracy map of the office: %lld ms", static_cast<long long>(clock.elapsed()));
         QTRY_VERIFY(m_window->accuracyOverlay() != nullptr);
 
         // The same numbers as libfloor computes from the bundle itself.
@@ -179,6 +184,12 @@ private slots:
         const Building cli = withProposedDevices(test::corridorBuilding(), {list->proposals()[0].device}, options);
         QCOMPARE(documentText(), serializeFloorplan(cli));
         QCOMPARE(scene->proposalOverlay().size(), std::size_t{1});  // the accepted one is a document element now
+        bool outlined = false;  // and drawn with the proposed devices' magenta outline
+        for (QGraphicsItem* item : scene->items())
+            if (auto* path = dynamic_cast<QGraphicsPathItem*>(item);
+                path && item->data(FloorScene::kIdRole).toString() == QStringLiteral("proposed-beacon-1"))
+                outlined = path->pen().color() == QColor(212, 0, 212);
+        QVERIFY(outlined);
         QCOMPARE(table->item(0, 6)->text(), QStringLiteral("accepted"));
         QVERIFY(!button("planAccept")->isEnabled());
         QCOMPARE(m_window->document()->undoStack()->count(), 1);
