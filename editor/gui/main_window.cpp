@@ -96,7 +96,8 @@ MainWindow::MainWindow(QString recoveryDirectory, QWidget* parent)
             });
     connect(m_plan, &PlanController::planFinished, this,
             [this](std::shared_ptr<const PlanResult> result, const Building& building) {
-                applyPlan(std::move(result), building);
+                if (m_planGeneration == m_documentGeneration) applyPlan(std::move(result), building);
+                else showStatus(QStringLiteral("Plan dropped: it was made for a document that is no longer open"));
                 ensureAccuracy();
             });
     resize(1400, 900);
@@ -366,6 +367,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     m_accuracy.reset();
     m_accuracySource.reset();
     m_proposals.reset();  // undo commands of the old document keep their list
+    ++m_documentGeneration;
     m_planPanel->setProposals(nullptr, QStringLiteral("Build ▸ Plan… proposes beacons and access points here."));
     m_document = std::move(document);
     connect(m_document.get(), &Document::changed, this, &MainWindow::onDocumentChanged);
@@ -598,6 +600,7 @@ bool MainWindow::startPlan(const PlacementOptions& options) {
     }
     if (!m_plan->startPlan(m_document->building(), options)) return false;
     m_planOptions = options;
+    m_planGeneration = m_documentGeneration;
     showStatus(QStringLiteral("Planning: building the map and searching for places…"));
     return true;
 }

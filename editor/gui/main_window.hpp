@@ -190,6 +190,9 @@ private:
     std::shared_ptr<const BuiltMap> m_accuracySource;  // the built map m_accuracy is of
     std::shared_ptr<ProposalList> m_proposals;
     PlacementOptions m_planOptions;
+    // Counts setDocument calls: a plan that finishes after another document was opened is dropped.
+    int m_documentGeneration = 0;
+    int m_planGeneration = -1;
 };
 
 }  // namespace libfloor::editor

@@ -30,16 +30,15 @@ QString stateName(ProposalState state) {
 }  // namespace
 
 PlanPanel::PlanPanel(QWidget* parent)
-    : QWidget(parent), m_summary(new QLabel), m_table(new QTableWidget(0, 7)), m_accept(new QPushButton(QStringLiteral("Accept"))),
+    : QWidget(parent), m_summary(new QLabel), m_table(new QTableWidget(0, 5)), m_accept(new QPushButton(QStringLiteral("Accept"))),
       m_drop(new QPushButton(QStringLiteral("Drop"))) {
     m_table->setObjectName(QStringLiteral("planProposals"));
     m_accept->setObjectName(QStringLiteral("planAccept"));
     m_drop->setObjectName(QStringLiteral("planDrop"));
     m_summary->setWordWrap(true);
     m_summary->setText(QStringLiteral("Build ▸ Plan… proposes beacons and access points here."));
-    m_table->setHorizontalHeaderLabels({QStringLiteral("Device"), QStringLiteral("Kind"), QStringLiteral("Floor"),
-                                        QStringLiteral("Position (m)"), QStringLiteral("p90 before"), QStringLiteral("p90 after"),
-                                        QStringLiteral("State")});
+    m_table->setHorizontalHeaderLabels({QStringLiteral("Device"), QStringLiteral("Floor"), QStringLiteral("Position (m)"),
+                                        QStringLiteral("Floor p90 (m)"), QStringLiteral("State")});
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -82,15 +81,15 @@ void PlanPanel::refresh() {
     for (std::size_t i = 0; i < rows; ++i) {
         const Proposal& p = m_list->proposals()[i];
         const Vec3& at = p.device.position;
-        const QStringList cells{QString::fromStdString(p.device.id),
-                                p.device.beacon ? QStringLiteral("beacon") : QStringLiteral("access point"),
-                                QString::fromStdString(p.floorId),
+        const QStringList cells{QString::fromStdString(p.device.id), QString::fromStdString(p.floorId),
                                 QStringLiteral("%1, %2, %3").arg(metres(at.x), metres(at.y), metres(at.z)),
-                                QStringLiteral("%1 m").arg(metres(p.device.p90BeforeM)),
-                                QStringLiteral("%1 m").arg(metres(p.device.p90AfterM)),
+                                QStringLiteral("%1 → %2").arg(metres(p.device.p90BeforeM), metres(p.device.p90AfterM)),
                                 stateName(p.state)};
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
+            item->setToolTip(QStringLiteral("%1 %2: its floor's p90 expected accuracy before and after it, with the devices "
+                                            "above it in place")
+                                 .arg(p.device.beacon ? QStringLiteral("beacon") : QStringLiteral("access point"), cells[0]));
             if (p.state == ProposalState::Dropped) item->setForeground(Qt::gray);
             m_table->setItem(static_cast<int>(i), c, item);
         }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-// The Plan dock: the devices Build ▸ Plan… proposed, one row each (id, kind, floor, position,
-// its floor's p90 before and after it, pending / accepted / dropped), with Accept and Drop for
+// The Plan dock: the devices Build ▸ Plan… proposed, one row each (id, floor, position, its
+// floor's p90 before → after it, pending / accepted / dropped), with Accept and Drop for
 // the selected pending one. The window does the edits (acceptProposal, dropProposal).
 
 #include <QWidget>

@@ -171,6 +171,7 @@ private slots:
         QCOMPARE(m_window->document()->undoStack()->count(), 0);
         QTableWidget* table = m_window->planPanel()->table();
         QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->item(0, 3)->text(), QStringLiteral("9.02 → 4.41"));
 
         // Accept the beacon: the document gains it as `mapcompiler plan -o` writes it.
         table->selectRow(0);
@@ -190,7 +191,7 @@ private slots:
                 path && item->data(FloorScene::kIdRole).toString() == QStringLiteral("proposed-beacon-1"))
                 outlined = path->pen().color() == QColor(212, 0, 212);
         QVERIFY(outlined);
-        QCOMPARE(table->item(0, 6)->text(), QStringLiteral("accepted"));
+        QCOMPARE(table->item(0, 4)->text(), QStringLiteral("accepted"));
         QVERIFY(!button("planAccept")->isEnabled());
         QCOMPARE(m_window->document()->undoStack()->count(), 1);
 
@@ -210,7 +211,7 @@ private slots:
         QCOMPARE(list->proposals()[1].state, ProposalState::Dropped);
         QCOMPARE(scene->proposalOverlay().size(), std::size_t{1});
         QVERIFY(scene->proposalOverlay()[0].beacon);
-        QCOMPARE(table->item(1, 6)->text(), QStringLiteral("dropped"));
+        QCOMPARE(table->item(1, 4)->text(), QStringLiteral("dropped"));
         QCOMPARE(documentText(), original);
         QVERIFY(!acceptProposal(*m_window->document(), list, 1).isEmpty());  // a dropped one cannot be accepted
         trigger("undo");
@@ -263,6 +264,19 @@ private slots:
         QVERIFY(d.position.x > 0.75 * test::kCorridorLengthM);
         qInfo("ceiling %s at (%.2f, %.2f, %.2f): p90 %.2f -> %.2f m", d.id.c_str(), d.position.x, d.position.y, d.position.z,
               d.p90BeforeM, d.p90AfterM);
+    }
+
+    void aPlanFinishingAfterAnotherDocumentOpenedIsDropped() {
+        m_window->setDocument(std::make_unique<Document>(test::corridorBuilding()));
+        PlacementOptions options;
+        options.beacons = 1;
+        QVERIFY(m_window->startPlan(options));
+        m_window->setDocument(std::make_unique<Document>(test::symmetricBuilding()));
+        m_window->planController()->waitForFinished();
+        QTRY_VERIFY(!m_window->planController()->isRunning());
+        QCoreApplication::processEvents();
+        QVERIFY(!m_window->proposals());
+        QCOMPARE(m_window->currentScene()->proposalOverlay().size(), std::size_t{0});
     }
 
     void acceptRefusesAnIdTakenSinceThePlan() {
