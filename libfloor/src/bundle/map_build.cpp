@@ -275,7 +275,17 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
          }},
         {"survey-correction", correcting,
          [&] {
-             correction = prepareSurveyCorrection(building, *environment, *models, result.diagnostics, clock->work());
+             std::vector<std::pair<std::size_t, Vec2>> places;
+             correction = prepareSurveyCorrection(building, *environment, *models, result.diagnostics, clock->work(), &places);
+             for (const auto& [floor, p] : places)
+                 result.survey.places.push_back({static_cast<std::uint16_t>(floor), p.x, p.y});
+             if (correction) {
+                 const KrigingHyperparameters& k = correction->kriging.parameters;
+                 result.survey.corrected = true;
+                 result.survey.lengthScale = k.lengthScale;
+                 result.survey.signalVariance = k.signalVariance;
+                 result.survey.noiseVariance = k.noiseVariance;
+             }
              return true;
          }},
         {"wifi-predict", true,

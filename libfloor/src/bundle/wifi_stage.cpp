@@ -181,7 +181,8 @@ WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& en
 
 std::optional<SurveyCorrection> prepareSurveyCorrection(const Building& building, const WifiEnvironment& environment,
                                                         const WifiModels& models, std::vector<Diagnostic>& diagnostics,
-                                                        const WorkProgress& progress) {
+                                                        const WorkProgress& progress,
+                                                        std::vector<std::pair<std::size_t, Vec2>>* places) {
     auto note = [&](const std::string& code, const std::string& message) {
         Diagnostic d;
         d.severity = Severity::Info;
@@ -197,6 +198,15 @@ std::optional<SurveyCorrection> prepareSurveyCorrection(const Building& building
     std::vector<std::size_t> readingsOf(models.accessPointOf.begin(), models.accessPointOf.end());
     std::optional<SurveyCorrection> correction =
         fitSurveyCorrection(environment, models.models, readingsOf, observations, {}, progress);
+    if (places != nullptr) {
+        if (correction) {
+            for (const FloorKriging& f : correction->kriging.floors)
+                for (const Vec2& p : f.positions) places->push_back({f.floor, p});
+        } else {
+            for (const FloorSurveyResiduals& f : collectSurveyResiduals(environment, models.models, readingsOf, observations).floors)
+                for (const Vec2& p : f.positions) places->push_back({f.floor, p});
+        }
+    }
     if (!correction) {
         note("wifi-survey-correction-skipped",
              "no survey correction: on every floor the survey places come from one reference or walk (or none reads a "

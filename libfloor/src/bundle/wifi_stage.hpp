@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace libfloor {
@@ -49,9 +50,11 @@ WifiModels prepareWifiModels(const Building& building, const WifiEnvironment& en
 // The survey correction of `models` from the building's references and walks (all of them: the
 // build has no held-out part). nullopt when there is nothing to learn from, with an info saying
 // why; an info with the chosen hyperparameters and the cross-validated figures when it is made.
+// `places` (when given) receives the survey places per environment floor, made or not.
 std::optional<SurveyCorrection> prepareSurveyCorrection(const Building& building, const WifiEnvironment& environment,
                                                         const WifiModels& models, std::vector<Diagnostic>& diagnostics,
-                                                        const WorkProgress& progress = {});
+                                                        const WorkProgress& progress = {},
+                                                        std::vector<std::pair<std::size_t, Vec2>>* places = nullptr);
 
 // Predictions of every model at `points` (absolute positions), indexed by access point, with
 // values below `threshold` left out; with `correction`, the survey correction is added before

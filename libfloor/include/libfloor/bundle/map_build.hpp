@@ -92,6 +92,24 @@ struct MapBuildCounts {
     std::size_t walls = 0;
 };
 
+// The survey the build saw, for planning the next one (`mapcompiler plan --survey-svg`,
+// libfloor/plan/survey_plan.hpp); informative, not part of the bundle.
+struct MapBuildSurvey {
+    struct Place {
+        std::uint16_t floor = 0;  // building floor index
+        double x = 0.0, y = 0.0;
+    };
+    // The survey places: static references (one per reference) and walk scans at their
+    // interpolated positions, per floor. Empty when the building has neither, no access point
+    // has a model, or the survey correction is turned off.
+    std::vector<Place> places;
+    // The survey correction's kriging hyperparameters when it was made (residual_kriging.hpp).
+    bool corrected = false;
+    double lengthScale = 0.0;     // ℓ, metres
+    double signalVariance = 0.0;  // σ_f², dB²
+    double noiseVariance = 0.0;   // σ_n², dB²
+};
+
 struct MapBuildResult {
     std::vector<std::byte> bundle;  // the complete file; empty when !ok
     std::vector<MapBuildStageTime> timings;
@@ -99,6 +117,7 @@ struct MapBuildResult {
     MapBuildCounts counts;
     std::vector<std::pair<std::string, std::string>> parameters;  // as stored in META, sorted by key
     std::vector<Diagnostic> diagnostics;
+    MapBuildSurvey survey;
     bool ok = false;
     bool cancelled = false;  // stopped on request: no bundle, no error diagnostics
 };
