@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <libfloor/plan/survey_svg.hpp>
+
+#include <libfloor/io/number_format.hpp>
+#include <libfloor/io/svg_document.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace libfloor {
+
+namespace {
+
+// Wide enough for the title, the figures line and the legend on a small floor.
+constexpr double kMinWidthPx = 560.0;
+
+std::string num(double v, int decimals = 1) { return formatNumber(v, decimals); }
+
+// White (nothing to gain) → yellow → orange → dark red (most to gain), linear blends.
+std::string colour(double fraction) {
+    constexpr std::array<std::array<double, 3>, 4> stops{{{255, 255, 255}, {254, 224, 139}, {244, 109, 67}, {165, 0, 38}}};
+    const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0) * 3.0;
+    const auto i = std::min(static_cast<std::size_t>(f), std::size_t{2});
+    const double t = f - static_cast<double>(i);
+    std::array<int, 3> rgb{};
+    for (std::size_t k = 0; k < 3; ++k) rgb[k] = static_cast<int>(std::lround(stops[i][k] + t * (stops[i + 1][k] - stops[i][k])));
+    std::array<char, 8> hex{};
+    std::snprintf(hex.data(), hex.size(), "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
+    return hex.data();
+}
+
+}  // namespace
+
+std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, const SurveyPlan& plan, std::uint16_t floor,
+                      const SurveySvgOptions& options) {
+    if (floor >= model.floorIds.size() || floor >= plan.floors.size()) return {};
+    double minX = std::numeric_limits<double>::infinity(), minY = minX;
+    double maxX = -minX, maxY = -minX;
+    for (std::size_t t = 0; t < model.corners.size(); ++t) {
+        if (model.floor[t] != floor) continue;
+        for (std::uint32_t v : model.corners[t]) {
+            minX = std::min(minX, model.vertex[v].x);
+            maxX = std::max(maxX, model.vertex[v].x);
+            minY = std::min(minY, model.vertex[v].y);
+            maxY = std::max(maxY, model.vertex[v].y);
+        }
+    }
+    for (const rt::DisplayWall& w : bundle.display().walls) {
+        if (w.floor != floor) continue;
+        minX = std::min({minX, double{w.x0}, double{w.x1}});
+        maxX = std::max({maxX, double{w.x0}, double{w.x1}});
+        minY = std::min({minY, double{w.y0}, double{w.y1}});
+        maxY = std::max({maxY, double{w.y0}, double{w.y1}});
+    }
+    if (!std::isfinite(minX)) minX = minY = maxX = maxY = 0.0;
+    const double scale = options.pixelsPerMetre;
+    const double margin = 20.0;
+    const double header = 44.0;
+    const double legendHeight = 74.0;
+    const double width = std::max(kMinWidthPx, (maxX - minX) * scale + 2 * margin);
+    const double height = (maxY - minY) * scale + 2 * margin + header + legendHeight;
+    auto sx = [&](double x) { return margin + (x - minX) * scale; };
+    auto sy = [&](double y) { return header + margin + (maxY - y) * scale; };
+    auto px = [&](double x) { return num(sx(x)); };
+    auto py = [&](double y) { return num(sy(y)); };
+
+    double top = 0.0;
+    for (std::uint32_t s = model.floorSampleStart[floor]; s < model.floorSampleStart[floor + 1]; ++s)
+        top = std::max(top, plan.sampleValue[s]);
+    const SurveyFloorFigures& figures = plan.floors[floor];
+    double routeLength = 0.0;
+    std::size_t chosen = 0;
+    for (const SurveyRoute& r : plan.routes)
+        if (r.floor == floor) routeLength = r.lengthM;
+    for (const SurveyPlace& p : plan.places) chosen += p.floor == floor ? 1 : 0;
+
+    const std::string widthText = num(width, 0), heightText = num(height, 0);
+    SvgDocument svg({{"width", widthText}, {"height", heightText}, {"viewBox", "0 0 " + widthText + " " + heightText}},
+                    {.xmlDeclaration = false, .layout = SvgLayout::Flat});
+    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
+    svg.textElement("text", {{"x", num(margin)}, {"y", "18"}, {"font-family", "sans-serif"}, {"font-size", "13"}},
+                    "Survey plan, floor " + model.floorIds[floor] + " (radio-map variance one reference would remove)");
+    svg.textElement("text", {{"x", num(margin)}, {"y", "36"}, {"font-family", "sans-serif"}, {"font-size", "11"}},
+                    "variance summed over " + std::to_string(figures.accessPointsHeard) + " access points: " +
+                        num(figures.varianceBeforeDb2, 3) + " dB² now, " + num(figures.varianceAfterDb2, 3) + " dB² after " +
+                        std::to_string(chosen) + " places; route " + num(routeLength, 1) + " m");
+    svg.beginGroup({{"stroke-width", "0.4"}});
+    for (std::size_t t = 0; t < model.corners.size(); ++t) {
+        if (model.floor[t] != floor) continue;
+        const std::string fill = colour(top > 0.0 ? plan.sampleValue[model.sampleOf[t]] / top : 0.0);
+        std::string points;
+        for (int k = 0; k < 3; ++k) {
+            const Vec2 p = model.vertex[model.corners[t][k]];
+            points += (k ? " " : "") + px(p.x) + "," + py(p.y);
+        }
+        svg.element("polygon", {{"points", points}, {"fill", fill}, {"stroke", fill}});
+    }
+    svg.endGroup();
+    svg.beginGroup({{"stroke", "#303030"}, {"stroke-width", "2"}, {"stroke-linecap", "round"}});
+    for (const rt::DisplayWall& w : bundle.display().walls) {
+        if (w.floor != floor) continue;
+        svg.element("line", {{"x1", px(w.x0)}, {"y1", py(w.y0)}, {"x2", px(w.x1)}, {"y2", py(w.y1)}});
+    }
+    svg.endGroup();
+    svg.beginGroup({{"fill", "#707070"}});
+    for (const SurveyPrior::Place& p : plan.prior.places)
+        if (p.floor == floor) svg.element("circle", {{"cx", px(p.position.x)}, {"cy", py(p.position.y)}, {"r", "1.5"}});
+    svg.endGroup();
+    svg.beginGroup({{"fill", "none"}, {"stroke", "#1f3bb3"}, {"stroke-width", "2.5"}, {"stroke-linejoin", "round"}});
+    for (const SurveyRoute& r : plan.routes) {
+        if (r.floor != floor) continue;
+        for (const SurveyLeg& leg : r.legs) {
+            if (leg.points.size() < 2) continue;
+            std::string points;
+            for (std::size_t k = 0; k < leg.points.size(); ++k) points += (k ? " " : "") + px(leg.points[k].x) + "," + py(leg.points[k].y);
+            svg.element("polyline", {{"points", points}});
+        }
+    }
+    svg.endGroup();
+    svg.beginGroup({{"fill", "#d400d4"}, {"stroke", "#ffffff"}, {"stroke-width", "1"}, {"font-family", "sans-serif"}, {"font-size", "10"}});
+    for (std::size_t i = 0; i < plan.places.size(); ++i) {
+        const SurveyPlace& p = plan.places[i];
+        if (p.floor != floor) continue;
+        svg.element("circle", {{"cx", px(p.position.x)}, {"cy", py(p.position.y)}, {"r", "5"}});
+        svg.textElement("text", {{"x", num(sx(p.position.x) + 7)}, {"y", num(sy(p.position.y) - 6)}, {"stroke", "none"}},
+                        std::to_string(i + 1));
+    }
+    svg.endGroup();
+    // Legend: a bar of twenty steps with ticks in dB².
+    const double legendTop = height - legendHeight + 10.0;
+    const double barWidth = 300.0;
+    const int steps = 20;
+    for (int i = 0; i < steps; ++i)
+        svg.element("rect", {{"x", num(margin + barWidth * i / steps)}, {"y", num(legendTop)}, {"width", num(barWidth / steps + 0.5)},
+                             {"height", "12"}, {"fill", colour((i + 0.5) / steps)}, {"stroke", "#c0c0c0"}, {"stroke-width", "0.3"}});
+    for (int i = 0; i <= 4; ++i)
+        svg.textElement("text", {{"x", num(margin + barWidth * i / 4.0)}, {"y", num(legendTop + 26)}, {"font-family", "sans-serif"},
+                                 {"font-size", "10"}, {"text-anchor", "middle"}},
+                        num(top * i / 4.0, 3) + " dB²");
+    svg.textElement("text", {{"x", num(margin)}, {"y", num(legendTop + 44)}, {"font-family", "sans-serif"}, {"font-size", "10"}},
+                    "grey: survey places so far, magenta: places to measure (in the order chosen), blue: the route");
+    return svg.finish();
+}
+
+}  // namespace libfloor

@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The survey plan on synthetic buildings whose answer is known: a corridor walked only at one
+// end gets its survey places along the rest of it (either end); the route visits every chosen
+// place in corridor order and its length is the sum of the router's legs; the same input gives
+// the same plan and picture.
+#include "plan_test_support.hpp"
+
+#include <libfloor/bundle/map_build.hpp>
+#include <libfloor/plan/accuracy_map.hpp>
+#include <libfloor/plan/survey_plan.hpp>
+#include <libfloor/plan/survey_svg.hpp>
+
+#include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/routing/router.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace libfloor {
+namespace {
+
+// The corridor of the placement tests, one access point in its middle heard all along it
+// (given parameters: P0 −40 dBm, exponent 3, −83.4 dBm at the ends), and one walk along its
+// stretch [from, to] with a scan per metre, readings as the model says.
+constexpr Vec3 kApPosition{30.0, 1.5, 2.5};
+Building walkedCorridor(double from, double to) {
+    Building b = test::wallsAround("survey-corridor", test::kCorridorLengthM, 3.0, {{kApPosition.x, kApPosition.y}});
+    WifiModelParams params;
+    params.model = "ldcw";
+    params.position = kApPosition;
+    params.floor = "f0";
+    params.txPower = -40.0;
+    params.exponent = 3.0;
+    b.accessPoints[0].models.push_back(params);
+    ReferenceWalk walk;
+    walk.id = "walk-1";
+    walk.floor = "f0";
+    const double step = to > from ? 1.0 : -1.0;
+    const int scans = static_cast<int>(std::lround(std::abs(to - from))) + 1;
+    walk.waypoints = {{0, {from, 1.5}}, {static_cast<std::int64_t>(scans - 1) * 1000, {to, 1.5}}};
+    for (int i = 0; i < scans; ++i) {
+        const double x = from + step * i;
+        const double d = std::sqrt((x - kApPosition.x) * (x - kApPosition.x) + (1.2 - kApPosition.z) * (1.2 - kApPosition.z));
+        WifiScan scan;
+        scan.timeMs = static_cast<std::int64_t>(i) * 1000;
+        scan.readings.push_back({b.accessPoints[0].bssids[0], std::round(-40.0 - 30.0 * std::log10(d)), 2437});
+        walk.scans.push_back(scan);
+    }
+    b.walks.push_back(walk);
+    return b;
+}
+
+struct Surveyed {
+    std::vector<std::byte> bytes;
+    rt::MapBundle bundle;
+    AccuracyModel model;
+    SurveyPrior prior;
+};
+
+void build(const Building& building, Surveyed& out) {
+    const MapBuildResult built = buildMapBundle(building);
+    ASSERT_TRUE(built.ok) << (built.diagnostics.empty() ? "" : built.diagnostics.front().message);
+    out.bytes = built.bundle;
+    ASSERT_EQ(out.bundle.open(out.bytes), rt::Status::Ok) << out.bundle.detail();
+    out.model = prepareAccuracyModel(out.bundle, AccuracyMapOptions{});
+    for (const MapBuildSurvey::Place& p : built.survey.places) out.prior.places.push_back({p.floor, {p.x, p.y}});
+    out.prior.fitted = built.survey.corrected;
+    out.prior.lengthScale = built.survey.lengthScale;
+    out.prior.signalVariance = built.survey.signalVariance;
+    out.prior.noiseVariance = built.survey.noiseVariance;
+}
+
+void printPlan(const char* title, const SurveyPlan& plan) {
+    std::printf("%s: %zu places so far, variance %.3f -> %.3f dB2\n", title, plan.prior.places.size(),
+                plan.floors[0].varianceBeforeDb2, plan.floors[0].varianceAfterDb2);
+    for (const SurveyPlace& p : plan.places) std::printf("  (%.2f, %.2f) -%.3f dB2\n", p.position.x, p.position.y, p.reductionDb2);
+    for (const SurveyRoute& r : plan.routes) std::printf("  route %.2f m over %zu legs\n", r.lengthM, r.legs.size());
+}
+
+TEST(SurveyPlan, CorridorWalkedAtOneEndGetsItsPlacesAlongTheRest) {
+    // West end walked: x ∈ [1, 12]; then the mirror image, the east end x ∈ [48, 59].
+    for (const bool west : {true, false}) {
+        Surveyed s;
+        ASSERT_NO_FATAL_FAILURE(build(west ? walkedCorridor(1.0, 12.0) : walkedCorridor(59.0, 48.0), s));
+        ASSERT_EQ(s.prior.places.size(), 12u);  // one walk: no correction, the places are still the survey
+        EXPECT_FALSE(s.prior.fitted);
+        SurveyPlanOptions options;
+        options.places = 5;
+        const SurveyPlan plan = planSurvey(s.bundle, s.model, s.prior, options);
+        printPlan(west ? "corridor walked at its west end" : "corridor walked at its east end", plan);
+        ASSERT_EQ(plan.places.size(), 5u);
+        const auto fromWalk = [&](const SurveyPlace& p) { return west ? p.position.x - 12.0 : 48.0 - p.position.x; };
+        // The first place at least two length scales (10 m) from the walk (the middle of the
+        // unwalked stretch, where a reference's reach is not cut by the walk or the end wall),
+        // all of them off the walked stretch by more than a length scale (5 m) and at least the
+        // spacing apart, on average in the far half.
+        EXPECT_GT(fromWalk(plan.places[0]), 10.0);
+        double meanFromWalk = 0.0;
+        for (std::size_t i = 0; i < plan.places.size(); ++i) {
+            meanFromWalk += fromWalk(plan.places[i]) / static_cast<double>(plan.places.size());
+            EXPECT_GT(fromWalk(plan.places[i]), 5.0) << "place " << i + 1;
+            for (std::size_t j = 0; j < i; ++j)
+                EXPECT_GE(std::hypot(plan.places[i].position.x - plan.places[j].position.x,
+                                     plan.places[i].position.y - plan.places[j].position.y),
+                          SurveyPlanOptions{}.spacingM);
+            if (i > 0) EXPECT_LE(plan.places[i].reductionDb2, plan.places[i - 1].reductionDb2 + 1e-12);
+        }
+        EXPECT_GT(meanFromWalk, 0.5 * test::kCorridorLengthM - 12.0);
+        // The map agrees: the sample of largest value is off the walk, the walked samples have the least.
+        const auto best = std::max_element(plan.sampleValue.begin(), plan.sampleValue.end()) - plan.sampleValue.begin();
+        const Vec2 top = s.model.centroid[s.model.sampleTriangle[static_cast<std::size_t>(best)]];
+        EXPECT_GT(west ? top.x - 12.0 : 48.0 - top.x, 5.0);
+        EXPECT_LT(plan.floors[0].varianceAfterDb2, plan.floors[0].varianceBeforeDb2);
+    }
+}
+
+TEST(SurveyPlan, RouteVisitsEveryPlaceAndItsLengthIsTheSumOfRouterLegs) {
+    Surveyed s;
+    ASSERT_NO_FATAL_FAILURE(build(walkedCorridor(1.0, 12.0), s));
+    const SurveyPlan plan = planSurvey(s.bundle, s.model, s.prior, SurveyPlanOptions{});
+    ASSERT_EQ(plan.routes.size(), 1u);
+    const SurveyRoute& route = plan.routes[0];
+    std::vector<std::size_t> visited = route.order;
+    std::sort(visited.begin(), visited.end());
+    std::vector<std::size_t> all(plan.places.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    EXPECT_EQ(visited, all);
+    ASSERT_EQ(route.legs.size(), route.order.size() - 1);
+    EXPECT_TRUE(route.complete);
+    const rt::Router router = rt::Router::fromBundle(s.bundle);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < route.legs.size(); ++k) {
+        const SurveyLeg& leg = route.legs[k];
+        EXPECT_EQ(leg.from, route.order[k]);
+        EXPECT_EQ(leg.to, route.order[k + 1]);
+        rt::RouteQuery q;
+        q.from = {plan.places[leg.from].position.x, plan.places[leg.from].position.y, 0, std::nullopt};
+        q.to = {plan.places[leg.to].position.x, plan.places[leg.to].position.y, 0, std::nullopt};
+        q.allowRestricted = true;
+        const rt::RouteResult r = router.route(q);
+        ASSERT_TRUE(r.ok()) << r.message;
+        EXPECT_EQ(leg.lengthM, r.length);
+        ASSERT_GE(leg.points.size(), 2u);
+        EXPECT_NEAR(leg.points.front().x, plan.places[leg.from].position.x, 1e-3);
+        EXPECT_NEAR(leg.points.back().x, plan.places[leg.to].position.x, 1e-3);
+        sum += r.length;
+    }
+    EXPECT_DOUBLE_EQ(route.lengthM, sum);
+    // Along a corridor the shortest open path walks the places in x order: its length is the
+    // span between the outermost two (plus the router's small detours around nothing).
+    double lo = 1e9, hi = -1e9;
+    for (const SurveyPlace& p : plan.places) {
+        lo = std::min(lo, p.position.x);
+        hi = std::max(hi, p.position.x);
+    }
+    std::printf("route %.2f m, places span %.2f m\n", route.lengthM, hi - lo);
+    EXPECT_LT(route.lengthM, (hi - lo) + 0.05 * (hi - lo));
+    for (std::size_t k = 0; k + 2 < route.order.size(); ++k) {
+        const double a = plan.places[route.order[k]].position.x, b = plan.places[route.order[k + 1]].position.x,
+                     c = plan.places[route.order[k + 2]].position.x;
+        EXPECT_TRUE((a < b && b < c) || (a > b && b > c)) << "leg " << k;
+    }
+}
+
+TEST(SurveyPlan, SameInputGivesTheSamePlanAndPicture) {
+    Surveyed a, b;
+    ASSERT_NO_FATAL_FAILURE(build(walkedCorridor(1.0, 12.0), a));
+    ASSERT_NO_FATAL_FAILURE(build(walkedCorridor(1.0, 12.0), b));
+    EXPECT_EQ(a.bytes, b.bytes);
+    const SurveyPlan pa = planSurvey(a.bundle, a.model, a.prior), pb = planSurvey(b.bundle, b.model, b.prior);
+    ASSERT_EQ(pa.places.size(), pb.places.size());
+    for (std::size_t i = 0; i < pa.places.size(); ++i) {
+        EXPECT_EQ(pa.places[i].position.x, pb.places[i].position.x);
+        EXPECT_EQ(pa.places[i].position.y, pb.places[i].position.y);
+        EXPECT_EQ(pa.places[i].reductionDb2, pb.places[i].reductionDb2);
+    }
+    EXPECT_EQ(pa.sampleValue, pb.sampleValue);
+    const std::string svg = surveySvg(a.bundle, a.model, pa, 0);
+    EXPECT_EQ(svg, surveySvg(b.bundle, b.model, pb, 0));
+    EXPECT_NE(svg.find("<polyline"), std::string::npos);  // the route is drawn
+    EXPECT_EQ(surveySvg(a.bundle, a.model, pa, 1), "");    // no such floor
+}
+
+TEST(SurveyPlan, OptionsOutOfRangeAreNamed) {
+    SurveyPlanOptions o;
+    EXPECT_EQ(checkSurveyPlanOptions(o), "");
+    o.places = 1000;
+    EXPECT_NE(checkSurveyPlanOptions(o).find("places"), std::string::npos);
+    o = {};
+    o.spacingM = -1.0;
+    EXPECT_NE(checkSurveyPlanOptions(o).find("spacing"), std::string::npos);
+    o = {};
+    o.lengthScaleM = 0.0;
+    EXPECT_NE(checkSurveyPlanOptions(o).find("length scale"), std::string::npos);
+    o = {};
+    o.minShareOfFirst = 2.0;
+    EXPECT_NE(checkSurveyPlanOptions(o).find("share"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace libfloor
