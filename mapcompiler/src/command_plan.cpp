@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `mapcompiler plan FILE [--accuracy-svg DIR] [--json]
-//                  [--add-beacons N] [--add-aps N] [--mount walls|ceiling] [-o OUT]`:
+//                  [--add-beacons N] [--add-aps N] [--mount walls|ceiling] [-o OUT]
+//                  [--survey] [--survey-svg DIR] [--survey-places N] [--survey-spacing M]`:
 // the expected-accuracy map of a building (libfloor/plan/accuracy_map.hpp), computed from the
 // bundle `build` would write: per floor the area-weighted median and p90 of the bound and the
 // share of area within the target, one SVG per floor. With --add-beacons/--add-aps, the greedy
 // placement (libfloor/plan/device_placement.hpp): OUT gets a copy of the building with the
 // devices tagged "proposed", the figures are printed before and after, the pictures show the map
-// with the devices.
+// with the devices. With --survey or --survey-svg, the survey plan (libfloor/plan/survey_plan.hpp)
+// of the building as it is: where a reference would most reduce the radio map's variance, the
+// places to measure and a route through them, one <floor>.survey.svg per floor.
 #include "building_files.hpp"
 #include "command_error.hpp"
 #include "commands.hpp"
@@ -19,6 +22,8 @@
 #include <libfloor/plan/accuracy_map.hpp>
 #include <libfloor/plan/accuracy_svg.hpp>
 #include <libfloor/plan/device_placement.hpp>
+#include <libfloor/plan/survey_plan.hpp>
+#include <libfloor/plan/survey_svg.hpp>
 
 #include <libfloor_rt/map_bundle.hpp>
 
@@ -26,8 +31,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace libfloor::cli {
 
@@ -69,6 +76,15 @@ public:
             ->check(CLI::IsMember({"walls", "ceiling"}))
             ->capture_default_str();
         app->add_option("-o,--output", m_output, "The *.floorplan.json to write with the proposed devices (may be FILE)");
+        app->add_flag("--survey", m_survey, "Plan a walk-through survey: places to measure and a route through them");
+        app->add_option("--survey-svg", m_surveySvgDir, "Folder to write one <floor>.survey.svg per floor into (implies --survey)");
+        app->add_option("--survey-places", m_surveyOptions.places, "Survey places to choose over the building")
+            ->capture_default_str();
+        app->add_option("--survey-spacing", m_surveyOptions.spacingM, "Least distance between survey places on a floor, metres")
+            ->capture_default_str();
+        app->add_option("--survey-length-scale", m_surveyOptions.lengthScaleM,
+                        "Correlation length of the radio map's error when the build fitted no survey correction, metres")
+            ->capture_default_str();
         app->add_flag("--json", m_json, "Print the figures as one JSON object");
         return app;
     }
@@ -82,6 +98,9 @@ public:
         const bool placing = m_placement.beacons + m_placement.accessPoints > 0;
         if (placing && m_output.empty()) throw UsageError("plan: --add-beacons and --add-aps need -o OUT.floorplan.json");
         if (!placing && !m_output.empty()) throw UsageError("plan: -o needs --add-beacons or --add-aps");
+        problem = checkSurveyPlanOptions(m_surveyOptions);
+        if (!problem.empty()) throw UsageError("plan: " + problem);
+        if (!m_surveySvgDir.empty()) m_survey = true;
     }
 
     ExitCode run(Streams& streams) override {
@@ -97,12 +116,20 @@ public:
             throw CommandFailure(ExitCode::InternalError, "plan: the compiled bundle does not open: " + bundle.detail());
         const AccuracyModel model = prepareAccuracyModel(bundle, m_options);
         std::vector<Diagnostic> diagnostics = radioDiagnostics(building, model);
+        std::optional<SurveyPlan> survey;
+        if (m_survey) {
+            survey = planSurvey(bundle, model, surveyPriorOf(built.survey), m_surveyOptions);
+            const std::vector<Diagnostic> routed = routeDiagnostics(building, *survey);
+            diagnostics.insert(diagnostics.end(), routed.begin(), routed.end());
+            if (!m_surveySvgDir.empty()) writeSurveyPictures(bundle, model, *survey);
+        }
+        const SurveyPlan* surveyShown = survey ? &*survey : nullptr;
         if (m_output.empty()) {
             printDiagnostics(streams.err, diagnostics, m_file);
             const AccuracyMap map = evaluateAccuracy(model);
             if (!m_svgDir.empty()) writePictures(bundle, model, map, {});
-            if (m_json) printJsonReport(streams.out, building, model, map, nullptr);
-            else printTextReport(streams.out, building, model, map, nullptr);
+            if (m_json) printJsonReport(streams.out, building, model, map, nullptr, surveyShown);
+            else printTextReport(streams.out, building, model, map, nullptr, surveyShown);
             return ExitCode::Ok;
         }
         const PlacementResult placed = proposeDevices(building, model, m_placement);
@@ -115,12 +142,54 @@ public:
         for (const ProposedDevice& d : placed.devices)
             shown.push_back({d.id, d.beacon, static_cast<std::uint16_t>(d.floor), {d.position.x, d.position.y}});
         if (!m_svgDir.empty()) writePictures(bundle, model, placed.after, shown);
-        if (m_json) printJsonReport(streams.out, building, model, placed.after, &placed);
-        else printTextReport(streams.out, building, model, placed.after, &placed);
+        if (m_json) printJsonReport(streams.out, building, model, placed.after, &placed, surveyShown);
+        else printTextReport(streams.out, building, model, placed.after, &placed, surveyShown);
         return ExitCode::Ok;
     }
 
 private:
+    static SurveyPrior surveyPriorOf(const MapBuildSurvey& survey) {
+        SurveyPrior prior;
+        for (const MapBuildSurvey::Place& p : survey.places) prior.places.push_back({p.floor, {p.x, p.y}});
+        prior.fitted = survey.corrected;
+        prior.lengthScale = survey.lengthScale;
+        prior.signalVariance = survey.signalVariance;
+        prior.noiseVariance = survey.noiseVariance;
+        return prior;
+    }
+
+    // A warning per floor whose survey places the router does not connect.
+    static std::vector<Diagnostic> routeDiagnostics(const Building& building, const SurveyPlan& plan) {
+        std::vector<Diagnostic> out;
+        for (const SurveyRoute& r : plan.routes) {
+            if (r.complete) continue;
+            Diagnostic d;
+            d.severity = Severity::Warning;
+            d.code = "plan-survey-unrouted";
+            d.elementId = building.floors[r.floor].id;
+            d.pointer = "/floors/" + std::to_string(r.floor);
+            d.message = "the router finds no way between some survey places on floor '" + building.floors[r.floor].id +
+                        "': the survey route there is in parts and its length counts the routed legs only";
+            d.hint = "connect the floor's walkable areas (doors, openings) or survey its parts separately";
+            out.push_back(std::move(d));
+        }
+        return out;
+    }
+
+    void writeSurveyPictures(const rt::MapBundle& bundle, const AccuracyModel& model, const SurveyPlan& plan) const {
+        std::error_code error;
+        std::filesystem::create_directories(m_surveySvgDir, error);
+        if (error)
+            throw CommandFailure(ExitCode::IoError, "plan: cannot create the folder " + m_surveySvgDir + ": " + error.message());
+        for (std::uint16_t f = 0; f < model.floorIds.size(); ++f) {
+            const std::string path =
+                (std::filesystem::path(m_surveySvgDir) / (fileNameOf(model.floorIds[f]) + ".survey.svg")).string();
+            std::string message;
+            if (!writeFileAtomically(path, surveySvg(bundle, model, plan, f), &message))
+                throw CommandFailure(ExitCode::IoError, "plan: " + message);
+        }
+    }
+
     // Warnings for a building or floor no transmitter is heard on: its bound is the geometry's alone.
     static std::vector<Diagnostic> radioDiagnostics(const Building& building, const AccuracyModel& model) {
         std::vector<Diagnostic> out;
@@ -167,8 +236,72 @@ private:
         }
     }
 
+    static void printSurveyText(std::ostream& out, const Building& building, const SurveyPlan& plan) {
+        const SurveyPrior& p = plan.prior;
+        out << "survey: " << p.places.size() << " places so far, radio-map error " << (p.fitted ? "as the build fitted it" : "assumed")
+            << " (length scale " << metres(p.lengthScale) << " m, sigma " << metres(std::sqrt(p.signalVariance)) << " dB, noise "
+            << metres(std::sqrt(p.noiseVariance)) << " dB)\n";
+        for (const SurveyFloorFigures& f : plan.floors)
+            out << "  " << f.floorId << "  variance summed over access points " << libfloor::formatNumber(f.varianceBeforeDb2, 3) << " -> "
+                << libfloor::formatNumber(f.varianceAfterDb2, 3) << " dB2 (area mean)\n";
+        out << "places to measure, in the order chosen:\n";
+        for (std::size_t i = 0; i < plan.places.size(); ++i) {
+            const SurveyPlace& s = plan.places[i];
+            out << "  " << (i + 1) << "  " << building.floors[s.floor].id << " at (" << metres(s.position.x) << ", "
+                << metres(s.position.y) << "): variance -" << libfloor::formatNumber(s.reductionDb2, 3) << " dB2\n";
+        }
+        for (const SurveyRoute& r : plan.routes) {
+            out << "route on " << building.floors[r.floor].id << ": " << metres(r.lengthM) << " m" << (r.complete ? "" : " (in parts)")
+                << ", places";
+            for (std::size_t i : r.order) out << " " << (i + 1);
+            out << "\n";
+        }
+    }
+
+    static nlohmann::ordered_json surveyJson(const Building& building, const SurveyPlan& plan) {
+        const SurveyPrior& p = plan.prior;
+        nlohmann::ordered_json floors = nlohmann::ordered_json::array();
+        for (const SurveyFloorFigures& f : plan.floors)
+            floors.push_back({{"floor", f.floorId},
+                              {"accessPointsHeard", f.accessPointsHeard},
+                              {"varianceBeforeDb2", f.varianceBeforeDb2},
+                              {"varianceAfterDb2", f.varianceAfterDb2}});
+        nlohmann::ordered_json places = nlohmann::ordered_json::array();
+        for (const SurveyPlace& s : plan.places)
+            places.push_back({{"floor", building.floors[s.floor].id},
+                              {"position", {s.position.x, s.position.y}},
+                              {"varianceReductionDb2", s.reductionDb2}});
+        nlohmann::ordered_json routes = nlohmann::ordered_json::array();
+        for (const SurveyRoute& r : plan.routes) {
+            nlohmann::ordered_json legs = nlohmann::ordered_json::array();
+            nlohmann::ordered_json polyline = nlohmann::ordered_json::array();
+            for (const SurveyLeg& leg : r.legs) {
+                legs.push_back({{"from", leg.from}, {"to", leg.to}, {"routed", leg.routed}, {"lengthM", leg.lengthM}});
+                for (std::size_t k = 0; k < leg.points.size(); ++k) {
+                    const nlohmann::ordered_json point = {leg.points[k].x, leg.points[k].y};
+                    if (k == 0 && !polyline.empty() && polyline.back() == point) continue;
+                    polyline.push_back(point);
+                }
+            }
+            routes.push_back({{"floor", building.floors[r.floor].id},
+                              {"lengthM", r.lengthM},
+                              {"complete", r.complete},
+                              {"order", r.order},
+                              {"legs", legs},
+                              {"polyline", polyline}});
+        }
+        return {{"fitted", p.fitted},
+                {"lengthScaleM", p.lengthScale},
+                {"signalSigmaDb", std::sqrt(p.signalVariance)},
+                {"noiseSigmaDb", std::sqrt(p.noiseVariance)},
+                {"placesSoFar", p.places.size()},
+                {"floors", floors},
+                {"places", places},
+                {"routes", routes}};
+    }
+
     void printTextReport(std::ostream& out, const Building& building, const AccuracyModel& model, const AccuracyMap& map,
-                         const PlacementResult* placed) const {
+                         const PlacementResult* placed, const SurveyPlan* survey) const {
         out << "building: " << building.id << ", " << model.accessPointsHeard << " access points and " << model.beaconsHeard
             << " beacons heard\n";
         const auto printFloors = [&](const char* title, const AccuracyMap& figures) {
@@ -179,6 +312,7 @@ private:
         };
         if (!placed) {
             printFloors("expected accuracy", map);
+            if (survey) printSurveyText(out, building, *survey);
             return;
         }
         printFloors("expected accuracy before", placed->before);
@@ -190,10 +324,11 @@ private:
                 << "): p90 " << metres(d.p90BeforeM) << " -> " << metres(d.p90AfterM) << " m\n";
         printFloors("expected accuracy after", map);
         out << "wrote " << m_output << "\n";
+        if (survey) printSurveyText(out, building, *survey);
     }
 
     void printJsonReport(std::ostream& out, const Building& building, const AccuracyModel& model, const AccuracyMap& map,
-                         const PlacementResult* placed) const {
+                         const PlacementResult* placed, const SurveyPlan* survey) const {
         nlohmann::ordered_json report;
         report["file"] = m_file;
         report["building"] = building.id;
@@ -214,6 +349,7 @@ private:
             report["output"] = m_output;
         }
         report["floors"] = floorsJson(map);
+        if (survey) report["survey"] = surveyJson(building, *survey);
         printJson(out, report);
     }
 
@@ -230,6 +366,9 @@ private:
 
     std::string m_file;
     std::string m_svgDir;
+    std::string m_surveySvgDir;
+    SurveyPlanOptions m_surveyOptions;
+    bool m_survey = false;
     std::string m_output;
     AccuracyMapOptions m_options;
     PlacementOptions m_placement;

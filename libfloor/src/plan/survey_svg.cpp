@@ -84,9 +84,9 @@ std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, c
     svg.textElement("text", {{"x", num(margin)}, {"y", "18"}, {"font-family", "sans-serif"}, {"font-size", "13"}},
                     "Survey plan, floor " + model.floorIds[floor] + " (radio-map variance one reference would remove)");
     svg.textElement("text", {{"x", num(margin)}, {"y", "36"}, {"font-family", "sans-serif"}, {"font-size", "11"}},
-                    "variance summed over " + std::to_string(figures.accessPointsHeard) + " access points: " +
-                        num(figures.varianceBeforeDb2, 3) + " dB² now, " + num(figures.varianceAfterDb2, 3) + " dB² after " +
-                        std::to_string(chosen) + " places; route " + num(routeLength, 1) + " m");
+                    "variance summed over access points: " + num(figures.varianceBeforeDb2, 3) + " dB² now, " +
+                        num(figures.varianceAfterDb2, 3) + " after " + std::to_string(chosen) + " places; route " +
+                        num(routeLength, 1) + " m");
     svg.beginGroup({{"stroke-width", "0.4"}});
     for (std::size_t t = 0; t < model.corners.size(); ++t) {
         if (model.floor[t] != floor) continue;
@@ -138,7 +138,7 @@ std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, c
                              {"height", "12"}, {"fill", colour((i + 0.5) / steps)}, {"stroke", "#c0c0c0"}, {"stroke-width", "0.3"}});
     for (int i = 0; i <= 4; ++i)
         svg.textElement("text", {{"x", num(margin + barWidth * i / 4.0)}, {"y", num(legendTop + 26)}, {"font-family", "sans-serif"},
-                                 {"font-size", "10"}, {"text-anchor", "middle"}},
+                                 {"font-size", "10"}, {"text-anchor", i == 0 ? "start" : "middle"}},
                         num(top * i / 4.0, 3) + " dB²");
     svg.textElement("text", {{"x", num(margin)}, {"y", num(legendTop + 44)}, {"font-family", "sans-serif"}, {"font-size", "10"}},
                     "grey: survey places so far, magenta: places to measure (in the order chosen), blue: the route");

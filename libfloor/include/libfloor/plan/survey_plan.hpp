@@ -91,7 +91,7 @@ struct SurveyFloorFigures {
     std::string floorId;
     double varianceBeforeDb2 = 0.0;  // area-mean over the floor's samples of the variance summed over heard APs
     double varianceAfterDb2 = 0.0;   // the same with the chosen places taken
-    std::size_t accessPointsHeard = 0;
+    std::size_t accessPointsHeard = 0;  // the most heard at one sample of the floor
 };
 
 struct SurveyPlan {
