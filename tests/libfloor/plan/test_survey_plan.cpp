@@ -156,7 +156,7 @@ TEST(SurveyPlan, RouteVisitsEveryPlaceAndItsLengthIsTheSumOfRouterLegs) {
         lo = std::min(lo, p.position.x);
         hi = std::max(hi, p.position.x);
     }
-    std::printf("route %.2f m, places span %.2f m\n", route.lengthM, hi - lo);
+    std::printf("route %.2f m through %zu places spanning %.2f m\n", route.lengthM, plan.places.size(), hi - lo);
     EXPECT_LT(route.lengthM, (hi - lo) + 0.05 * (hi - lo));
     for (std::size_t k = 0; k + 2 < route.order.size(); ++k) {
         const double a = plan.places[route.order[k]].position.x, b = plan.places[route.order[k + 1]].position.x,
