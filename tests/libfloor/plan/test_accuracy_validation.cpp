@@ -44,6 +44,11 @@ constexpr double kOfficeSpearman = -0.223;       // measured -0.222 over 23 regi
 constexpr double kGeneratedSpearman = -0.237;    // measured -0.236 over 39 regions
 constexpr double kCorridorMedianBeforeM = 4.36;  // the filter's median error without (4.37 m) and with
 constexpr double kCorridorMedianAfterM = 8.88;   // (8.87 m) the proposed beacon: it rose
+// ... and with the beacon as each walk's radio world drew it given to the filter (3.99 m, east
+// half 1.30 m): the rise is the bundle's beacon model (exponent 2) against the world's (2.73-3.45).
+constexpr double kCorridorMedianWorldBeaconM = 4.00;
+constexpr double kCorridorEastWorldBeaconM = 1.31;
+constexpr double kCorridorMedianMeanExponentM = 3.51;  // the bundle's beacon with exponent 2.5 (3.50 m)
 
 struct RegionFigures {
     std::size_t regions = 0;
@@ -81,9 +86,17 @@ struct ScoredPoint {
     double errorM = 0.0;
 };
 
+// What the filter is told about the beacons.
+enum class BeaconModel {
+    Bundle,  // the bundle's: log-distance from the advertised tx power, exponent 2
+    World,   // each walk's radio world's (P0 and exponent as drawn): an oracle no deployment has
+    WorldMeanExponent,  // the bundle's tx power, the exponent the world draws around (2.5)
+};
+
 // `walksPerFloor` walks on every floor, each simulated and localized from an unknown start;
 // the scored truth points after the first kSettleS seconds.
-std::vector<ScoredPoint> localizeWalks(const rt::MapBundle& bundle, int walksPerFloor, std::uint64_t seedBase) {
+std::vector<ScoredPoint> localizeWalks(const rt::MapBundle& bundle, int walksPerFloor, std::uint64_t seedBase,
+                                       BeaconModel beacons = BeaconModel::Bundle) {
     const rt::LocalizerMap localizerMap = rt::localizerMapOf(bundle);
     std::vector<ScoredPoint> out;
     const int floors = static_cast<int>(bundle.metadata().floors.size());
@@ -105,7 +118,21 @@ std::vector<ScoredPoint> localizeWalks(const rt::MapBundle& bundle, int walksPer
             config.particleCount = kParticles;
             config.seed = seed;
             config.threads = 1;
-            rt::Localizer localizer(localizerMap, config);
+            rt::LocalizerMap walkMap = localizerMap;
+            if (beacons == BeaconModel::World) {
+                EXPECT_EQ(walkMap.beacons.size(), sim.walk.radioWorld.beacons.size());
+                for (std::size_t b = 0; b < walkMap.beacons.size() && b < sim.walk.radioWorld.beacons.size(); ++b) {
+                    const rt::RadioTransmitter& drawn = sim.walk.radioWorld.beacons[b];
+                    std::printf("  walk seed %llu: beacon %s drawn with P0 %.2f dBm, exponent %.2f (bundle: %.2f dBm, %.2f)\n",
+                                static_cast<unsigned long long>(seed), walkMap.beacons[b].key.c_str(), drawn.txPowerDbm,
+                                drawn.exponent, walkMap.beacons[b].txPower, walkMap.beacons[b].exponent);
+                    walkMap.beacons[b].txPower = drawn.txPowerDbm;
+                    walkMap.beacons[b].exponent = drawn.exponent;
+                }
+            } else if (beacons == BeaconModel::WorldMeanExponent) {
+                for (rt::LocalizerBeacon& b : walkMap.beacons) b.exponent = rt::RadioWorldOptions{}.exponent.mean;
+            }
+            rt::Localizer localizer(walkMap, config);
             std::vector<rt::TrackPoint> track;
             for (const rt::SensorEvent& e : sim.walk.log.events) {
                 if (!localizer.push(e)) continue;
@@ -203,7 +230,11 @@ namespace {
 // The placement's suggestion measured by the filter: the corridor heard from its west end gets
 // one beacon (mapcompiler plan --add-beacons 1), installed with an identity; the same walks (seeds)
 // on the building before and after. The map expects the beacon to help; the filter's median error
-// rose instead (docs/planning.md): the bounds record that, they do not claim an improvement.
+// rose instead (docs/planning.md). Why: the bundle models the beacon with exponent 2 (free space;
+// the floorplan has no per-beacon value), the simulator's world draws it around 2.5 (these walks:
+// 2.73-3.45), so at 10 m the reading is 5-14 dB below what the filter expects (18-51 m away by
+// its model) and it puts the walker far west. Given each walk's world beacon instead, the same walks do better than without
+// the beacon, most in the east half the map expected it to help. The bounds record all three.
 TEST(AccuracyMapValidation, ProposedBeaconInTheCorridorMeasuredByTheFilter) {
     const Building building = test::corridorBuilding();
     const MapBuildResult built = buildMapBundle(building);
@@ -235,12 +266,21 @@ TEST(AccuracyMapValidation, ProposedBeaconInTheCorridorMeasuredByTheFilter) {
     };
     const auto [beforeAll, beforeEast] = figures(localizeWalks(bundle, 4, 300));
     const auto [afterAll, afterEast] = figures(localizeWalks(after, 4, 300));
+    const auto [worldAll, worldEast] = figures(localizeWalks(after, 4, 300, BeaconModel::World));
+    const auto [meanAll, meanEast] = figures(localizeWalks(after, 4, 300, BeaconModel::WorldMeanExponent));
     std::printf("corridor: beacon proposed at (%.2f, %.2f), expected p90 %.2f -> %.2f m; filter median %.2f -> %.2f m, "
-                "east half %.2f -> %.2f m\n",
+                "east half %.2f -> %.2f m; with each walk's world beacon %.2f m, east half %.2f m; with exponent 2.5 %.2f m, "
+                "east half %.2f m\n",
                 placed.devices[0].position.x, placed.devices[0].position.y, placed.devices[0].p90BeforeM,
-                placed.devices[0].p90AfterM, beforeAll, afterAll, beforeEast, afterEast);
+                placed.devices[0].p90AfterM, beforeAll, afterAll, beforeEast, afterEast, worldAll, worldEast, meanAll,
+                meanEast);
     EXPECT_LE(afterAll, kCorridorMedianAfterM);
     EXPECT_GE(beforeAll, kCorridorMedianBeforeM);
+    EXPECT_LE(worldAll, kCorridorMedianWorldBeaconM);
+    EXPECT_LE(worldEast, kCorridorEastWorldBeaconM);
+    EXPECT_LT(worldAll, beforeAll);
+    EXPECT_LT(worldEast, beforeEast);
+    EXPECT_LE(meanAll, kCorridorMedianMeanExponentM);
 }
 
 }  // namespace
