@@ -60,7 +60,7 @@ TEST(LocalizerRealData, IlcSite1HeldOutWalksFromAnUnknownStart) {
     options.wifiModel = "ldc-per-floor-inside";
     options.predictionThreshold = -95;
     // The full radio map (every value above -95 dBm, about 20 MB): the localizer's figures.
-    // What the default 12 MiB prediction budget costs is in docs/localizer.md.
+    // What a 12 MiB prediction budget costs is in docs/localizer.md.
     options.predictionBudgetBytes = 0;
     const MapBuildResult built = buildMapBundle(building, options);
     ASSERT_TRUE(built.ok);
