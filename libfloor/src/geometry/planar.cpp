@@ -36,27 +36,6 @@ Ring withoutDuplicatePoints(const Ring& ring, double tolerance) {
     return result;
 }
 
-Ring withoutCollinearPoints(const Ring& ring, double tolerance) {
-    Ring result = ring;
-    bool removed = true;
-    while (removed && result.size() > 3) {
-        removed = false;
-        for (std::size_t i = 0; i < result.size() && result.size() > 3; ++i) {
-            const Vec2 previous = result[(i + result.size() - 1) % result.size()];
-            const Vec2 next = result[(i + 1) % result.size()];
-            // The height of the triangle previous–point–next over its longest side: tiny both
-            // for a point on the line between its neighbours and for the tip of a hair-thin spike.
-            const double longest = std::max({distance(previous, result[i]), distance(result[i], next), distance(previous, next)});
-            const double height = longest > 0.0 ? std::abs(cross(result[i] - previous, next - previous)) / longest : 0.0;
-            if (height <= tolerance) {
-                result.erase(result.begin() + static_cast<std::ptrdiff_t>(i));
-                removed = true;
-            }
-        }
-    }
-    return result;
-}
-
 bool allFinite(const Ring& ring) {
     for (const Vec2& point : ring) {
         if (!isFinite(point)) {

@@ -23,10 +23,6 @@ std::optional<Vec2> intersectLines(Vec2 p, Vec2 dp, Vec2 q, Vec2 dq, double minS
 // Drops points closer than `tolerance` to their predecessor (also across the closing edge).
 Ring withoutDuplicatePoints(const Ring& ring, double tolerance);
 
-// Drops points that lie on the straight line through their neighbours (within `tolerance`),
-// which also removes the tips of spikes thinner than `tolerance`.
-Ring withoutCollinearPoints(const Ring& ring, double tolerance);
-
 bool allFinite(const Ring& ring);
 
 Vec2 normalized(Vec2 v);

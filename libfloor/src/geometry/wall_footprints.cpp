@@ -22,6 +22,29 @@ constexpr double kButtMinSine = 0.17364817766;     // sin 10°: flatter T/throug
 constexpr double kPieceMinArea = 1e-8;     // m²: smaller leftovers of the Boolean pass are dropped
 constexpr double kMergeDistance = 1e-8;    // m: footprint points this close are one point
 
+// Drops points that lie on the straight line through their neighbours (within `tolerance`),
+// which also removes the tips of spikes thinner than `tolerance`.
+Ring withoutCollinearPoints(const Ring& ring, double tolerance) {
+    Ring result = ring;
+    bool removed = true;
+    while (removed && result.size() > 3) {
+        removed = false;
+        for (std::size_t i = 0; i < result.size() && result.size() > 3; ++i) {
+            const Vec2 previous = result[(i + result.size() - 1) % result.size()];
+            const Vec2 next = result[(i + 1) % result.size()];
+            // The height of the triangle previous–point–next over its longest side: tiny both
+            // for a point on the line between its neighbours and for the tip of a hair-thin spike.
+            const double longest = std::max({distance(previous, result[i]), distance(result[i], next), distance(previous, next)});
+            const double height = longest > 0.0 ? std::abs(cross(result[i] - previous, next - previous)) / longest : 0.0;
+            if (height <= tolerance) {
+                result.erase(result.begin() + static_cast<std::ptrdiff_t>(i));
+                removed = true;
+            }
+        }
+    }
+    return result;
+}
+
 // A wall's centre line after snapping its endpoints to join points.
 struct WallAxis {
     bool usable = false;
@@ -171,7 +194,7 @@ Assembled assemble(const Cap& startCap, const Cap& endCap) {
     Ring ring = endCap;
     ring.insert(ring.end(), startCap.begin(), startCap.end());
     ring = detail::withoutDuplicatePoints(ring, 1e-9);
-    ring = detail::withoutCollinearPoints(ring, 1e-9);
+    ring = withoutCollinearPoints(ring, 1e-9);
     Assembled result;
     result.valid = ring.size() >= 3 && detail::allFinite(ring) && detail::signedArea(ring) > kPieceMinArea &&
                    detail::isSimplePolygon(ring);
@@ -203,7 +226,7 @@ CleanedPiece cleanPiece(const Ring& raw) {
     while (!pending.empty()) {
         Ring ring = detail::withoutDuplicatePoints(pending.back(), kMergeDistance);
         pending.pop_back();
-        ring = detail::withoutCollinearPoints(ring, kMergeDistance);
+        ring = withoutCollinearPoints(ring, kMergeDistance);
         const std::size_t n = ring.size();
         bool split = false;
         for (std::size_t i = 0; i < n && n >= 3 && !split; ++i) {

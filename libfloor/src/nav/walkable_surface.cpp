@@ -178,8 +178,29 @@ Polygon quadPolygon(const detail::StairQuadShape& quad) {
     return polygon;
 }
 
+Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + (b - a) * t; }
+
+// The part of a quad whose height lies strictly between zLow and zHigh, as a ring (empty when
+// there is none). Heights vary along the quad only (the start and end edges are level).
+std::vector<Vec2> stairQuadBand(const detail::StairQuadShape& quad, double zLow, double zHigh) {
+    const double z0 = quad.corners[0].z;
+    const double z1 = quad.corners[1].z;
+    const Vec2 p0 = xy(quad.corners[0]), p1 = xy(quad.corners[1]), p2 = xy(quad.corners[2]), p3 = xy(quad.corners[3]);
+    if (std::abs(z1 - z0) < 1e-9) {
+        if (z0 > zLow && z0 < zHigh) return {p0, p1, p2, p3};
+        return {};
+    }
+    double u0 = (zLow - z0) / (z1 - z0);
+    double u1 = (zHigh - z0) / (z1 - z0);
+    if (u0 > u1) std::swap(u0, u1);
+    u0 = std::clamp(u0, 0.0, 1.0);
+    u1 = std::clamp(u1, 0.0, 1.0);
+    if (u1 - u0 < 1e-9) return {};
+    return {lerp(p0, p1, u0), lerp(p0, p1, u1), lerp(p3, p2, u1), lerp(p3, p2, u0)};
+}
+
 std::optional<Polygon> bandPolygon(const detail::StairQuadShape& quad, double zLow, double zHigh) {
-    const std::vector<Vec2> ring = detail::stairQuadBand(quad, zLow, zHigh);
+    const std::vector<Vec2> ring = stairQuadBand(quad, zLow, zHigh);
     if (ring.empty()) return std::nullopt;
     return makePolygon(ring);
 }

@@ -25,8 +25,4 @@ std::vector<StairQuadShape> stairQuadShapes(const Stair& stair, double lowerElev
                                             const std::string& pointer,
                                             std::vector<Diagnostic>& diagnostics);
 
-// The part of a quad whose height lies strictly between zLow and zHigh, as a ring (empty when
-// there is none). Heights vary along the quad only (the start and end edges are level).
-std::vector<Vec2> stairQuadBand(const StairQuadShape& quad, double zLow, double zHigh);
-
 }  // namespace libfloor::detail
