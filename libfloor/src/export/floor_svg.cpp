@@ -125,10 +125,11 @@ public:
         : m_building(building), m_floor(building.floors[floorIndex]), m_floorIndex(floorIndex),
           m_options(options), m_diagnostics(diagnostics) {}
 
-    std::string render() {
-        m_footprints = computeWallFootprints(m_floor, floorPointer());
+    // `footprints`: the floor's joined walls, whose diagnostics go to the renderer's.
+    std::string render(const FloorFootprints& footprints) {
+        m_footprints = &footprints;
         if (m_diagnostics)
-            m_diagnostics->insert(m_diagnostics->end(), m_footprints.diagnostics.begin(), m_footprints.diagnostics.end());
+            m_diagnostics->insert(m_diagnostics->end(), footprints.diagnostics.begin(), footprints.diagnostics.end());
 
         const Bounds bounds = contentBounds();
         const double scale = std::isfinite(m_options.pixelsPerMetre) && m_options.pixelsPerMetre > 0.0
@@ -171,6 +172,7 @@ public:
         drawScaleBar();
         if (m_options.legend) drawLegend();
         m_svg = nullptr;
+        m_footprints = nullptr;
         return svg.finish();
     }
 
@@ -395,7 +397,7 @@ private:
                 warnSkipped(wall.id, floorPointer() + "/walls/" + index(i), "wall");
         }
         // Joined footprints (a wall cut by a crossing has several; one covered by others none).
-        for (const WallFootprint& footprint : m_footprints.walls) {
+        for (const WallFootprint& footprint : m_footprints->walls) {
             if (footprint.wallIndex >= m_floor.walls.size() || footprint.outline.size() < 3 ||
                 !allFinite(footprint.outline))
                 continue;
@@ -769,7 +771,7 @@ private:
     std::size_t m_floorIndex;
     const SvgOptions& m_options;
     std::vector<Diagnostic>* m_diagnostics;
-    FloorFootprints m_footprints;
+    const FloorFootprints* m_footprints = nullptr;
     PlanView m_view;
     SvgDocument* m_svg = nullptr;
     double m_width = 0.0;
@@ -782,11 +784,13 @@ private:
 
 }  // namespace
 
-std::string renderFloorSvg(const Building& building, const std::string& floorId, const SvgOptions& options,
-                           std::vector<Diagnostic>* diagnostics) {
-    for (std::size_t i = 0; i < building.floors.size(); ++i) {
-        if (building.floors[i].id == floorId) return FloorPlanRenderer(building, i, options, diagnostics).render();
-    }
+namespace {
+
+// The index of `floorId` in the building, or none with "unknown-floor" in `diagnostics`.
+std::optional<std::size_t> floorToDraw(const Building& building, const std::string& floorId,
+                                       std::vector<Diagnostic>* diagnostics) {
+    for (std::size_t i = 0; i < building.floors.size(); ++i)
+        if (building.floors[i].id == floorId) return i;
     if (diagnostics) {
         Diagnostic d;
         d.code = "unknown-floor";
@@ -795,7 +799,24 @@ std::string renderFloorSvg(const Building& building, const std::string& floorId,
         d.message = "building '" + building.id + "' has no floor '" + floorId + "' to draw";
         diagnostics->push_back(std::move(d));
     }
-    return {};
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::string renderFloorSvg(const Building& building, const std::string& floorId, const SvgOptions& options,
+                           std::vector<Diagnostic>* diagnostics) {
+    const std::optional<std::size_t> index = floorToDraw(building, floorId, diagnostics);
+    if (!index) return {};
+    const FloorFootprints footprints = computeWallFootprints(building.floors[*index], "/floors/" + std::to_string(*index));
+    return FloorPlanRenderer(building, *index, options, diagnostics).render(footprints);
+}
+
+std::string renderFloorSvg(const Building& building, const std::string& floorId, const FloorFootprints& footprints,
+                           const SvgOptions& options, std::vector<Diagnostic>* diagnostics) {
+    const std::optional<std::size_t> index = floorToDraw(building, floorId, diagnostics);
+    if (!index) return {};
+    return FloorPlanRenderer(building, *index, options, diagnostics).render(footprints);
 }
 
 }  // namespace libfloor

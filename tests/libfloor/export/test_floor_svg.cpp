@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/export/floor_svg.hpp>
+#include <libfloor/geometry/building_geometry.hpp>
 
 #include "export_test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -110,6 +112,34 @@ TEST(FloorSvg, SameBuildingGivesSameBytes) {
     const Building building = planTestBuilding();
     EXPECT_EQ(renderFloorSvg(building, "ground"), renderFloorSvg(building, "ground"));
     EXPECT_EQ(renderFloorSvg(building, "ground"), renderFloorSvg(Building(building), "ground"));
+}
+
+// Walls joined beforehand (a build's BuildingGeometry, the editor's joined walls) draw the same
+// bytes and report the same diagnostics as walls joined by renderFloorSvg itself.
+TEST(FloorSvg, WallsJoinedBeforehandDrawTheSameBytes) {
+    Building building = planTestBuilding();
+    Wall dot = building.floors[0].walls.front();
+    dot.id = "dot";
+    dot.end = dot.start;
+    building.floors[0].walls.push_back(dot);
+    const BuildingGeometry geometry = computeBuildingGeometry(building);
+    for (std::size_t f = 0; f < building.floors.size(); ++f) {
+        const std::string& id = building.floors[f].id;
+        std::vector<Diagnostic> own, given;
+        const std::string joinedHere = renderFloorSvg(building, id, {}, &own);
+        EXPECT_EQ(renderFloorSvg(building, id, geometry.floors[f], {}, &given), joinedHere) << id;
+        EXPECT_EQ(given, own) << id;
+        EXPECT_EQ(renderFloorSvg(building, id, computeWallFootprints(building.floors[f])), joinedHere) << id;
+    }
+    std::vector<Diagnostic> ground;
+    renderFloorSvg(building, "ground", {}, &ground);
+    EXPECT_TRUE(std::any_of(ground.begin(), ground.end(), [](const Diagnostic& d) {
+        return d.code == "wall-zero-length" && d.elementId == "dot" && d.pointer.starts_with("/floors/0");
+    }));
+    std::vector<Diagnostic> unknown;
+    EXPECT_EQ(renderFloorSvg(building, "roof", geometry.floors[0], {}, &unknown), "");
+    ASSERT_EQ(unknown.size(), 1u);
+    EXPECT_EQ(unknown[0].code, "unknown-floor");
 }
 
 TEST(FloorSvg, UnknownFloorIsAnErrorNamingIt) {

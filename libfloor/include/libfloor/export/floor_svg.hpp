@@ -8,6 +8,7 @@
 // drawn. Deterministic: the same building gives the same bytes.
 
 #include <libfloor/diagnostics.hpp>
+#include <libfloor/geometry/wall_footprints.hpp>
 #include <libfloor/model/building.hpp>
 
 #include <string>
@@ -31,6 +32,13 @@ struct SvgOptions {
 // JSON pointer. Never throws.
 std::string renderFloorSvg(const Building& building, const std::string& floorId,
                            const SvgOptions& options = {},
+                           std::vector<Diagnostic>* diagnostics = nullptr);
+
+// The same with the floor's walls already joined: `footprints` is computeWallFootprints of that
+// floor (BuildingGeometry::floors[i] of a build, or the editor's joined walls), so they are not
+// joined again; its diagnostics go to `diagnostics` as the walls' own would.
+std::string renderFloorSvg(const Building& building, const std::string& floorId,
+                           const FloorFootprints& footprints, const SvgOptions& options = {},
                            std::vector<Diagnostic>* diagnostics = nullptr);
 
 }  // namespace libfloor
