@@ -415,11 +415,16 @@ void FloorScene::addElements() {
     m_contentRect = content;
 }
 
+const FloorFootprints* FloorScene::joinedWalls(const Floor& floor) const {
+    if (m_footprints && m_footprintWalls == floor.walls && m_footprintHeight == floor.height) return &*m_footprints;
+    return nullptr;
+}
+
 const FloorFootprints* FloorScene::wallFootprints(const Floor& floor) {
     // Joining the walls is the costly part of a rebuild (hundreds of milliseconds for a floor of
     // a thousand walls): only redone when the walls, or the height their footprints take,
     // changed, and for a large floor in the background so that opening and editing stay quick.
-    if (m_footprints && m_footprintWalls == floor.walls && m_footprintHeight == floor.height) return &*m_footprints;
+    if (const FloorFootprints* joined = joinedWalls(floor)) return joined;
     if (floor.walls.size() < kWallsJoinedInBackground) {
         m_footprints = computeWallFootprints(floor);
         m_footprintWalls = floor.walls;

@@ -73,6 +73,9 @@ public:
     void setLabelTransform(const QTransform& sceneToView);
     // The texts of the labels shown at the current transform, in drawing order.
     QStringList visibleLabels() const;
+    // The joined walls of `floor` when those the scene holds are up to date with its walls, else
+    // null. Starts no work: for reuse, e.g. by the plan export.
+    const FloorFootprints* joinedWalls(const Floor& floor) const;
 
 signals:
     void selectionIdsChanged();

@@ -209,7 +209,12 @@ void MainWindow::exportSvg() {
                                                 QString::fromStdString(floor) + QStringLiteral(".svg"), QStringLiteral("SVG (*.svg)"));
     if (path.isEmpty()) return;
     std::vector<Diagnostic> diagnostics;
-    const std::string svg = renderFloorSvg(m_document->building(), floor, {}, &diagnostics);
+    // The walls the scene has joined are drawn as they are, not joined again.
+    const Building& building = m_document->building();
+    const Floor* shown = findFloor(building, floor);
+    const FloorFootprints* joined = shown && currentScene() ? currentScene()->joinedWalls(*shown) : nullptr;
+    const std::string svg = joined ? renderFloorSvg(building, floor, *joined, {}, &diagnostics)
+                                   : renderFloorSvg(building, floor, {}, &diagnostics);
     std::string error;
     if (svg.empty() || !writeFileAtomically(path.toStdString(), svg, &error)) {
         QMessageBox::critical(this, QStringLiteral("Export failed"), svg.empty() ? describe(diagnostics, path) : QString::fromStdString(error));
