@@ -200,8 +200,9 @@ TEST(MapBuildEmpiric, TheAccessPointsOwnEmpiricParametersAreUsed) {
 
 // The office with one more AP drawn where no reference hears it: 8 fitted ldcw + 1 eld-empiric.
 // The walk simulator hears it (at its known position, in the simulator's own radio world), the
-// localizer reads the mixed predictions, and the track is no worse than the office's pooled
-// figures of docs/localizer.md "Measured" (median 2.44 m, 93.9 % on the right floor).
+// localizer reads the mixed predictions, and the track is no worse than median 2.44 m and 93.9 %
+// on the right floor (this walk, seed 4, 2000 particles: 1.92 m and 96.0 %). docs/localizer.md
+// "Measured" pools other walks (seeds 1-3, 5000 particles) and gives no figure for this one.
 TEST(MapBuildEmpiric, MixedKindsBundleCarriesTheLocalizer) {
     Building building = testing::officeBuilding();
     AccessPoint drawn;
