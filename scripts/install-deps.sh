@@ -27,6 +27,9 @@ packages=(
   g++-multilib qemu-user
   # the Python module libfloor_rt, its tests and examples/evaluate.py
   python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
+  # the runtime compiled to WebAssembly (web/: the browser viewer) and the headless browser its
+  # test opens the viewer in; Debian's emscripten ships its system libraries prebuilt
+  emscripten chromium
   # bench_routing_vs_detour only (zlib licence; never linked into the runtime)
   librecast-dev
   # editor (Qt 6) and its screenshots
