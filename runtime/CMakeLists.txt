@@ -6,6 +6,7 @@ add_library(floor_runtime STATIC
     src/bundle_reader.cpp
     src/c_api/floor_localizer.cpp
     src/crc32.cpp
+    src/decimal_text.cpp
     src/localizer/backward_smoother.cpp
     src/localizer/estimators.cpp
     src/localizer/fixed_lag_smoother.cpp
@@ -108,7 +109,11 @@ target_include_directories(floor_runtime_tools PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 floor_target(floor_runtime_tools)
 target_link_libraries(floor_runtime_tools PUBLIC floor_runtime)
 
-add_subdirectory(tools/floor_localize)
+# floor-localize needs CLI11, which an Emscripten build (web/wasm) has no copy of: there the
+# runtime is the library web/wasm binds for the browser.
+if(NOT EMSCRIPTEN)
+    add_subdirectory(tools/floor_localize)
+endif()
 
 if(FLOOR_BUILD_FUZZERS)
     add_subdirectory(fuzz)

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/number_format.hpp>
 
+#include "decimal_text.hpp"
+
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 namespace libfloor::rt {
@@ -12,8 +13,7 @@ std::string formatNumber(double value, int decimals, TrailingZeros zeros) {
     decimals = std::clamp(decimals, 0, 17);
     // The largest double has 309 digits before the point.
     char buffer[360];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-    std::string text(buffer, result.ptr);
+    std::string text(buffer, decimal::formatFixed(buffer, buffer + sizeof buffer, value, decimals));
     if (zeros == TrailingZeros::Trim && text.find('.') != std::string::npos) {
         while (text.back() == '0') text.pop_back();
         if (text.back() == '.') text.pop_back();

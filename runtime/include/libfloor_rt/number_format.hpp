@@ -3,8 +3,9 @@
 
 // Numbers as text for the runtime's SVG plots, JSON figures and messages: fixed-point with a
 // chosen number of decimals. The same bytes in every locale and on every platform (std::to_chars,
-// which rounds the exact binary value to the nearest decimal), so that the same input gives the
-// same file.
+// or where the standard library lacks it for doubles, as Emscripten's does, printf in the C
+// library's "C" locale: both round the exact binary value to the nearest decimal), so that the
+// same input gives the same file.
 //
 //   formatNumber(2.5, 2)                       "2.50"
 //   formatNumber(2.5, 2, TrailingZeros::Trim)  "2.5"

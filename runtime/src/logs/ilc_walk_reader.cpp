@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/logs/ilc_walk_reader.hpp>
 
+#include "decimal_text.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -66,9 +68,7 @@ bool parseInt(std::string_view text, int& out) {
 
 bool parseDouble(std::string_view text, double& out) {
     if (text.empty()) return false;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, out, std::chars_format::general);
-    return ec == std::errc{} && ptr == end && std::isfinite(out);
+    return decimal::parseWhole(text, out) && std::isfinite(out);
 }
 
 std::string lowerCase(std::string_view text) {

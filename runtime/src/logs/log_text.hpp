@@ -5,6 +5,8 @@
 
 #include <libfloor_rt/logs/log_read_result.hpp>
 
+#include "decimal_text.hpp"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -25,9 +27,7 @@ inline NumberError parseDouble(std::string_view text, double& out) noexcept {
     while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     if (text.empty()) return NumberError::NotANumber;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-    if (ec != std::errc{} || ptr != end) return NumberError::NotANumber;
+    if (!decimal::parseWhole(text, out)) return NumberError::NotANumber;
     return std::isfinite(out) ? NumberError::None : NumberError::NotFinite;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/logs/native_log.hpp>
 
+#include "decimal_text.hpp"
 #include "logs/log_text.hpp"
 
 #include <libfloor_rt/sensors/mac_address.hpp>
@@ -17,8 +18,7 @@ using namespace logtext;
 
 void appendNumber(std::string& s, double v) {
     std::array<char, 32> buf{};
-    const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    s.append(buf.data(), r.ptr);
+    s.append(buf.data(), decimal::formatShortest(buf.data(), buf.data() + buf.size(), v));
 }
 
 void appendInt(std::string& s, std::int64_t v) {

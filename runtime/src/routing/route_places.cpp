@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/routing/route_places.hpp>
 
+#include "decimal_text.hpp"
+
 #include <libfloor_rt/number_format.hpp>
 
 #include <charconv>
@@ -26,8 +28,7 @@ std::string_view trim(std::string_view s) {
 bool parseNumber(std::string_view s, double& value) {
     s = trim(s);
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
-    return error == std::errc() && end == s.data() + s.size() && std::isfinite(value);
+    return decimal::parseWhole(s, value) && std::isfinite(value);
 }
 
 std::string floorText(std::span<const BundleFloor> floors, int floor) {

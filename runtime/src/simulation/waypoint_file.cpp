@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/waypoint_file.hpp>
 
+#include "decimal_text.hpp"
+
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <charconv>
@@ -13,9 +15,7 @@ namespace libfloor::rt {
 namespace {
 
 bool parseNumber(std::string_view text, double& out) {
-    const char* end = text.data() + text.size();
-    const auto r = std::from_chars(text.data(), end, out);
-    return r.ec == std::errc() && r.ptr == end && std::isfinite(out);
+    return decimal::parseWhole(text, out) && std::isfinite(out);
 }
 
 std::vector<std::string_view> splitFields(std::string_view line) {
