@@ -37,6 +37,11 @@ include(FloorBuildSpeed)
 
 # The runtime first: it must build with nothing but the standard library.
 add_subdirectory(runtime)
+# The Emscripten build of the runtime (web/CMakeLists.txt configures it): the module the browser
+# viewer replays logs with.
+if(EMSCRIPTEN)
+    add_subdirectory(web/wasm)
+endif()
 if(NOT FLOOR_RUNTIME_ONLY)
     add_subdirectory(libfloor)
     add_subdirectory(mapcompiler)
