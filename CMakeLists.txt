@@ -81,6 +81,10 @@ if(NOT FLOOR_RUNTIME_ONLY AND NOT FLOOR_BUILD_PYTHON STREQUAL "OFF")
     endif()
 endif()
 
+if(NOT FLOOR_RUNTIME_ONLY AND NOT EMSCRIPTEN)
+    add_subdirectory(web)
+endif()
+
 if(FLOOR_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

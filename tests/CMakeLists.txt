@@ -72,6 +72,12 @@ if(TARGET floor_python)
     add_subdirectory(python)
 endif()
 
+# The browser viewer (web/) in headless Chromium against floor-localize replay; it says SKIPPED
+# without the WebAssembly runtime (no Emscripten) or Chromium.
+if(NOT FLOOR_RUNTIME_ONLY)
+    add_subdirectory(web)
+endif()
+
 # The editor's tests exist only when the editor is built (Qt 6 found).
 if(TARGET floor_editor_core)
     add_subdirectory(editor)
