@@ -197,7 +197,8 @@ private:
 
 // A sensor log replayed through the particle filter with floor-localize replay's defaults
 // (5000 particles unless told, one thread, cluster estimator, mesh transition, Wi-Fi re-seed
-// share 0.02, unknown start), one filter update per step().
+// share 0.02, unknown start), one filter update per step(). The Bundle must outlive it (the
+// worker deletes a Replay before it opens another bundle).
 class WebReplay {
 public:
     WebReplay(const WebBundle& bundle, const std::string& logBytes, double seed, int particles) : m_bundle(bundle) {
