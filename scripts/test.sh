@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Builds everything and runs every test: the README's second command, and what CI runs. After the
-# default build, the runtime alone for 32-bit x86, and the tests labelled "threads" once more
-# under ThreadSanitizer (scripts/test-threads.sh).
+# Builds everything and runs every test: the README's second command, and what CI runs. The
+# default build includes the runtime in WebAssembly when Emscripten is installed (web/CMakeLists.txt),
+# which ctest's web.viewer_replay opens in headless Chromium. After the default build, the
+# runtime alone for 32-bit x86, and the tests labelled "threads" once more under
+# ThreadSanitizer (scripts/test-threads.sh).
 # Usage: scripts/test.sh [preset]   (default: "default"; "asan" for the sanitizer build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
