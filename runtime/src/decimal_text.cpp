@@ -5,8 +5,9 @@
 #include <cstddef>
 #include <system_error>
 
-#if !defined(__cpp_lib_to_chars)
+#if !defined(__cpp_lib_to_chars) || defined(FLOOR_DECIMAL_TEXT_C_LIBRARY)
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,7 +16,7 @@
 
 namespace libfloor::rt::decimal {
 
-#if defined(__cpp_lib_to_chars)
+#if defined(__cpp_lib_to_chars) && !defined(FLOOR_DECIMAL_TEXT_C_LIBRARY)
 
 bool parseWhole(std::string_view text, double& out) noexcept {
     const char* end = text.data() + text.size();
@@ -56,7 +57,8 @@ bool parseWhole(std::string_view text, double& out) noexcept {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(buffer, &end);
-    if (end != buffer + text.size() || errno == ERANGE) return false;
+    // Out of range as from_chars has it: overflow, or underflow to zero (a subnormal result reads).
+    if (end != buffer + text.size() || (errno == ERANGE && (v == 0.0 || v - v != 0.0))) return false;
     out = v;
     return true;
 }
@@ -85,7 +87,11 @@ char* formatShortest(char* first, char* last, double value) noexcept {
     std::string fixed = sign;
     const int n = static_cast<int>(mantissa.size());
     if (exponent >= n - 1) {
-        fixed += mantissa + std::string(static_cast<std::size_t>(exponent - (n - 1)), '0');
+        // An integer: as long as the digits padded with zeros, but the exact digits are nearer
+        // the value, which to_chars prefers ("53165205877497296", not "...300").
+        char integer[330];
+        std::snprintf(integer, sizeof integer, "%.0f", std::fabs(value));
+        fixed += integer;
     } else if (exponent >= 0) {
         fixed += mantissa.substr(0, static_cast<std::size_t>(exponent + 1)) + "." + mantissa.substr(static_cast<std::size_t>(exponent + 1));
     } else {

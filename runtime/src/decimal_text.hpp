@@ -5,7 +5,8 @@
 // where the standard library has them for floating point (libstdc++), and the same results from
 // the C library where it does not (libc++ of Emscripten 3.1.6, which the browser build uses; its
 // C library is musl, always in the "C" locale). Both paths round correctly, so a number reads and
-// prints the same on every platform.
+// prints the same on every platform. FLOOR_DECIMAL_TEXT_C_LIBRARY selects the C library's path
+// everywhere (tests/runtime/plots/test_decimal_text.cpp compares the two).
 
 #include <string_view>
 

@@ -58,8 +58,10 @@ floor_add_test(test_runtime_simulation
     SOURCES simulation/test_sim_gait.cpp simulation/test_sim_radio_world.cpp simulation/test_sim_sensors.cpp
     LIBS libfloor::runtime libfloor::runtime_tools)
 floor_add_test(test_runtime_plots
-    SOURCES plots/test_number_format.cpp plots/test_svg_document.cpp plots/test_plots.cpp
+    SOURCES plots/test_number_format.cpp plots/test_svg_document.cpp plots/test_plots.cpp plots/test_decimal_text.cpp
     LIBS libfloor::runtime libfloor::runtime_tools)
+# test_decimal_text.cpp compiles the runtime's private decimal_text.cpp a second time.
+target_include_directories(test_runtime_plots PRIVATE ${FLOOR_SOURCE_DIR}/runtime/src)
 floor_add_test(test_runtime_evaluation
     SOURCES localizer/test_walk_evaluation.cpp localizer/test_wifi_fix.cpp
     LIBS libfloor::runtime libfloor::runtime_tools)
