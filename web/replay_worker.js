@@ -59,8 +59,15 @@ onmessage = async (event) => {
   const m = event.data;
   try {
     if (m.type === 'run') {
-      openBundle(m.bundle);
-      replay(m.log, m.seed, m.particles, m.cloudSize);
+      // The module's messages say "the bundle: ..." and "the log: ...": name the files instead.
+      const named = (e) => new Error(String(e.message || e).replace(/^the bundle: /, `${m.bundleName}: `)
+                                                           .replace(/^the log: /, `${m.logName}: `));
+      try {
+        openBundle(m.bundle);
+        replay(m.log, m.seed, m.particles, m.cloudSize);
+      } catch (e) {
+        throw named(e);
+      }
     } else if (m.type === 'route') {
       if (!bundle) throw new Error('route: no bundle is open');
       postMessage({ type: 'route', id: m.id, route: JSON.parse(bundle.routeJson(m.from[0], m.from[1], m.from[2], m.to[0], m.to[1], m.to[2])) });

@@ -286,12 +286,12 @@ if (params.has('seed')) $('seed').value = params.get('seed');
 if (params.has('particles')) $('particles').value = params.get('particles');
 if (params.has('floor')) state.followEstimate = false;
 
-function run(bundleBytes, logBytes) {
+function run(bundleBytes, logBytes, bundleName, logName) {
   const seed = Number($('seed').value), particles = Number($('particles').value);
   state.done = false;
   delete document.body.dataset.state;
   $('result').textContent = '';
-  worker.postMessage({ type: 'run', bundle: bundleBytes, log: logBytes, seed, particles, cloudSize: 1500 },
+  worker.postMessage({ type: 'run', bundle: bundleBytes, log: logBytes, bundleName, logName, seed, particles, cloudSize: 1500 },
                      [bundleBytes, logBytes]);
 }
 
@@ -301,7 +301,8 @@ function updateRunButton() {
 $('bundleFile').onchange = updateRunButton;
 $('logFile').onchange = updateRunButton;
 $('run').onclick = async () => {
-  run(await $('bundleFile').files[0].arrayBuffer(), await $('logFile').files[0].arrayBuffer());
+  const bundleFile = $('bundleFile').files[0], logFile = $('logFile').files[0];
+  run(await bundleFile.arrayBuffer(), await logFile.arrayBuffer(), bundleFile.name, logFile.name);
 };
 
 async function fetchBytes(url) {
@@ -312,7 +313,7 @@ async function fetchBytes(url) {
 
 if (params.has('bundle') && params.has('log')) {
   Promise.all([fetchBytes(params.get('bundle')), fetchBytes(params.get('log'))])
-    .then(([b, l]) => run(b, l))
+    .then(([b, l]) => run(b, l, params.get('bundle'), params.get('log')))
     .catch((e) => { setStatus('Error: ' + e.message); document.body.dataset.state = 'error'; });
 }
 if (params.has('floor')) {

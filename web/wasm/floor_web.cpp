@@ -228,7 +228,10 @@ public:
         m_format = detectLogFormatOfFile(path).value_or(LogFormat::Native);
         m_read = readSensorLogFile(path);
         if (!m_read.ok()) {
-            m_error = "the log: " + m_read.error;
+            // The reader names the file, here the in-memory one: the page knows the real name.
+            std::string why = m_read.error;
+            if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
+            m_error = "the log: " + why;
             return;
         }
         LocalizerConfig config;
