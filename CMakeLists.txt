@@ -37,6 +37,11 @@ include(FloorBuildSpeed)
 
 # The runtime first: it must build with nothing but the standard library.
 add_subdirectory(runtime)
+# The Emscripten build of the runtime (web/CMakeLists.txt configures it): the module the browser
+# viewer replays logs with.
+if(EMSCRIPTEN)
+    add_subdirectory(web/wasm)
+endif()
 if(NOT FLOOR_RUNTIME_ONLY)
     add_subdirectory(libfloor)
     add_subdirectory(mapcompiler)
@@ -74,6 +79,10 @@ if(NOT FLOOR_RUNTIME_ONLY AND NOT FLOOR_BUILD_PYTHON STREQUAL "OFF")
     else()
         message(STATUS "Python module libfloor_rt: not built (${FLOOR_PYTHON} lacks pybind11 or numpy)")
     endif()
+endif()
+
+if(NOT FLOOR_RUNTIME_ONLY AND NOT EMSCRIPTEN)
+    add_subdirectory(web)
 endif()
 
 if(FLOOR_BUILD_TESTS)
