@@ -180,7 +180,23 @@ TEST(SurveyPlan, SameInputGivesTheSamePlanAndPicture) {
     EXPECT_EQ(pa.sampleValue, pb.sampleValue);
     const std::string svg = surveySvg(a.bundle, a.model, pa, 0);
     EXPECT_EQ(svg, surveySvg(b.bundle, b.model, pb, 0));
-    EXPECT_NE(svg.find("<polyline"), std::string::npos);  // the route is drawn
+    // What the picture draws: a numbered marker per chosen place, a dot per survey place so far,
+    // a polyline per routed leg, all on the one floor.
+    const auto count = [&](const std::string& needle) {
+        std::size_t n = 0;
+        for (std::size_t at = svg.find(needle); at != std::string::npos; at = svg.find(needle, at + 1)) ++n;
+        return n;
+    };
+    std::size_t legs = 0;
+    for (const SurveyRoute& r : pa.routes)
+        for (const SurveyLeg& leg : r.legs) legs += leg.points.size() >= 2 ? 1 : 0;
+    ASSERT_FALSE(pa.places.empty());
+    EXPECT_EQ(count("r=\"5\""), pa.places.size());
+    EXPECT_EQ(count("r=\"1.5\""), pa.prior.places.size());
+    EXPECT_EQ(count("<polyline"), legs);
+    EXPECT_GT(legs, 0u);
+    for (std::size_t i = 0; i < pa.places.size(); ++i)
+        EXPECT_NE(svg.find(">" + std::to_string(i + 1) + "</text>"), std::string::npos) << "place " << i + 1;
     EXPECT_EQ(surveySvg(a.bundle, a.model, pa, 1), "");    // no such floor
 }
 
