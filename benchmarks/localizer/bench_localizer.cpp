@@ -3,7 +3,8 @@
 // 1 000, 5 000 and 10 000 particles on a generated office building, every update a step with a
 // gyroscope turn, the eCompass, activity, barometer and a Wi-Fi scan of 30 access points, on one
 // thread and on every hardware thread; plus the same without Wi-Fi, and the filter's memory.
-// Prints a table; timing is never asserted anywhere.
+// Prints a table; timing is never asserted anywhere. `bench_localizer PARTICLES THREADS [UPDATES]`
+// measures that one row only, over UPDATES updates (default 60): for a profiler.
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/generate/building_generator.hpp>
 
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 #include <vector>
 
@@ -56,7 +58,7 @@ struct Figures {
     std::size_t bytes = 0;
 };
 
-Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_t particles, unsigned threads,
+Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_t particles, unsigned threads, int updates,
                 bool floorEvidence = true) {
     LocalizerConfig config;
     config.particleCount = particles;
@@ -64,9 +66,9 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
     config.useFloorEvidence = floorEvidence;
     ParticleFilter filter(map, config);
     filter.initializeUniform();
-    constexpr int kWarmUp = 5, kUpdates = 60;
+    constexpr int kWarmUp = 5;
     double seconds = 0.0;
-    for (int k = 0; k < kWarmUp + kUpdates; ++k) {
+    for (int k = 0; k < kWarmUp + updates; ++k) {
         FilterObservations o;
         o.tMs = 550 * (k + 1);
         o.motion.step = true;
@@ -80,12 +82,24 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
         filter.update(o);
         if (k >= kWarmUp) seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     }
-    return {seconds * 1e3 / kUpdates, filter.workingSetBytes()};
+    return {seconds * 1e3 / updates, filter.workingSetBytes()};
 }
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    std::size_t onlyParticles = 0;
+    unsigned onlyThreads = 0;
+    int updates = 60;
+    if (argc >= 3) {
+        onlyParticles = std::strtoul(argv[1], nullptr, 10);
+        onlyThreads = static_cast<unsigned>(std::strtoul(argv[2], nullptr, 10));
+    }
+    if (argc == 4) updates = std::atoi(argv[3]);
+    if (argc != 1 && (argc > 4 || argc == 2 || onlyParticles == 0 || onlyThreads == 0 || updates <= 0)) {
+        std::fprintf(stderr, "usage: bench_localizer [PARTICLES THREADS [UPDATES]]\n");
+        return 2;
+    }
     libfloor::GeneratorOptions generator;
     generator.floors = 3;
     generator.width = 80.0;
@@ -116,15 +130,21 @@ int main() {
     // The floor evidence (on by default) weighs every scan at every mesh vertex: its own column.
     std::printf("%10s  %8s  %16s  %22s  %18s  %14s\n", "particles", "threads", "ms/update Wi-Fi", "Wi-Fi, no floor evidence",
                 "ms/update no Wi-Fi", "filter memory");
-    for (const std::size_t n : {1000u, 5000u, 10000u}) {
-        for (const unsigned threads : {1u, hardware}) {
-            const Figures wifi = measure(map, &scan, n, threads);
-            const Figures withoutEvidence = measure(map, &scan, n, threads, false);
-            const Figures none = measure(map, nullptr, n, threads);
+    std::vector<std::size_t> particleCounts{1000u, 5000u, 10000u};
+    std::vector<unsigned> threadCounts{1u, hardware};
+    if (onlyParticles > 0) {
+        particleCounts = {onlyParticles};
+        threadCounts = {onlyThreads};
+    }
+    for (const std::size_t n : particleCounts) {
+        for (const unsigned threads : threadCounts) {
+            const Figures wifi = measure(map, &scan, n, threads, updates);
+            const Figures withoutEvidence = measure(map, &scan, n, threads, updates, false);
+            const Figures none = measure(map, nullptr, n, threads, updates);
             std::printf("%10zu  %8u  %16.3f  %22.3f  %18.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate,
                         withoutEvidence.msPerUpdate, none.msPerUpdate,
                         static_cast<double>(wifi.bytes) / 1024.0);
-            if (hardware == 1) break;
+            if (hardware == 1 && onlyParticles == 0) break;
         }
     }
     std::printf("\npeak resident set of the whole benchmark (map, bundle, filters): %.1f MiB\n", static_cast<double>(peakRssKiB()) / 1024.0);
