@@ -34,6 +34,7 @@ add_library(floor_runtime STATIC
     src/nav_mesh_locator.cpp
     src/nav_mesh_sampler.cpp
     src/number_format.cpp
+    src/portable_math.cpp
     src/routing/destination_field.cpp
     src/routing/funnel.cpp
     src/routing/grid_distance_field.cpp
@@ -68,6 +69,11 @@ target_include_directories(floor_runtime PUBLIC
     $<INSTALL_INTERFACE:include>)
 target_include_directories(floor_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 floor_target(floor_runtime)
+# The same bits on every platform (portable_math.hpp): no multiply-add fused where the source has
+# two roundings. Public, because headers such as random_stream.hpp compute inline.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(floor_runtime PUBLIC -ffp-contract=off)
+endif()
 # The localizer runs prediction and evaluation on worker threads.
 find_package(Threads REQUIRED)
 target_link_libraries(floor_runtime PUBLIC Threads::Threads)

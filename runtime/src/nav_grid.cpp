@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/nav_grid.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -79,7 +81,7 @@ double NavGridView::edgeLength(std::uint32_t a, std::uint32_t b) const noexcept 
 
 double NavGridView::edgeHeading(std::uint32_t a, std::uint32_t b) const noexcept {
     const NavPoint p = position(a), q = position(b);
-    return std::atan2(q.y - p.y, q.x - p.x);
+    return portable::atan2(q.y - p.y, q.x - p.x);
 }
 
 bool NavGridView::isStairEdge(std::uint32_t a, std::uint32_t b) const noexcept {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/nav_mesh_locator.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -137,7 +139,7 @@ double NavMeshLocator::triangleDistance(std::uint32_t triangle, double x, double
         const double dx = b.x - a.x, dy = b.y - a.y;
         const double len2 = dx * dx + dy * dy;
         const double s = len2 > 0.0 ? std::clamp(((x - a.x) * dx + (y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, std::hypot(x - (a.x + s * dx), y - (a.y + s * dy)));
+        best = std::min(best, portable::hypot(x - (a.x + s * dx), y - (a.y + s * dy)));
     }
     return best;
 }

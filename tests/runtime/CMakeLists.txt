@@ -44,6 +44,7 @@ floor_add_test(test_runtime_ilc_walk_reader
     SOURCES test_ilc_walk_reader.cpp
     LIBS libfloor::runtime libfloor::runtime_tools)
 floor_add_test(test_runtime_nav_grid SOURCES test_nav_grid.cpp LIBS libfloor::runtime libfloor::runtime_tools)
+floor_add_test(test_runtime_portable_math SOURCES test_portable_math.cpp LIBS libfloor::runtime)
 floor_add_test(test_runtime_bundle_reader_alignment SOURCES test_bundle_reader_alignment.cpp LIBS libfloor::runtime)
 floor_add_test(test_runtime_sensors
     SOURCES sensors/test_sensor_biquad.cpp sensors/test_sensor_resampler.cpp sensors/test_sensor_step_detector.cpp

@@ -28,11 +28,6 @@ import time
 import urllib.request
 
 
-# On the office walk with seed 1 the first 67 of 191 estimates agree (docs/web-viewer.md); a
-# filter that parts from the native one sooner computes something else.
-MIN_AGREEING_UPDATES = 60
-
-
 def skip(reason):
     print(f"SKIPPED: {reason}")
     sys.exit(0)
@@ -271,20 +266,14 @@ def main():
         fail("the browser scored another number of ground-truth points")
     if [t[0] for t in native_track] != [t[0] for t in web_track]:
         fail("the browser's filter updated at other times")
+    if agreeing < len(native_track) or len(native_track) != len(web_track):
+        fail(f"the estimates part at update {agreeing + 1}: the runtime gives the same bits on every platform "
+             "(docs/web-viewer.md, \"Native and browser figures\")")
     differing = [k for k in keys if native["ground_truth"][k] != page_figures["ground_truth"][k]]
-    if not differing:
-        print("the browser's error figures equal floor-localize replay's")
-        return
-    # The C math libraries differ (glibc natively, musl in Emscripten): sin, cos, log, atan2 ...
-    # round some results to the neighbouring double. The particles differ in their last bits from
-    # the first update; the estimates stay the same to the millimetre until a resampling step
-    # picks another ancestor for one particle, and from there the two runs part
-    # (docs/web-viewer.md, "Native and browser figures"). The estimates must agree until then.
-    if agreeing < MIN_AGREEING_UPDATES:
-        fail(f"the estimates part after {agreeing} updates; until the math libraries' last-bit differences part the "
-             f"runs they agree (at least {MIN_AGREEING_UPDATES} updates on this walk)")
-    print(f"the error figures differ ({', '.join(differing)}): the runs parted at update {agreeing + 1} after "
-          f"{agreeing} identical estimates (glibc's and musl's math functions differ in the last bit)")
+    if differing:
+        fail(f"the error figures differ: {', '.join(differing)}")
+    print("the browser's estimates and error figures equal floor-localize replay's")
+
 
 if __name__ == "__main__":
     main()

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/evaluation/pdr_evaluation.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 #include <libfloor_rt/sensors/gps_observation.hpp>
 
@@ -50,7 +51,7 @@ PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEv
     ev.truthPoints = truth.size();
     if (truth.size() < 2) return ev;
 
-    for (std::size_t i = 1; i < truth.size(); ++i) ev.truthPathLengthM += std::hypot(truth[i].x - truth[i - 1].x, truth[i].y - truth[i - 1].y);
+    for (std::size_t i = 1; i < truth.size(); ++i) ev.truthPathLengthM += portable::hypot(truth[i].x - truth[i - 1].x, truth[i].y - truth[i - 1].y);
     const PdrPoint start = pdrPositionAt(track, truth.front().tMs);
     const PdrPoint end = pdrPositionAt(track, truth.back().tMs);
     ev.pdrPathLengthM = end.distanceM - start.distanceM;
@@ -62,14 +63,14 @@ PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEv
 
     // Alignment on the first ground-truth point that is far enough from the start.
     std::size_t k = 1;
-    while (k < truth.size() && std::hypot(truth[k].x - truth[0].x, truth[k].y - truth[0].y) < minSegmentM) ++k;
+    while (k < truth.size() && portable::hypot(truth[k].x - truth[0].x, truth[k].y - truth[0].y) < minSegmentM) ++k;
     if (k == truth.size()) return ev;
     const PdrPoint atK = pdrPositionAt(track, truth[k].tMs);
-    if (std::hypot(atK.x - start.x, atK.y - start.y) < 1e-6) return ev;
-    ev.alignmentRotationRad = angleDifference(std::atan2(atK.y - start.y, atK.x - start.x),
-                                              std::atan2(truth[k].y - truth[0].y, truth[k].x - truth[0].x));
-    const double c = std::cos(ev.alignmentRotationRad);
-    const double s = std::sin(ev.alignmentRotationRad);
+    if (portable::hypot(atK.x - start.x, atK.y - start.y) < 1e-6) return ev;
+    ev.alignmentRotationRad = angleDifference(portable::atan2(atK.y - start.y, atK.x - start.x),
+                                              portable::atan2(truth[k].y - truth[0].y, truth[k].x - truth[0].x));
+    const double c = portable::cos(ev.alignmentRotationRad);
+    const double s = portable::sin(ev.alignmentRotationRad);
     const auto aligned = [&](std::int64_t tMs, double& x, double& y) {
         const PdrPoint p = pdrPositionAt(track, tMs);
         const double dx = p.x - start.x;
@@ -83,7 +84,7 @@ PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEv
         double x = 0.0;
         double y = 0.0;
         aligned(t.tMs, x, y);
-        const double e = std::hypot(x - t.x, y - t.y);
+        const double e = portable::hypot(x - t.x, y - t.y);
         sumError += e;
         ev.maxPositionErrorM = std::max(ev.maxPositionErrorM, e);
         ev.finalPositionErrorM = e;
@@ -96,13 +97,13 @@ PdrEvaluation evaluatePdr(const PdrTrack& track, const std::vector<GroundTruthEv
     for (std::size_t a = 0, b = 1; b < truth.size(); ++b) {
         const double gx = truth[b].x - truth[a].x;
         const double gy = truth[b].y - truth[a].y;
-        if (std::hypot(gx, gy) < minSegmentM) continue;
+        if (portable::hypot(gx, gy) < minSegmentM) continue;
         double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
         aligned(truth[a].tMs, x0, y0);
         aligned(truth[b].tMs, x1, y1);
         a = b;
-        if (std::hypot(x1 - x0, y1 - y0) < minSegmentM / 2.0) continue;
-        const double e = angleDifference(std::atan2(gy, gx), std::atan2(y1 - y0, x1 - x0));
+        if (portable::hypot(x1 - x0, y1 - y0) < minSegmentM / 2.0) continue;
+        const double e = angleDifference(portable::atan2(gy, gx), portable::atan2(y1 - y0, x1 - x0));
         absErrors.push_back(std::abs(e));
         ev.finalHeadingErrorRad = e;
     }

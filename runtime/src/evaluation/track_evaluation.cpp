@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/evaluation/track_evaluation.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -26,7 +28,7 @@ TrackEvaluation evaluateTrack(std::span<const TrackPoint> track, std::span<const
         const TrackPoint& e = *(after - 1);
         PointError pe;
         pe.tMs = t.tMs;
-        pe.errorM = std::hypot(e.x - t.x, e.y - t.y);
+        pe.errorM = portable::hypot(e.x - t.x, e.y - t.y);
         pe.lost = e.lost;
         if (t.floor) {
             pe.floorKnown = true;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/localizer/estimators.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,8 +20,8 @@ struct Moments {
         z += p.weight * p.z;
         xx += p.weight * p.x * p.x;
         yy += p.weight * p.y * p.y;
-        s += p.weight * std::sin(p.heading);
-        c += p.weight * std::cos(p.heading);
+        s += p.weight * portable::sin(p.heading);
+        c += p.weight * portable::cos(p.heading);
     }
 };
 
@@ -59,7 +61,7 @@ PositionEstimate weightedMean(std::span<const Particle> particles, std::size_t f
     e.x = m.x / m.w;
     e.y = m.y / m.w;
     e.z = m.z / m.w;
-    e.heading = std::atan2(m.s, m.c);
+    e.heading = portable::atan2(m.s, m.c);
     e.floor = static_cast<int>(std::max_element(perFloor.begin(), perFloor.end()) - perFloor.begin());
     describeSet(particles, floorCount, e, e.floor);
     return e;
@@ -145,7 +147,7 @@ PositionEstimate ClusterEstimator::estimate(std::span<const Particle> particles,
     e.x = m.x / m.w;
     e.y = m.y / m.w;
     e.z = m.z / m.w;
-    e.heading = std::atan2(m.s, m.c);
+    e.heading = portable::atan2(m.s, m.c);
     e.floor = floor;
     if (locator && !locator->locate({e.x, e.y, e.z}, 1.5)) {
         // Off the walkable mesh (a wall between two groups, a hole): the nearest particle is on it.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/localizer/floor_evidence.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -70,23 +72,23 @@ void FloorEvidence::update(const WifiPredictionView& view, const WifiObservation
             const std::uint16_t f = m_vertexFloor[p];
             if (m_vertexArea[p] > 0.0f && ll > maxLog[f]) {
                 // Rescale what the floor has summed so far to the new maximum.
-                if (std::isfinite(maxLog[f])) sum[f] *= std::exp(maxLog[f] - ll);
+                if (std::isfinite(maxLog[f])) sum[f] *= portable::exp(maxLog[f] - ll);
                 maxLog[f] = ll;
             }
-            if (m_vertexArea[p] > 0.0f) sum[f] += static_cast<double>(m_vertexArea[p]) * std::exp(ll - maxLog[f]);
+            if (m_vertexArea[p] > 0.0f) sum[f] += static_cast<double>(m_vertexArea[p]) * portable::exp(ll - maxLog[f]);
         }
     }
     double best = -std::numeric_limits<double>::infinity();
     for (std::size_t f = 0; f < floors; ++f) {
-        m_logEvidence[f] = m_floorArea[f] > 0.0 && sum[f] > 0.0 ? maxLog[f] + std::log(sum[f] / m_floorArea[f])
+        m_logEvidence[f] = m_floorArea[f] > 0.0 && sum[f] > 0.0 ? maxLog[f] + portable::log(sum[f] / m_floorArea[f])
                                                                  : -std::numeric_limits<double>::infinity();
-        if (m_probability[f] > 0.0) best = std::max(best, std::log(m_probability[f]) + m_config.temperature * m_logEvidence[f]);
+        if (m_probability[f] > 0.0) best = std::max(best, portable::log(m_probability[f]) + m_config.temperature * m_logEvidence[f]);
     }
     if (!std::isfinite(best)) return;  // nothing to learn from this scan
     double total = 0.0;
     for (std::size_t f = 0; f < floors; ++f) {
         m_probability[f] = m_probability[f] > 0.0 && std::isfinite(m_logEvidence[f])
-                               ? std::exp(std::log(m_probability[f]) + m_config.temperature * m_logEvidence[f] - best)
+                               ? portable::exp(portable::log(m_probability[f]) + m_config.temperature * m_logEvidence[f] - best)
                                : 0.0;
         total += m_probability[f];
     }

@@ -2,6 +2,7 @@
 #include <libfloor_rt/localizer/motion_models.hpp>
 
 #include <libfloor_rt/nav_mesh_sampler.hpp>
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <algorithm>
@@ -82,8 +83,8 @@ bool predictOnMesh(Particle& particle, const MotionInput& input, const Localizer
     const double base = headingBase(particle, in, config, random);
     double heading = wrapHeading(base + headingNoise(in, config) * random.normal());
     for (int attempt = 0;; ++attempt) {
-        const double tx = particle.x + d * std::cos(heading);
-        const double ty = particle.y + d * std::sin(heading);
+        const double tx = particle.x + d * portable::cos(heading);
+        const double ty = particle.y + d * portable::sin(heading);
         const MoveResult move = locator.moveOnMesh({particle.x, particle.y, particle.z}, particle.cell, tx, ty);
         if (move.outcome == MoveOutcome::Reached) {
             particle.heading = heading;
@@ -130,7 +131,7 @@ bool predictOnGrid(Particle& particle, const MotionInput& input, const Localizer
             const NavGridVertex& to = grid.vertices[j];
             if (to.xCm == from.xCm && to.yCm == from.yCm) continue;  // elevator edge: not walked
             const double alpha = angleDifference(requested, grid.edgeHeading(v, j));
-            const double w = std::exp(-0.5 * alpha * alpha / (config.gridEdgeSigmaRad * config.gridEdgeSigmaRad)) *
+            const double w = portable::exp(-0.5 * alpha * alpha / (config.gridEdgeSigmaRad * config.gridEdgeSigmaRad)) *
                              std::max(grid.importance(j), 1e-3);
             candidates[n] = j;
             weights[n] = w;
@@ -225,7 +226,10 @@ bool rideElevator(Particle& particle, double expectedZ, double margin, const Ele
         return false;
     const std::uint32_t t =
         pickTriangleByArea(map.mesh, map.mesh.cabinTriangles.subspan(stop.firstCabin, stop.cabinCount), random.uniform());
-    const NavLocation at = samplePointOnTriangle(map.mesh, t, random.uniform(), random.uniform());
+    // Two named draws: the order of a call's arguments is the compiler's choice (GCC and Clang differ).
+    const double u = random.uniform();
+    const double v = random.uniform();
+    const NavLocation at = samplePointOnTriangle(map.mesh, t, u, v);
     particle.x = at.position.x;
     particle.y = at.position.y;
     particle.z = at.position.z;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/localizer/observation_likelihoods.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <algorithm>
@@ -11,11 +12,11 @@ namespace libfloor::rt {
 
 double regionLogDensity(double offset, double halfWidth) noexcept {
     const double height = 1.0 / (2.0 * halfWidth);
-    if (offset < halfWidth) return std::log(0.5 * height);
+    if (offset < halfWidth) return portable::log(0.5 * height);
     const double sigma = 2.0 * halfWidth / std::sqrt(2.0 * std::numbers::pi);
     const double tail = offset - halfWidth;
     // ½ N(tail | 0, σ²) = ½ · height · exp(−tail²/2σ²), since the Gaussian's peak is `height`.
-    return std::log(0.5 * height) - 0.5 * tail * tail / (sigma * sigma);
+    return portable::log(0.5 * height) - 0.5 * tail * tail / (sigma * sigma);
 }
 
 double compassLogLikelihood(double particleHeading, double compassHeading, double width) noexcept {
@@ -46,7 +47,7 @@ double wifiQuality(const WifiObservation& observation, double minDbm, double max
 }
 
 double logDistanceRssi(double txPower, double exponent, double distanceM) noexcept {
-    return txPower - 10.0 * exponent * std::log10(std::max(distanceM, 0.5));
+    return txPower - 10.0 * exponent * portable::log10(std::max(distanceM, 0.5));
 }
 
 }  // namespace libfloor::rt

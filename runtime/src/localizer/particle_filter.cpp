@@ -4,6 +4,7 @@
 #include <libfloor_rt/localizer/observation_likelihoods.hpp>
 #include <libfloor_rt/localizer/random_stream.hpp>
 #include <libfloor_rt/localizer/resampling.hpp>
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <algorithm>
@@ -111,7 +112,7 @@ bool ParticleFilter::initializeAt(double x, double y, int floor, std::optional<d
         for (int attempt = 0; attempt < 16; ++attempt) {
             const double r = radiusM * std::sqrt(uniformFrom(m_random));
             const double a = uniformFrom(m_random) * kTwoPi;
-            if (place(x + r * std::cos(a), y + r * std::sin(a), p)) break;
+            if (place(x + r * portable::cos(a), y + r * portable::sin(a), p)) break;
             p = centre;
         }
         p.heading = headingRad ? wrapAngle(*headingRad) : wrapAngle(uniformFrom(m_random) * kTwoPi);
@@ -199,7 +200,7 @@ namespace {
 // The σ of the heading a prediction drew (motion_models.cpp), for the smoother's density.
 double headingSigmaOf(const MotionInput& motion, const LocalizerConfig& motionConfig) noexcept {
     if (!motion.absoluteHeading) return motionConfig.turnSigmaRad;
-    return std::hypot(motionConfig.absoluteHeadingSigmaRad, motionConfig.headingBiasWalkRad);
+    return portable::hypot(motionConfig.absoluteHeadingSigmaRad, motionConfig.headingBiasWalkRad);
 }
 
 }  // namespace
@@ -277,7 +278,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
     const double apCount = static_cast<double>(std::max<std::size_t>(1, m_wifi.apCount()));
     const bool useBle = m_config.useBle && !obs.ble.empty();
     const bool useGps = m_config.useGps && obs.gps.has_value();
-    const double logMatch = std::log(m_config.activityMatch), logMiss = std::log(1.0 - m_config.activityMatch);
+    const double logMatch = portable::log(m_config.activityMatch), logMiss = portable::log(1.0 - m_config.activityMatch);
     m_logLikelihood.assign(n, 0.0);
     m_wifiRms.assign(n, 0.0);
     m_baroResidual.assign(n, 0.0);
@@ -316,8 +317,8 @@ void ParticleFilter::update(const FilterObservations& obs) {
             }
             if (useDestination) {
                 // (3.43): moving closer to the destination is κ_dest likely.
-                ll += destinationAt(p) < m_previousDestination[i] ? std::log(m_config.destinationKappa)
-                                                                       : std::log(1.0 - m_config.destinationKappa);
+                ll += destinationAt(p) < m_previousDestination[i] ? portable::log(m_config.destinationKappa)
+                                                                       : portable::log(1.0 - m_config.destinationKappa);
             }
             m_logLikelihood[i] = ll;
         }
@@ -332,13 +333,13 @@ void ParticleFilter::update(const FilterObservations& obs) {
     for (std::size_t i = 0; i < n; ++i) {
         Particle& p = m_particles[i];
         // All blocked: they all stayed in place, which is where the walker most likely still is.
-        p.weight = (!allBlocked && m_blocked[i]) ? 0.0 : p.weight * std::exp(m_logLikelihood[i] - maxLog);
+        p.weight = (!allBlocked && m_blocked[i]) ? 0.0 : p.weight * portable::exp(m_logLikelihood[i] - maxLog);
     }
     if (normalizeWeights(m_particles) == 0.0) {
         // The observation contradicts every weighted particle so strongly that the product
         // underflowed: keep the likelihood alone.
         for (std::size_t i = 0; i < n; ++i)
-            m_particles[i].weight = (!allBlocked && m_blocked[i]) ? 0.0 : std::exp(m_logLikelihood[i] - maxLog);
+            m_particles[i].weight = (!allBlocked && m_blocked[i]) ? 0.0 : portable::exp(m_logLikelihood[i] - maxLog);
         normalizeWeights(m_particles);
     }
 
@@ -477,7 +478,7 @@ void ParticleFilter::reseed(std::size_t count, const FilterObservations& obs, st
         if (climb && totalWeight > 0.0 && !onFloor) ll[k] += gaussianLog(pool[k].z - (zReference + *climb), m_config.barometerSigmaM);
         maxLog = std::max(maxLog, ll[k]);
     }
-    for (std::size_t k = 0; k < candidates; ++k) pool[k].weight = std::exp(ll[k] - maxLog);
+    for (std::size_t k = 0; k < candidates; ++k) pool[k].weight = portable::exp(ll[k] - maxLog);
     normalizeWeights(pool);
     std::vector<std::uint32_t> picks;
     systematicAncestors(pool, uniformFrom(m_random), picks);  // a comb of `candidates` teeth ...

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/localizer/smoothing_transition.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,7 +18,7 @@ constexpr double kHalfLogTwoPi = 0.91893853320467274;
 constexpr double kSameSurfaceM = 0.5;
 
 // log of the normalizer of N(·; 0, σ).
-double gaussianLogNorm(double sigma) noexcept { return -std::log(sigma) - kHalfLogTwoPi; }
+double gaussianLogNorm(double sigma) noexcept { return -portable::log(sigma) - kHalfLogTwoPi; }
 
 // log N(r; 0, σ) with the normalizer given, cut off beyond kTransitionCutoffSigma.
 double cutGaussianLog(double r, double sigma, double logNorm) noexcept {
@@ -29,7 +31,7 @@ double cutGaussianLog(double r, double sigma, double logNorm) noexcept {
 double logMixture(double a, double la, double b, double lb) noexcept {
     const double top = std::max(la, lb);
     if (top == kMinusInfinity) return kMinusInfinity;
-    return top + std::log(a * std::exp(la - top) + b * std::exp(lb - top));
+    return top + portable::log(a * portable::exp(la - top) + b * portable::exp(lb - top));
 }
 
 // The straight line from `from` to `to` stays on the mesh and arrives on to's surface.
@@ -133,8 +135,8 @@ MeshTransitionDensity::Towards MeshTransitionDensity::towards(const SmoothingPar
     Towards t;
     t.m_density = this;
     t.m_to = &to;
-    t.m_cosHeading = std::cos(static_cast<double>(to.heading));
-    t.m_sinHeading = std::sin(static_cast<double>(to.heading));
+    t.m_cosHeading = portable::cos(static_cast<double>(to.heading));
+    t.m_sinHeading = portable::sin(static_cast<double>(to.heading));
     return t;
 }
 
@@ -173,7 +175,7 @@ double MeshTransitionDensity::logDensity(const SmoothingParticle& from, const Sm
         if (target >= 0 && m_context.cabinArea[static_cast<std::size_t>(target)] > 0.0) {
             if (m_context.elevators.stopOfTriangle[to.cell] != target) return kMinusInfinity;
             const double lh = headingLogDensity(change, move.retried);
-            return lh - std::log(m_context.cabinArea[static_cast<std::size_t>(target)]);
+            return lh - portable::log(m_context.cabinArea[static_cast<std::size_t>(target)]);
         }
     }
 

@@ -4,6 +4,7 @@
 #include <libfloor_rt/evaluation/track_evaluation.hpp>
 #include <libfloor_rt/number_format.hpp>
 #include <libfloor_rt/plots/svg_document.hpp>
+#include <libfloor_rt/portable_math.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +25,7 @@ std::string number(double v) { return formatNumber(v, 2); }
 // A step of 1, 2 or 5 times a power of ten giving at most about eight ticks.
 double tickStep(double span) {
     const double raw = span / 8.0;
-    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    const double power = portable::pow(10.0, std::floor(portable::log10(raw)));
     for (const double m : {1.0, 2.0, 5.0})
         if (m * power >= raw) return m * power;
     return 10.0 * power;

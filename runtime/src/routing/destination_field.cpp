@@ -5,6 +5,8 @@
 #include "mesh_points.hpp"
 #include "route_search.hpp"
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -248,7 +250,7 @@ double DestinationField::distanceAt(const NavLocation& location) const noexcept 
     const double walkFactor = m_router->travelTime(location.triangle, 1.0, m_profile) * m_router->settings().walkingSpeed;
     const double px = location.position.x, py = location.position.y, pz = location.position.z;
     if (location.triangle == m_destination.triangle)
-        return std::hypot(px - m_destination.position.x, py - m_destination.position.y) * walkFactor;
+        return portable::hypot(px - m_destination.position.x, py - m_destination.position.y) * walkFactor;
 
     // Per corner: straight to its pivot and on from there (the factor of the corner's own last
     // stretch), and the safe bound through the corner itself.

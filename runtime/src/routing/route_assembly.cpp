@@ -5,6 +5,8 @@
 #include "line_walk.hpp"
 #include "mesh_points.hpp"
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -30,8 +32,8 @@ Vertex3 vertex3(const NavVertex& v) { return {v.x, v.y, v.z}; }
 
 double heightOnEdge(const NavVertex& rightVertex, const NavVertex& leftVertex, Point2 p) {
     const Vertex3 right = vertex3(rightVertex), left = vertex3(leftVertex);
-    const double width = std::hypot(left.x - right.x, left.y - right.y);
-    const double s = width > 0.0 ? std::clamp(std::hypot(p.x - right.x, p.y - right.y) / width, 0.0, 1.0) : 0.0;
+    const double width = portable::hypot(left.x - right.x, left.y - right.y);
+    const double s = width > 0.0 ? std::clamp(portable::hypot(p.x - right.x, p.y - right.y) / width, 0.0, 1.0) : 0.0;
     return right.z + s * (left.z - right.z);
 }
 

@@ -2,6 +2,7 @@
 #include <libfloor_rt/routing/route_instructions.hpp>
 
 #include <libfloor_rt/number_format.hpp>
+#include <libfloor_rt/portable_math.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,7 @@ double segmentDistance(double px, double py, double ax, double ay, double bx, do
     const double dx = bx - ax, dy = by - ay;
     const double len2 = dx * dx + dy * dy;
     const double s = len2 > 0.0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / len2, 0.0, 1.0) : 0.0;
-    return std::hypot(px - (ax + s * dx), py - (ay + s * dy));
+    return portable::hypot(px - (ax + s * dx), py - (ay + s * dy));
 }
 
 // The nearest room (by its outline) or point of interest on the floor within reach.
@@ -25,7 +26,7 @@ const BundlePlace* landmarkNear(std::span<const BundlePlace> places, std::uint16
     double bestDistance = reach;
     for (const BundlePlace& place : places) {
         if (place.floor != floor || place.name.empty()) continue;
-        double d = std::hypot(place.x - x, place.y - y);
+        double d = portable::hypot(place.x - x, place.y - y);
         if (place.isRoom && place.outline.size() >= 3) {
             d = std::numeric_limits<double>::infinity();
             for (std::size_t i = 0, j = place.outline.size() - 1; i < place.outline.size(); j = i++)
@@ -100,7 +101,7 @@ std::vector<RouteInstruction> describeRoute(const Router& router, const RouteRes
             std::size_t j = i;
             double along = 0.0;
             while (j < last && p[j].move == move && p[j].element == element) {
-                along += std::hypot(std::hypot(p[j + 1].x - p[j].x, p[j + 1].y - p[j].y), p[j + 1].z - p[j].z);
+                along += portable::hypot(portable::hypot(p[j + 1].x - p[j].x, p[j + 1].y - p[j].y), p[j + 1].z - p[j].z);
                 ++j;
             }
             const double rise = p[j].z - p[i].z;
@@ -109,7 +110,7 @@ std::vector<RouteInstruction> describeRoute(const Router& router, const RouteRes
             const int toFloor = p[j].floor;
             if (std::abs(rise) < 0.3 && move == RouteMove::Ramp) {
                 // A ramp within one floor: just part of the walk.
-                for (std::size_t k = i; k < j; ++k) walked += std::hypot(p[k + 1].x - p[k].x, p[k + 1].y - p[k].y);
+                for (std::size_t k = i; k < j; ++k) walked += portable::hypot(p[k + 1].x - p[k].x, p[k + 1].y - p[k].y);
                 i = j;
                 continue;
             }
@@ -127,24 +128,24 @@ std::vector<RouteInstruction> describeRoute(const Router& router, const RouteRes
         }
         // On foot: accumulate straight stretches; a bend (or several close together around one
         // corner) is a turn.
-        walked += std::hypot(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
+        walked += portable::hypot(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
         std::size_t k = i + 1;
         if (k >= last || !onFoot(p[k].move)) {
             i = k;
             continue;
         }
-        const double inHeading = std::atan2(p[i + 1].y - p[i].y, p[i + 1].x - p[i].x);
+        const double inHeading = portable::atan2(p[i + 1].y - p[i].y, p[i + 1].x - p[i].x);
         double turned = 0.0, heading = inHeading;
         std::size_t end = k;
         // Merge the bends of one corner: while the next stretch is short, keep adding.
         while (end < last && onFoot(p[end].move)) {
-            const double next = std::atan2(p[end + 1].y - p[end].y, p[end + 1].x - p[end].x);
+            const double next = portable::atan2(p[end + 1].y - p[end].y, p[end + 1].x - p[end].x);
             double delta = next - heading;
             while (delta > std::numbers::pi) delta -= 2 * std::numbers::pi;
             while (delta < -std::numbers::pi) delta += 2 * std::numbers::pi;
             turned += delta;
             heading = next;
-            const double length = std::hypot(p[end + 1].x - p[end].x, p[end + 1].y - p[end].y);
+            const double length = portable::hypot(p[end + 1].x - p[end].x, p[end + 1].y - p[end].y);
             if (length >= options.mergeDistance || end + 1 >= last) break;
             walked += length;
             ++end;

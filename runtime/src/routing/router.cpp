@@ -7,6 +7,8 @@
 #include "mesh_points.hpp"
 #include "search_graph.hpp"
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -308,7 +310,7 @@ double risePace(double speed, double maxSine, double lambda) {
     const double maxCos = std::sqrt(std::max(0.0, 1.0 - maxSine * maxSine));
     auto fits = [&](double mu) {
         // The largest lambda cos(a) + mu sin(a) over a in [0, amax].
-        const double peak = std::atan2(mu, lambda) <= std::asin(std::min(1.0, maxSine)) ? std::hypot(lambda, mu) : lambda * maxCos + mu * maxSine;
+        const double peak = portable::atan2(mu, lambda) <= portable::asin(std::min(1.0, maxSine)) ? portable::hypot(lambda, mu) : lambda * maxCos + mu * maxSine;
         return speed * peak <= 1.0;
     };
     double low = 0.0, high = 1.0 / (speed * maxSine);

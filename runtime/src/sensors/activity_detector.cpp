@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/activity_detector.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -24,7 +26,7 @@ constexpr std::size_t kPressureCapacity = 256;  // > 0.5 s at any barometer rate
 
 double normalDensity(double x, double mean, double sigma) noexcept {
     const double z = (x - mean) / sigma;
-    return std::exp(-0.5 * z * z) / (sigma * std::sqrt(2.0 * std::numbers::pi));
+    return portable::exp(-0.5 * z * z) / (sigma * std::sqrt(2.0 * std::numbers::pi));
 }
 
 }  // namespace

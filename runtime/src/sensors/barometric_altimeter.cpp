@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/barometric_altimeter.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <cmath>
 
 namespace libfloor::rt {
@@ -11,17 +13,17 @@ constexpr double kExponent = A::kGravity * A::kMolarMass / (A::kGasConstant * A:
 }  // namespace
 
 double altitudeFromPressure(double hPa, double referenceHpa) noexcept {
-    return (A::kT0 / A::kLapseRate) * (std::pow(hPa / referenceHpa, -1.0 / kExponent) - 1.0);
+    return (A::kT0 / A::kLapseRate) * (portable::pow(hPa / referenceHpa, -1.0 / kExponent) - 1.0);
 }
 
 double pressureFromAltitude(double metres, double referenceHpa) noexcept {
-    return referenceHpa * std::pow(A::kT0 / (A::kT0 + A::kLapseRate * metres), kExponent);
+    return referenceHpa * portable::pow(A::kT0 / (A::kT0 + A::kLapseRate * metres), kExponent);
 }
 
 double pressureSensitivity(double metres) noexcept {
     const double t = A::kT0 + A::kLapseRate * metres;
     return -(A::kGravity * A::kMolarMass * A::kP0 * A::kT0 / (A::kGasConstant * t * t)) *
-           std::pow(A::kT0 / t, kExponent - 1.0);
+           portable::pow(A::kT0 / t, kExponent - 1.0);
 }
 
 std::optional<AltitudeReading> BarometricAltimeter::pushPressure(double tS, double hPa) noexcept {
@@ -38,7 +40,7 @@ std::optional<AltitudeReading> BarometricAltimeter::pushPressure(double tS, doub
     } else if (tS - m_lastT > m_config.maxGapS) {
         m_smoothed = hPa;
     } else {
-        const double alpha = 1.0 - std::exp(-(tS - m_lastT) / m_config.smoothingTauS);
+        const double alpha = 1.0 - portable::exp(-(tS - m_lastT) / m_config.smoothingTauS);
         m_smoothed += (hPa - m_smoothed) * alpha;
     }
     m_lastT = tS;

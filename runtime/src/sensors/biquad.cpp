@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/biquad.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <cmath>
 #include <numbers>
 
@@ -15,7 +17,7 @@ struct Prewarped {
 
 Prewarped prewarp(double sampleRateHz, double frequencyHz, double q) noexcept {
     const double w0 = 2.0 * std::numbers::pi * frequencyHz / sampleRateHz;
-    return {std::cos(w0), std::sin(w0) / (2.0 * q)};
+    return {portable::cos(w0), portable::sin(w0) / (2.0 * q)};
 }
 
 BiquadCoefficients normalize(double b0, double b1, double b2, double a0, double a1, double a2) noexcept {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/dead_reckoning.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/rotation_heading.hpp>
 #include <libfloor_rt/sensors/turn_detector.hpp>
 
@@ -66,8 +67,8 @@ PdrTrack runPdr(const SensorEventLog& log, const PdrConfig& config) {
                 } else {
                     current.headingRad += turn;
                 }
-                current.x += length.meanM * std::cos(current.headingRad);
-                current.y += length.meanM * std::sin(current.headingRad);
+                current.x += length.meanM * portable::cos(current.headingRad);
+                current.y += length.meanM * portable::sin(current.headingRad);
                 current.distanceM += length.meanM;
                 current.tMs = acc->time.tMs;
                 track.points.push_back(current);

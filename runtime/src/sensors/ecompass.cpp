@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/ecompass.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <cmath>
@@ -15,7 +16,7 @@ std::optional<CompassReading> ECompass::pushMagnetometer(double tS, const Vector
     if (restart) {
         m_field = field;
     } else {
-        const double alpha = 1.0 - std::exp(-(tS - m_lastT) / m_config.smoothingTauS);
+        const double alpha = 1.0 - portable::exp(-(tS - m_lastT) / m_config.smoothingTauS);
         m_field = m_field + (field - m_field) * alpha;
     }
     m_started = true;
@@ -30,7 +31,7 @@ std::optional<CompassReading> ECompass::pushMagnetometer(double tS, const Vector
 
     CompassReading r;
     r.tS = tS;
-    r.azimuthRad = std::atan2(dot(forward, east), dot(forward, north));
+    r.azimuthRad = portable::atan2(dot(forward, east), dot(forward, north));
     r.headingRad = wrapAngle(m_config.northAngleRad - r.azimuthRad);
     r.magnitudeUt = norm(m_field);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/gps_observation.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <cmath>
@@ -8,10 +9,10 @@
 namespace libfloor::rt {
 
 PlanPosition toPlan(const GeoReference& r, double latitudeDeg, double longitudeDeg, double altitudeM) noexcept {
-    const double east = (longitudeDeg - r.longitudeDeg) * std::cos(r.latitudeDeg * kDegToRad) * kMetresPerDegree;
+    const double east = (longitudeDeg - r.longitudeDeg) * portable::cos(r.latitudeDeg * kDegToRad) * kMetresPerDegree;
     const double north = (latitudeDeg - r.latitudeDeg) * kMetresPerDegree;
-    const double c = std::cos(r.rotationRad);
-    const double s = std::sin(r.rotationRad);
+    const double c = portable::cos(r.rotationRad);
+    const double s = portable::sin(r.rotationRad);
     return {r.x + c * east - s * north, r.y + s * east + c * north, r.z + (altitudeM - r.altitudeM)};
 }
 

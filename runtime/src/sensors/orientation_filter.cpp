@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/orientation_filter.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,7 +35,7 @@ void OrientationFilter::pushAccelerometer(double tS, const Vector3& a) noexcept 
     m_lastAccelT = tS;
     if (std::abs(n - m_config.gravity) > m_config.maxGravityDeviation) return;
     dt = std::min(dt, 10.0 * m_config.kappaIntervalS);
-    const double kappa = std::pow(m_config.kappa, dt / m_config.kappaIntervalS);
+    const double kappa = portable::pow(m_config.kappa, dt / m_config.kappaIntervalS);
     const Quaternion correction = rotationBetween(rotate(m_q, measuredUp), kWorldUp);
     m_q = normalized(slerp(Quaternion{}, correction, 1.0 - kappa) * m_q);
 }
@@ -64,7 +66,7 @@ double OrientationFilter::pushGyroscope(double tS, const Vector3& omega) noexcep
 Vector3 OrientationFilter::upInDevice() const noexcept { return rotate(conjugate(m_q), kWorldUp); }
 
 double OrientationFilter::tiltRad() const noexcept {
-    return std::acos(std::clamp(upInDevice()[2], -1.0, 1.0));
+    return portable::acos(std::clamp(upInDevice()[2], -1.0, 1.0));
 }
 
 }  // namespace libfloor::rt

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/quaternion.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -23,8 +25,8 @@ Quaternion normalized(const Quaternion& q) noexcept {
 }
 
 Quaternion fromAxisAngle(const Vector3& axis, double angle) noexcept {
-    const double s = std::sin(angle / 2.0);
-    return normalized({std::cos(angle / 2.0), axis[0] * s, axis[1] * s, axis[2] * s});
+    const double s = portable::sin(angle / 2.0);
+    return normalized({portable::cos(angle / 2.0), axis[0] * s, axis[1] * s, axis[2] * s});
 }
 
 Quaternion fromRotationVector(const Vector3& v) noexcept {
@@ -55,10 +57,10 @@ Quaternion slerp(const Quaternion& a, const Quaternion& bIn, double t) noexcept 
     double wa = 1.0 - t;
     double wb = t;
     if (c < 0.9995) {
-        const double theta = std::acos(std::clamp(c, -1.0, 1.0));
-        const double s = std::sin(theta);
-        wa = std::sin((1.0 - t) * theta) / s;
-        wb = std::sin(t * theta) / s;
+        const double theta = portable::acos(std::clamp(c, -1.0, 1.0));
+        const double s = portable::sin(theta);
+        wa = portable::sin((1.0 - t) * theta) / s;
+        wb = portable::sin(t * theta) / s;
     }
     return normalized({wa * a.w + wb * b.w, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z});
 }
@@ -71,7 +73,7 @@ Vector3 rotate(const Quaternion& q, const Vector3& v) noexcept {
 }
 
 double angleOf(const Quaternion& q) noexcept {
-    return 2.0 * std::acos(std::clamp(std::abs(q.w), 0.0, 1.0));
+    return 2.0 * portable::acos(std::clamp(std::abs(q.w), 0.0, 1.0));
 }
 
 }  // namespace libfloor::rt

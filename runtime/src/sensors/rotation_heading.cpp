@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/rotation_heading.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <cmath>
 
 namespace libfloor::rt {
@@ -16,14 +18,14 @@ std::optional<double> walkingAzimuthRad(const std::array<double, 3>& rotationVec
     const double east = yEast - zEast, north = yNorth - zNorth;
     // Below about 17° from vertical neither axis says where the walker goes (face down).
     if (east * east + north * north < 0.09) return std::nullopt;
-    return std::atan2(east, north);
+    return portable::atan2(east, north);
 }
 
 void RotationHeading::push(double tS, const std::array<double, 3>& rotationVector) noexcept {
     const std::optional<double> a = walkingAzimuthRad(rotationVector);
     if (!a) return;
-    m_sin += std::sin(*a);
-    m_cos += std::cos(*a);
+    m_sin += portable::sin(*a);
+    m_cos += portable::cos(*a);
     m_lastS = tS;
     m_last = a;
 }
@@ -31,7 +33,7 @@ void RotationHeading::push(double tS, const std::array<double, 3>& rotationVecto
 std::optional<double> RotationHeading::take(double nowS, double maxAgeS) noexcept {
     std::optional<double> mean;
     if (m_lastS && nowS - *m_lastS <= maxAgeS) {
-        if (m_sin * m_sin + m_cos * m_cos > 1e-12) mean = std::atan2(m_sin, m_cos);
+        if (m_sin * m_sin + m_cos * m_cos > 1e-12) mean = portable::atan2(m_sin, m_cos);
         else mean = m_last;
     }
     m_sin = m_cos = 0.0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/sensors/step_detector.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -62,7 +64,7 @@ std::optional<StepEvent> StepDetector::processSample(double tS, double magnitude
     StepEvent step;
     step.tS = tS;
     step.peak = m_peak;
-    step.strength = m_peak > 0.0 ? std::exp(-m_config.lambda / m_peak) : 0.0;
+    step.strength = m_peak > 0.0 ? portable::exp(-m_config.lambda / m_peak) : 0.0;
     step.intervalS = m_lastStepT ? tS - *m_lastStepT : 0.0;
     const double n = static_cast<double>(m_n);
     const double mean = m_sum / n;

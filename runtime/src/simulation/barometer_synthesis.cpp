@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/barometer_synthesis.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/barometric_altimeter.hpp>
 #include <libfloor_rt/simulation/imu_synthesis.hpp>
 
@@ -25,9 +26,9 @@ void synthesizeBarometer(const Trajectory& trajectory, double groundAltitudeM, c
         // The lag integrated on the true signal in 10 ms steps, so it does not depend on the rate.
         while (lagT + 0.01 < t) {
             lagT += 0.01;
-            lagged += (1.0 - std::exp(-0.01 / options.lagS)) * (truePressure(lagT) - lagged);
+            lagged += (1.0 - portable::exp(-0.01 / options.lagS)) * (truePressure(lagT) - lagged);
         }
-        lagged += (1.0 - std::exp(-(t - lagT) / options.lagS)) * (truePressure(t) - lagged);
+        lagged += (1.0 - portable::exp(-(t - lagT) / options.lagS)) * (truePressure(t) - lagged);
         lagT = t;
         const double reading = quantize(lagged + options.noiseHpa * random.normal(), options.resolutionHpa);
         out.events.emplace_back(BarometerEvent{{static_cast<std::int64_t>(std::floor(t * 1000.0)), std::llround(t * 1e9)}, reading});

@@ -2,6 +2,7 @@
 #include <libfloor_rt/simulation/bundle_walk.hpp>
 
 #include <libfloor_rt/number_format.hpp>
+#include <libfloor_rt/portable_math.hpp>
 
 #include <libfloor_rt/map_bundle.hpp>
 #include <libfloor_rt/nav_mesh_sampler.hpp>
@@ -73,8 +74,8 @@ BundleWalkPlan walkPlanOnBundle(const MapBundle& bundle, std::span<const SimWayp
                 out.plan.elevator(simPointOf(q));
                 continue;
             }
-            if (!headingSet && std::hypot(q.x - p.x, q.y - p.y) > 1e-6) {
-                out.plan.startHeadingRad = std::atan2(q.y - p.y, q.x - p.x);
+            if (!headingSet && portable::hypot(q.x - p.x, q.y - p.y) > 1e-6) {
+                out.plan.startHeadingRad = portable::atan2(q.y - p.y, q.x - p.x);
                 headingSet = true;
             }
             const bool climbing = p.move == RouteMove::Stairs || p.move == RouteMove::Escalator;
@@ -102,7 +103,7 @@ BundleWalkPlan walkPlanOnBundle(const MapBundle& bundle, std::span<const SimWayp
                         mesh.elevatorStops[b].floor != stops[i].point.floor)
                         continue;
                     const NavLocation anchor = router.stopAnchor(a);
-                    const double d = std::hypot(anchor.position.x - from.x, anchor.position.y - from.y);
+                    const double d = portable::hypot(anchor.position.x - from.x, anchor.position.y - from.y);
                     if (!best || d < bestDistance) {
                         best = {a, b};
                         bestDistance = d;

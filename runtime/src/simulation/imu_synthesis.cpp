@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/imu_synthesis.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <cmath>
 #include <numbers>
 
@@ -14,7 +16,7 @@ Vector3 rotationVectorOf(const Quaternion& q) {
     const Quaternion u = q.w < 0.0 ? Quaternion{-q.w, -q.x, -q.y, -q.z} : q;  // shorter arc
     const double s = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
     if (s < 1e-15) return {2.0 * u.x, 2.0 * u.y, 2.0 * u.z};
-    const double angle = 2.0 * std::atan2(s, u.w);
+    const double angle = 2.0 * portable::atan2(s, u.w);
     return Vector3{u.x, u.y, u.z} * (angle / s);
 }
 
@@ -30,12 +32,12 @@ double quantize(double value, double step) noexcept {
 Vector3 walkerAcceleration(const Trajectory& trajectory, double tS) {
     const TrajectoryState s = trajectory.at(tS);
     Vector3 a{0.0, 0.0, s.verticalAccelMps2};
-    const Vector3 forward{std::cos(s.headingRad), std::sin(s.headingRad), 0.0};
+    const Vector3 forward{portable::cos(s.headingRad), portable::sin(s.headingRad), 0.0};
     const Vector3 left{-forward[1], forward[0], 0.0};
     if (s.gaitPhase >= 0.0) {
         const double phi = 2.0 * std::numbers::pi * s.gaitPhase;
-        a[2] += s.gaitAmplitude * (std::sin(phi) + 0.3 * std::sin(2.0 * phi));
-        a = a + forward * (0.35 * s.gaitAmplitude * std::sin(2.0 * phi));
+        a[2] += s.gaitAmplitude * (portable::sin(phi) + 0.3 * portable::sin(2.0 * phi));
+        a = a + forward * (0.35 * s.gaitAmplitude * portable::sin(2.0 * phi));
     }
     if (s.speedMps > 0.0) {
         const double before = trajectory.at(tS - kDifferenceS).headingRad;

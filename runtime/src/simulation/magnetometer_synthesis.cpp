@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/magnetometer_synthesis.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/simulation/imu_synthesis.hpp>
 
 #include <cmath>
@@ -17,12 +18,12 @@ bool disturbs(std::uint8_t material) {
 }  // namespace
 
 MagneticFieldModel::MagneticFieldModel(const SimulationScene& scene, const MagnetometerOptions& options, SimRandom& random)
-    : m_earth{options.horizontalUt * std::cos(scene.northAngleRad), options.horizontalUt * std::sin(scene.northAngleRad),
+    : m_earth{options.horizontalUt * portable::cos(scene.northAngleRad), options.horizontalUt * portable::sin(scene.northAngleRad),
               -options.verticalUt},
       m_phoneHeight(options.phoneHeightM) {
     for (const SimWall& w : scene.walls) {
         if (!disturbs(w.material)) continue;
-        const double length = std::hypot(w.x1 - w.x0, w.y1 - w.y0);
+        const double length = portable::hypot(w.x1 - w.x0, w.y1 - w.y0);
         const double elevation = w.floor >= 0 && static_cast<std::size_t>(w.floor) < scene.floors.size()
                                      ? scene.floors[static_cast<std::size_t>(w.floor)].elevation
                                      : 0.0;
@@ -38,7 +39,7 @@ MagneticFieldModel::MagneticFieldModel(const SimulationScene& scene, const Magne
             const double horizontal = std::sqrt(1.0 - zComponent * zComponent);
             m_spots.push_back({w.x0 + (w.x1 - w.x0) * f, w.y0 + (w.y1 - w.y0) * f, elevation + random.uniform(0.3, 2.0),
                                1.0 / (2.0 * sigma * sigma),
-                               Vector3{horizontal * std::cos(azimuth), horizontal * std::sin(azimuth), zComponent} * magnitude});
+                               Vector3{horizontal * portable::cos(azimuth), horizontal * portable::sin(azimuth), zComponent} * magnitude});
         }
     }
 }
@@ -49,7 +50,7 @@ Vector3 MagneticFieldModel::fieldAt(const SimPoint& ground) const noexcept {
     for (const Spot& s : m_spots) {
         const double d2 = (s.x - ground.x) * (s.x - ground.x) + (s.y - ground.y) * (s.y - ground.y) + (s.z - z) * (s.z - z);
         const double e = d2 * s.inverseTwoSigmaSq;
-        if (e < 12.0) b = b + s.field * std::exp(-e);
+        if (e < 12.0) b = b + s.field * portable::exp(-e);
     }
     return b;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/phone_pose.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <cmath>
@@ -38,14 +39,14 @@ PhonePoseModel::PhonePoseModel(PhonePoseOptions options, SimRandom& random) : m_
 
 double PhonePoseModel::wander(int axis, double tS) const noexcept {
     double sum = 0.0;
-    for (const Wave& w : m_waves[static_cast<std::size_t>(axis)]) sum += w.amplitudeRad * std::sin(w.angularRate * tS + w.phase);
+    for (const Wave& w : m_waves[static_cast<std::size_t>(axis)]) sum += w.amplitudeRad * portable::sin(w.angularRate * tS + w.phase);
     return sum;
 }
 
 Quaternion PhonePoseModel::orientation(const TrajectoryState& state, double tS) const noexcept {
     const Quaternion yaw = fromAxisAngle({0.0, 0.0, 1.0}, state.headingRad + m_yawOffset + wander(2, tS));
     double pitch = wander(0, tS);
-    if (state.gaitPhase >= 0.0) pitch += m_options.stepPitchDeg * kDegToRad * std::sin(2.0 * std::numbers::pi * state.gaitPhase);
+    if (state.gaitPhase >= 0.0) pitch += m_options.stepPitchDeg * kDegToRad * portable::sin(2.0 * std::numbers::pi * state.gaitPhase);
     const Quaternion hand = fromAxisAngle({1.0, 0.0, 0.0}, pitch) * fromAxisAngle({0.0, 1.0, 0.0}, wander(1, tS));
     return normalized(yaw * m_hold * hand);
 }

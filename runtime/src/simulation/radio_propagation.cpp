@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/radio_propagation.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -79,12 +81,12 @@ ShadowingField::ShadowingField(double sigmaDb, double correlationLengthM, std::s
 
 double ShadowingField::at(double x, double y, double z) const noexcept {
     double sum = 0.0;
-    for (const Wave& w : m_waves) sum += std::cos(w.kx * x + w.ky * y + w.kz * z + w.phase);
+    for (const Wave& w : m_waves) sum += portable::cos(w.kx * x + w.ky * y + w.kz * z + w.phase);
     return m_scale * sum;
 }
 
 double logDistanceDbm(double txPowerDbm, double exponent, double distanceM) noexcept {
-    return txPowerDbm - 10.0 * exponent * std::log10(std::max(distanceM, 1.0));
+    return txPowerDbm - 10.0 * exponent * portable::log10(std::max(distanceM, 1.0));
 }
 
 }  // namespace libfloor::rt

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/radio_synthesis.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <algorithm>
@@ -22,7 +23,7 @@ Receiver receiverAt(const Trajectory& trajectory, double tS, double phoneHeightM
 }
 
 double bodyShadow(const Receiver& r, double tx, double ty, double shadowDb) {
-    const double towards = std::atan2(ty - r.y, tx - r.x);
+    const double towards = portable::atan2(ty - r.y, tx - r.x);
     return std::abs(angleDifference(r.headingRad, towards)) > 120.0 * kDegToRad ? shadowDb : 0.0;
 }
 

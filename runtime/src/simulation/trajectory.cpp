@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/trajectory.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
 #include <libfloor_rt/sensors/angles.hpp>
 
 #include <algorithm>
@@ -85,17 +86,17 @@ TrajectoryState Trajectory::at(double tS) const {
             const double v = 0.5 * a * ta;  // cruise speed
             const double w = std::numbers::pi / ta;
             // Distance covered after time u of a sin² acceleration phase.
-            const auto rampDistance = [&](double u) { return 0.5 * a * (0.5 * u * u - (1.0 - std::cos(2.0 * w * u)) / (4.0 * w * w)); };
+            const auto rampDistance = [&](double u) { return 0.5 * a * (0.5 * u * u - (1.0 - portable::cos(2.0 * w * u)) / (4.0 * w * w)); };
             double travelled = 0.0;
             if (t < ta) {
                 travelled = rampDistance(t);
-                state.verticalAccelMps2 = a * std::sin(w * t) * std::sin(w * t);
+                state.verticalAccelMps2 = a * portable::sin(w * t) * portable::sin(w * t);
             } else if (t < ta + tc) {
                 travelled = rampDistance(ta) + v * (t - ta);
             } else {
                 const double td = std::min(t - ta - tc, ta);
                 travelled = rampDistance(ta) + v * tc + v * td - rampDistance(td);
-                state.verticalAccelMps2 = -a * std::sin(w * td) * std::sin(w * td);
+                state.verticalAccelMps2 = -a * portable::sin(w * td) * portable::sin(w * td);
             }
             const double total = std::abs(span.to.z - span.from.z);
             const double dir = span.to.z >= span.from.z ? 1.0 : -1.0;
@@ -142,10 +143,10 @@ Trajectory buildTrajectory(const WalkPlan& plan, const WalkerOptions& options, S
         // Jolts: a Poisson process at joltsPerMinute, each fully inside the stand.
         const double rate = options.joltsPerMinute / 60.0;
         if (rate > 0.0) {
-            double next = t - std::log(1.0 - random.uniform()) / rate;
+            double next = t - portable::log(1.0 - random.uniform()) / rate;
             while (next + 0.6 < s.t1) {
                 out.m_jolts.push_back({next, 0.5, random.uniform(1.5, 2.5)});
-                next += 0.6 - std::log(1.0 - random.uniform()) / rate;
+                next += 0.6 - portable::log(1.0 - random.uniform()) / rate;
             }
         }
         t = s.t1;
@@ -174,7 +175,7 @@ Trajectory buildTrajectory(const WalkPlan& plan, const WalkerOptions& options, S
         run.points.push_back(at);
         for (const PlanItem* item : pending) {
             const SimPoint& last = run.points.back();
-            if (std::hypot(item->to.x - last.x, item->to.y - last.y) < 1e-6) {
+            if (portable::hypot(item->to.x - last.x, item->to.y - last.y) < 1e-6) {
                 run.points.back().z = item->to.z;  // a purely vertical piece: keep the height
                 run.points.back().floor = item->to.floor;
                 continue;
@@ -190,11 +191,11 @@ Trajectory buildTrajectory(const WalkPlan& plan, const WalkerOptions& options, S
         run.distance.push_back(0.0);
         for (std::size_t i = 1; i < run.points.size(); ++i) {
             run.distance.push_back(run.distance.back() +
-                                   std::hypot(run.points[i].x - run.points[i - 1].x, run.points[i].y - run.points[i - 1].y));
+                                   portable::hypot(run.points[i].x - run.points[i - 1].x, run.points[i].y - run.points[i - 1].y));
         }
         double h = 0.0;
         for (std::size_t i = 0; i + 1 < run.points.size(); ++i) {
-            const double direction = std::atan2(run.points[i + 1].y - run.points[i].y, run.points[i + 1].x - run.points[i].x);
+            const double direction = portable::atan2(run.points[i + 1].y - run.points[i].y, run.points[i + 1].x - run.points[i].x);
             h = i == 0 ? heading + angleDifference(heading, direction) : h + angleDifference(h, direction);
             run.heading.push_back(h);
         }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <libfloor_rt/simulation/walk_plan.hpp>
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <cmath>
 
 namespace libfloor::rt {
@@ -23,9 +25,9 @@ WalkPlan straightWalkPlan(std::span<const SimWaypoint> waypoints) {
         }
         const double dx = w.point.x - at.x;
         const double dy = w.point.y - at.y;
-        if (std::hypot(dx, dy) > 1e-9) {
+        if (portable::hypot(dx, dy) > 1e-9) {
             if (!headingSet) {
-                plan.startHeadingRad = std::atan2(dy, dx);
+                plan.startHeadingRad = portable::atan2(dy, dx);
                 headingSet = true;
             }
             const bool climbs = std::abs(w.point.z - at.z) > 0.05;
@@ -42,7 +44,7 @@ double planWalkLength(const WalkPlan& plan) {
     SimPoint at = plan.start;
     for (const PlanItem& item : plan.items) {
         if (item.kind == PlanItemKind::Walk) {
-            length += std::hypot(item.to.x - at.x, item.to.y - at.y);
+            length += portable::hypot(item.to.x - at.x, item.to.y - at.y);
             at = item.to;
         } else if (item.kind == PlanItemKind::Elevator) {
             at = item.to;

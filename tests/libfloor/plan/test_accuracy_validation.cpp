@@ -40,8 +40,8 @@ constexpr int kOfficeWalksPerFloor = 10;
 constexpr int kGeneratedWalks = 16;
 // Measured (printed by the tests below; docs/planning.md gives them): just past the printed
 // digits. They record the map's agreement with the filter as it is (weak or none), not a target.
-constexpr double kOfficeSpearman = -0.223;       // measured -0.222 over 23 regions
-constexpr double kGeneratedSpearman = -0.237;    // measured -0.236 over 39 regions
+constexpr double kOfficeSpearman = -0.215;       // measured -0.214 over 23 regions
+constexpr double kGeneratedSpearman = -0.081;    // measured -0.080 over 39 regions
 constexpr double kCorridorMedianBeforeM = 4.36;  // the filter's median error without (4.37 m) and with
 constexpr double kCorridorMedianAfterM = 8.88;   // (8.87 m) the proposed beacon: it rose
 // ... and with the beacon as each walk's radio world drew it given to the filter (3.99 m, east

@@ -24,16 +24,16 @@ struct MeasuredFigures {
     double floorPercent;
     std::size_t followed, changes;
 };
-constexpr MeasuredFigures kOffice{4.20, 6.93, 11.41, 88.7, 6, 6};
+constexpr MeasuredFigures kOffice{3.84, 7.21, 11.62, 88.8, 6, 6};
 // The office with a phone reading kPhoneHighDb high: pooled medians with and without the
 // online offset estimate (docs/localizer.md), and how close the estimate ends to the offset.
 constexpr double kPhoneHighDb = 8.0;
 struct PhoneOffsetFigures {
-    double minFoundDb, maxFoundDb;  // of the kPhoneHighDb, on every seed (docs: 5.8-6.5 dB)
+    double minFoundDb, maxFoundDb;  // of the kPhoneHighDb, on every seed (docs: 5.5-6.1 dB; measured 5.47-6.14)
     double withEstimateM, withoutEstimateM;
 };
-constexpr PhoneOffsetFigures kOfficePhoneHigh{5.75, 6.55, 3.22, 1.69};
-constexpr MeasuredFigures kMuseum{8.09, 10.55, 13.94, 71.5, 7, 12};
+constexpr PhoneOffsetFigures kOfficePhoneHigh{5.45, 6.15, 3.20, 1.72};
+constexpr MeasuredFigures kMuseum{8.09, 10.56, 14.05, 71.5, 7, 12};
 
 struct SimulatedRun {
     test::ReplayRun run;

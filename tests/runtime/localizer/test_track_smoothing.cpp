@@ -26,8 +26,8 @@ namespace {
 // median no worse than the real-time track's, on the museum the p90, and these figures.
 constexpr double kOfficeSmoothedMedianM = 3.56;
 constexpr double kOfficeSmoothedFloor = 0.951;
-constexpr double kMuseumSmoothedMedianM = 8.59;
-constexpr double kMuseumSmoothedFloor = 0.727;
+constexpr double kMuseumSmoothedMedianM = 8.66;
+constexpr double kMuseumSmoothedFloor = 0.714;
 
 struct SmoothingRun {
     std::vector<TrackPoint> realTime, smoothed;

@@ -200,7 +200,7 @@ TEST(SimulatedBundleWalk, ScansDifferFromTheBundlesPredictionsByTheWorldsScales)
     const struct {
         const char* sample;
         double rmsDb, perApRmsDb;
-    } documented[] = {{"samples/office/office.floorplan.json", 9.2, 4.9}, {"samples/museum/museum.floorplan.json", 10.3, 5.1}};
+    } documented[] = {{"samples/office/office.floorplan.json", 9.2, 4.8}, {"samples/museum/museum.floorplan.json", 10.3, 5.1}};
     // P0 (5 dB), shadowing (4 dB) and fast fading (2 dB) alone; γ, walls, slabs, the body and
     // moved positions add to it.
     const double configured = std::sqrt(5.0 * 5.0 + 4.0 * 4.0 + 2.0 * 2.0);

@@ -25,6 +25,7 @@
 // particle, each chunk writing only its own entries; the sums run in index order on one thread.
 
 #include <libfloor_rt/localizer/parallel_runner.hpp>
+#include <libfloor_rt/portable_math.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -132,7 +133,7 @@ BackwardSmoothingStats smoothMarginalsBackward(std::size_t stepCount, const Step
                 // Shifted by the largest log density, so that ν cannot underflow.
                 double nu = 0.0;
                 for (Link& link : out) {
-                    link.share = filtered[link.from] * std::exp(link.share - best);
+                    link.share = filtered[link.from] * portable::exp(link.share - best);
                     nu += link.share;
                 }
                 if (!(nu > 0.0) || !std::isfinite(nu)) {

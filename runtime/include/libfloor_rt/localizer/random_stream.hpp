@@ -6,7 +6,10 @@
 // whether it runs on one thread or eight and however the particles are split between threads.
 // A std::mt19937_64 per particle would need 2.5 KiB of state each and a costly seeding per
 // update; the filter's few global draws (resampling comb, re-seeding) do use std::mt19937_64.
-// Distributions use our own mapping (Box-Muller), never the standard library's.
+// Distributions use our own mapping (Box-Muller), never the standard library's, and our own
+// log, sin and cos (portable_math.hpp): the same draws on every platform.
+
+#include <libfloor_rt/portable_math.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -39,11 +42,12 @@ public:
         }
         const double u1 = 1.0 - uniform();  // (0, 1]: log is finite
         const double u2 = uniform();
-        const double r = std::sqrt(-2.0 * std::log(u1));
-        const double a = 2.0 * std::numbers::pi * u2;
-        m_spare = r * std::sin(a);
+        const double r = std::sqrt(-2.0 * portable::log(u1));
+        double sine = 0.0, cosine = 0.0;
+        portable::sincos(2.0 * std::numbers::pi * u2, sine, cosine);
+        m_spare = r * sine;
         m_hasSpare = true;
-        return r * std::cos(a);
+        return r * cosine;
     }
 
 private:

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <cmath>
 #include <numbers>
 
@@ -11,7 +13,7 @@ inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // The signed difference β − α in (−π, π], thesis (2.53).
 inline double angleDifference(double alpha, double beta) noexcept {
-    return std::atan2(std::sin(beta - alpha), std::cos(beta - alpha));
+    return portable::atan2(portable::sin(beta - alpha), portable::cos(beta - alpha));
 }
 
 inline double wrapAngle(double a) noexcept { return angleDifference(0.0, a); }

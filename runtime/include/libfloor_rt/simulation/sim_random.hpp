@@ -7,6 +7,8 @@
 // its own stream, derived from the walk's seed and a stream name, so that changing one sensor's
 // options does not change what the others produce.
 
+#include <libfloor_rt/portable_math.hpp>
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -25,7 +27,7 @@ public:
     double normal() {  // Box-Muller, one value per call (no cached pair: simpler to reason about)
         const double u1 = 1.0 - uniform();
         const double u2 = uniform();
-        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+        return std::sqrt(-2.0 * portable::log(u1)) * portable::cos(2.0 * std::numbers::pi * u2);
     }
     double normal(double mean, double sigma) { return mean + sigma * normal(); }
     bool chance(double probability) { return uniform() < probability; }
