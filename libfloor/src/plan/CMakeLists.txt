@@ -3,6 +3,7 @@ floor_component(plan
         accuracy_map.cpp
         accuracy_svg.cpp
         device_placement.cpp
+        plan_picture.cpp
         survey_plan.cpp
         survey_svg.cpp
     DEPENDS libfloor::model libfloor::runtime

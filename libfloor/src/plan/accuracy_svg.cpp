@@ -4,6 +4,8 @@
 #include <libfloor/io/number_format.hpp>
 #include <libfloor/io/svg_document.hpp>
 
+#include "plan_picture.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,23 +16,13 @@ namespace libfloor {
 
 namespace {
 
-// Wide enough for the title, the figures line and the legend on a small floor.
-constexpr double kMinWidthPx = 560.0;
-
 // Coordinates to 0.1 px; the figures with `decimals` digits.
 std::string num(double v, int decimals = 1) { return formatNumber(v, decimals); }
 
 // Green (accurate) → yellow → orange → red (poor), linear blends between four stops.
 std::string colour(double fraction) {
     constexpr std::array<std::array<double, 3>, 4> stops{{{26, 150, 65}, {166, 217, 106}, {253, 174, 97}, {215, 25, 28}}};
-    const double f = std::clamp(std::isfinite(fraction) ? fraction : 1.0, 0.0, 1.0) * 3.0;
-    const auto i = std::min(static_cast<std::size_t>(f), std::size_t{2});
-    const double t = f - static_cast<double>(i);
-    std::array<int, 3> rgb{};
-    for (std::size_t k = 0; k < 3; ++k) rgb[k] = static_cast<int>(std::lround(stops[i][k] + t * (stops[i + 1][k] - stops[i][k])));
-    std::array<char, 8> hex{};
-    std::snprintf(hex.data(), hex.size(), "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
-    return hex.data();
+    return blendedColour(stops, std::clamp(std::isfinite(fraction) ? fraction : 1.0, 0.0, 1.0));
 }
 
 }  // namespace
@@ -38,33 +30,11 @@ std::string colour(double fraction) {
 std::string accuracySvg(const rt::MapBundle& bundle, const AccuracyModel& model, const AccuracyMap& map,
                         std::uint16_t floor, const std::vector<PlannedDevice>& proposed, const AccuracySvgOptions& options) {
     if (floor >= model.floorIds.size()) return {};
-    double minX = std::numeric_limits<double>::infinity(), minY = minX;
-    double maxX = -minX, maxY = -minX;
-    for (std::size_t t = 0; t < model.corners.size(); ++t) {
-        if (model.floor[t] != floor) continue;
-        for (std::uint32_t v : model.corners[t]) {
-            minX = std::min(minX, model.vertex[v].x);
-            maxX = std::max(maxX, model.vertex[v].x);
-            minY = std::min(minY, model.vertex[v].y);
-            maxY = std::max(maxY, model.vertex[v].y);
-        }
-    }
-    for (const rt::DisplayWall& w : bundle.display().walls) {
-        if (w.floor != floor) continue;
-        minX = std::min({minX, double{w.x0}, double{w.x1}});
-        maxX = std::max({maxX, double{w.x0}, double{w.x1}});
-        minY = std::min({minY, double{w.y0}, double{w.y1}});
-        maxY = std::max({maxY, double{w.y0}, double{w.y1}});
-    }
-    if (!std::isfinite(minX)) minX = minY = maxX = maxY = 0.0;
-    const double scale = options.pixelsPerMetre;
-    const double margin = 20.0;
-    const double header = 44.0;
-    const double legendHeight = 74.0;
-    const double width = std::max(kMinWidthPx, (maxX - minX) * scale + 2 * margin);
-    const double height = (maxY - minY) * scale + 2 * margin + header + legendHeight;
-    auto px = [&](double x) { return num(margin + (x - minX) * scale); };
-    auto py = [&](double y) { return num(header + margin + (maxY - y) * scale); };
+    const PlanPictureFrame frame = planPictureFrame(bundle, model, floor, options.pixelsPerMetre);
+    const double margin = PlanPictureFrame::kMarginPx;
+    const double width = frame.width, height = frame.height;
+    auto px = [&](double x) { return num(frame.x(x)); };
+    auto py = [&](double y) { return num(frame.y(y)); };
 
     const FloorAccuracy& figures = map.floors[floor];
     const std::string widthText = num(width, 0), heightText = num(height, 0);
@@ -99,24 +69,24 @@ std::string accuracySvg(const rt::MapBundle& bundle, const AccuracyModel& model,
         if (ap.hasPosition && ap.floor == floor) svg.element("circle", {{"cx", px(ap.x)}, {"cy", py(ap.y)}, {"r", "4"}});
     for (const rt::BundleBeacon& b : bundle.beacons())
         if (b.floor == floor)
-            svg.element("rect", {{"x", num(margin + (b.x - minX) * scale - 3.5)}, {"y", num(header + margin + (maxY - b.y) * scale - 3.5)},
+            svg.element("rect", {{"x", num(frame.x(b.x) - 3.5)}, {"y", num(frame.y(b.y) - 3.5)},
                                  {"width", "7"}, {"height", "7"}});
     svg.endGroup();
     svg.beginGroup({{"fill", "#d400d4"}, {"stroke", "#ffffff"}, {"stroke-width", "1"}, {"font-family", "sans-serif"}, {"font-size", "10"}});
     for (const PlannedDevice& d : proposed) {
         if (d.floor != floor) continue;
         if (d.beacon)
-            svg.element("rect", {{"x", num(margin + (d.position.x - minX) * scale - 5)},
-                                 {"y", num(header + margin + (maxY - d.position.y) * scale - 5)}, {"width", "10"}, {"height", "10"}});
+            svg.element("rect", {{"x", num(frame.x(d.position.x) - 5)},
+                                 {"y", num(frame.y(d.position.y) - 5)}, {"width", "10"}, {"height", "10"}});
         else
             svg.element("circle", {{"cx", px(d.position.x)}, {"cy", py(d.position.y)}, {"r", "6"}});
-        svg.textElement("text", {{"x", num(margin + (d.position.x - minX) * scale + 8)},
-                                 {"y", num(header + margin + (maxY - d.position.y) * scale - 6)}, {"stroke", "none"}},
+        svg.textElement("text", {{"x", num(frame.x(d.position.x) + 8)},
+                                 {"y", num(frame.y(d.position.y) - 6)}, {"stroke", "none"}},
                         d.id);
     }
     svg.endGroup();
     // Legend: a bar of ten steps with ticks in metres.
-    const double legendTop = height - legendHeight + 10.0;
+    const double legendTop = height - PlanPictureFrame::kLegendPx + 10.0;
     const double barWidth = 300.0;
     const int steps = 20;
     for (int i = 0; i < steps; ++i)

@@ -4,6 +4,8 @@
 #include <libfloor/io/number_format.hpp>
 #include <libfloor/io/svg_document.hpp>
 
+#include "plan_picture.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,22 +16,12 @@ namespace libfloor {
 
 namespace {
 
-// Wide enough for the title, the figures line and the legend on a small floor.
-constexpr double kMinWidthPx = 560.0;
-
 std::string num(double v, int decimals = 1) { return formatNumber(v, decimals); }
 
 // White (nothing to gain) → yellow → orange → dark red (most to gain), linear blends.
 std::string colour(double fraction) {
     constexpr std::array<std::array<double, 3>, 4> stops{{{255, 255, 255}, {254, 224, 139}, {244, 109, 67}, {165, 0, 38}}};
-    const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0) * 3.0;
-    const auto i = std::min(static_cast<std::size_t>(f), std::size_t{2});
-    const double t = f - static_cast<double>(i);
-    std::array<int, 3> rgb{};
-    for (std::size_t k = 0; k < 3; ++k) rgb[k] = static_cast<int>(std::lround(stops[i][k] + t * (stops[i + 1][k] - stops[i][k])));
-    std::array<char, 8> hex{};
-    std::snprintf(hex.data(), hex.size(), "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
-    return hex.data();
+    return blendedColour(stops, std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0));
 }
 
 }  // namespace
@@ -37,33 +29,11 @@ std::string colour(double fraction) {
 std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, const SurveyPlan& plan, std::uint16_t floor,
                       const SurveySvgOptions& options) {
     if (floor >= model.floorIds.size() || floor >= plan.floors.size()) return {};
-    double minX = std::numeric_limits<double>::infinity(), minY = minX;
-    double maxX = -minX, maxY = -minX;
-    for (std::size_t t = 0; t < model.corners.size(); ++t) {
-        if (model.floor[t] != floor) continue;
-        for (std::uint32_t v : model.corners[t]) {
-            minX = std::min(minX, model.vertex[v].x);
-            maxX = std::max(maxX, model.vertex[v].x);
-            minY = std::min(minY, model.vertex[v].y);
-            maxY = std::max(maxY, model.vertex[v].y);
-        }
-    }
-    for (const rt::DisplayWall& w : bundle.display().walls) {
-        if (w.floor != floor) continue;
-        minX = std::min({minX, double{w.x0}, double{w.x1}});
-        maxX = std::max({maxX, double{w.x0}, double{w.x1}});
-        minY = std::min({minY, double{w.y0}, double{w.y1}});
-        maxY = std::max({maxY, double{w.y0}, double{w.y1}});
-    }
-    if (!std::isfinite(minX)) minX = minY = maxX = maxY = 0.0;
-    const double scale = options.pixelsPerMetre;
-    const double margin = 20.0;
-    const double header = 44.0;
-    const double legendHeight = 74.0;
-    const double width = std::max(kMinWidthPx, (maxX - minX) * scale + 2 * margin);
-    const double height = (maxY - minY) * scale + 2 * margin + header + legendHeight;
-    auto sx = [&](double x) { return margin + (x - minX) * scale; };
-    auto sy = [&](double y) { return header + margin + (maxY - y) * scale; };
+    const PlanPictureFrame frame = planPictureFrame(bundle, model, floor, options.pixelsPerMetre);
+    const double margin = PlanPictureFrame::kMarginPx;
+    const double width = frame.width, height = frame.height;
+    auto sx = [&](double x) { return frame.x(x); };
+    auto sy = [&](double y) { return frame.y(y); };
     auto px = [&](double x) { return num(sx(x)); };
     auto py = [&](double y) { return num(sy(y)); };
 
@@ -130,7 +100,7 @@ std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, c
     }
     svg.endGroup();
     // Legend: a bar of twenty steps with ticks in dB².
-    const double legendTop = height - legendHeight + 10.0;
+    const double legendTop = height - PlanPictureFrame::kLegendPx + 10.0;
     const double barWidth = 300.0;
     const int steps = 20;
     for (int i = 0; i < steps; ++i)
