@@ -46,24 +46,7 @@ std::string accuracySvg(const rt::MapBundle& bundle, const AccuracyModel& model,
                     "median " + num(figures.medianM, 2) + " m, p90 " + num(figures.p90M, 2) + " m, " +
                         num(100.0 * figures.shareUnderTarget, 1) + " % of " + num(figures.areaM2, 0) + " m² within " +
                         num(map.targetM, 1) + " m");
-    svg.beginGroup({{"stroke-width", "0.4"}});
-    for (std::size_t t = 0; t < model.corners.size(); ++t) {
-        if (model.floor[t] != floor) continue;
-        const std::string fill = colour(map.boundM[t] / options.scaleMaxM);
-        std::string points;
-        for (int k = 0; k < 3; ++k) {
-            const Vec2 p = model.vertex[model.corners[t][k]];
-            points += (k ? " " : "") + px(p.x) + "," + py(p.y);
-        }
-        svg.element("polygon", {{"points", points}, {"fill", fill}, {"stroke", fill}});
-    }
-    svg.endGroup();
-    svg.beginGroup({{"stroke", "#303030"}, {"stroke-width", "2"}, {"stroke-linecap", "round"}});
-    for (const rt::DisplayWall& w : bundle.display().walls) {
-        if (w.floor != floor) continue;
-        svg.element("line", {{"x1", px(w.x0)}, {"y1", py(w.y0)}, {"x2", px(w.x1)}, {"y2", py(w.y1)}});
-    }
-    svg.endGroup();
+    drawFloorTrianglesAndWalls(svg, bundle, model, floor, frame, [&](std::size_t t) { return colour(map.boundM[t] / options.scaleMaxM); });
     svg.beginGroup({{"fill", "#1f3bb3"}, {"stroke", "#ffffff"}, {"stroke-width", "1"}});
     for (const rt::BundleAccessPoint& ap : bundle.accessPoints())
         if (ap.hasPosition && ap.floor == floor) svg.element("circle", {{"cx", px(ap.x)}, {"cy", py(ap.y)}, {"r", "4"}});

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "plan_picture.hpp"
 
+#include <libfloor/io/number_format.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -37,6 +39,30 @@ PlanPictureFrame planPictureFrame(const rt::MapBundle& bundle, const AccuracyMod
     frame.width = std::max(F::kMinWidthPx, (maxX - minX) * pixelsPerMetre + 2 * F::kMarginPx);
     frame.height = (maxY - minY) * pixelsPerMetre + 2 * F::kMarginPx + F::kHeaderPx + F::kLegendPx;
     return frame;
+}
+
+void drawFloorTrianglesAndWalls(SvgDocument& svg, const rt::MapBundle& bundle, const AccuracyModel& model, std::uint16_t floor,
+                                const PlanPictureFrame& frame, const std::function<std::string(std::size_t)>& fillOf) {
+    auto px = [&](double x) { return formatNumber(frame.x(x), 1); };
+    auto py = [&](double y) { return formatNumber(frame.y(y), 1); };
+    svg.beginGroup({{"stroke-width", "0.4"}});
+    for (std::size_t t = 0; t < model.corners.size(); ++t) {
+        if (model.floor[t] != floor) continue;
+        const std::string fill = fillOf(t);
+        std::string points;
+        for (int k = 0; k < 3; ++k) {
+            const Vec2 p = model.vertex[model.corners[t][k]];
+            points += (k ? " " : "") + px(p.x) + "," + py(p.y);
+        }
+        svg.element("polygon", {{"points", points}, {"fill", fill}, {"stroke", fill}});
+    }
+    svg.endGroup();
+    svg.beginGroup({{"stroke", "#303030"}, {"stroke-width", "2"}, {"stroke-linecap", "round"}});
+    for (const rt::DisplayWall& w : bundle.display().walls) {
+        if (w.floor != floor) continue;
+        svg.element("line", {{"x1", px(w.x0)}, {"y1", py(w.y0)}, {"x2", px(w.x1)}, {"y2", py(w.y1)}});
+    }
+    svg.endGroup();
 }
 
 std::string blendedColour(const std::array<std::array<double, 3>, 4>& stops, double fraction) {

@@ -4,12 +4,14 @@
 // What the planning pictures (the accuracy map, the survey map) share: the frame a floor is drawn
 // in, and the colour scale's blend between four stops.
 
+#include <libfloor/io/svg_document.hpp>
 #include <libfloor/plan/accuracy_map.hpp>
 
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace libfloor {
@@ -33,6 +35,10 @@ struct PlanPictureFrame {
 
 PlanPictureFrame planPictureFrame(const rt::MapBundle& bundle, const AccuracyModel& model, std::uint16_t floor,
                                   double pixelsPerMetre);
+
+// The floor's mesh triangles, each filled with fillOf(triangle), then its walls over them.
+void drawFloorTrianglesAndWalls(SvgDocument& svg, const rt::MapBundle& bundle, const AccuracyModel& model, std::uint16_t floor,
+                                const PlanPictureFrame& frame, const std::function<std::string(std::size_t)>& fillOf);
 
 // "#rrggbb" at `fraction` (already within [0, 1]) of the way through the four stops.
 std::string blendedColour(const std::array<std::array<double, 3>, 4>& stops, double fraction);

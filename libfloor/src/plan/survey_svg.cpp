@@ -57,24 +57,7 @@ std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, c
                     "variance summed over access points: " + num(figures.varianceBeforeDb2, 3) + " dB² now, " +
                         num(figures.varianceAfterDb2, 3) + " after " + std::to_string(chosen) + " places; route " +
                         num(routeLength, 1) + " m");
-    svg.beginGroup({{"stroke-width", "0.4"}});
-    for (std::size_t t = 0; t < model.corners.size(); ++t) {
-        if (model.floor[t] != floor) continue;
-        const std::string fill = colour(top > 0.0 ? plan.sampleValue[model.sampleOf[t]] / top : 0.0);
-        std::string points;
-        for (int k = 0; k < 3; ++k) {
-            const Vec2 p = model.vertex[model.corners[t][k]];
-            points += (k ? " " : "") + px(p.x) + "," + py(p.y);
-        }
-        svg.element("polygon", {{"points", points}, {"fill", fill}, {"stroke", fill}});
-    }
-    svg.endGroup();
-    svg.beginGroup({{"stroke", "#303030"}, {"stroke-width", "2"}, {"stroke-linecap", "round"}});
-    for (const rt::DisplayWall& w : bundle.display().walls) {
-        if (w.floor != floor) continue;
-        svg.element("line", {{"x1", px(w.x0)}, {"y1", py(w.y0)}, {"x2", px(w.x1)}, {"y2", py(w.y1)}});
-    }
-    svg.endGroup();
+    drawFloorTrianglesAndWalls(svg, bundle, model, floor, frame, [&](std::size_t t) { return colour(top > 0.0 ? plan.sampleValue[model.sampleOf[t]] / top : 0.0); });
     svg.beginGroup({{"fill", "#707070"}});
     for (const SurveyPrior::Place& p : plan.prior.places)
         if (p.floor == floor) svg.element("circle", {{"cx", px(p.position.x)}, {"cy", py(p.position.y)}, {"r", "1.5"}});
