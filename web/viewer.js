@@ -142,7 +142,7 @@ function draw() {
     const t = truthAt(u.estimate.t_ms);
     if (t && t[3] === state.floor) dot(v, t[1], t[2], 6, '#2f855a');
     const e = u.estimate;
-    if (e.floor === state.floor) {
+    if (e.fixed && e.floor === state.floor) {  // before its first scan the estimate is only a guess
       ctx.strokeStyle = 'rgba(197, 48, 48, 0.5)';
       ctx.lineWidth = 1;
       ctx.beginPath();
@@ -205,7 +205,8 @@ function showUpdate(index) {
   if (!u) return;
   const e = u.estimate;
   $('clock').textContent = `${(e.t_ms / 1000).toFixed(1)} s (update ${e.update})`;
-  $('estimate').textContent = `estimate: x ${e.x} m, y ${e.y} m, floor ${e.floor} (p ${e.floor_probability}), ` +
+  $('estimate').textContent = !e.fixed ? 'estimate: locating (no scan yet)' :
+      `estimate: x ${e.x} m, y ${e.y} m, floor ${e.floor} (p ${e.floor_probability}), ` +
       `sigma ${e.sigma_m} m${e.lost ? ', LOST' : ''}`;
   if (state.followEstimate && e.floor !== state.floor) showFloor(e.floor); else draw();
 }

@@ -248,7 +248,7 @@ def main():
     print(f"estimates: {len(web_track)} updates in the browser, {len(native_track)} natively; the first {agreeing} agree to the millimetre")
     if agreeing < len(native_track):
         print(f"  update {agreeing + 1}: native {native_track[agreeing]}, browser {web_track[agreeing]}")
-    keys = ("points", "median_m", "p75_m", "p90_m", "mean_m", "max_m", "floor_hit_rate", "lost_share")
+    keys = ("points", "points_before_fix", "median_m", "p75_m", "p90_m", "mean_m", "max_m", "floor_hit_rate", "lost_share")
     print("figure          native   browser")
     for key in keys:
         print(f"{key:14} {native['ground_truth'][key]!s:>8} {page_figures['ground_truth'][key]!s:>9}")

@@ -260,7 +260,7 @@ public:
             if (!m_localizer->push(m_read.log.events[m_next++])) continue;
             const PositionEstimate& e = m_localizer->estimate();
             const UpdateReport& report = m_localizer->lastReport();
-            m_track.push_back({e.tMs, e.x, e.y, e.floor, report.lost});
+            m_track.push_back({e.tMs, e.x, e.y, e.floor, report.lost, e.fixed});
             m_lostUpdates += report.lost;
             return true;
         }
@@ -268,14 +268,15 @@ public:
     }
 
     // The estimate after the latest update: {"update", "t_ms", "x", "y", "z", "floor", "heading_deg",
-    // "sigma_m", "floor_probability", "lost"}.
+    // "sigma_m", "floor_probability", "lost", "fixed"}.
     std::string estimateJson() const {
         if (!m_localizer || m_track.empty()) return "null";
         const PositionEstimate& e = m_localizer->estimate();
         return "{\"update\":" + std::to_string(m_track.size()) + ",\"t_ms\":" + std::to_string(e.tMs) + ",\"x\":" + num(e.x) +
                ",\"y\":" + num(e.y) + ",\"z\":" + num(e.z) + ",\"floor\":" + std::to_string(e.floor) +
                ",\"heading_deg\":" + formatNumber(e.heading * kRadToDeg, 1) + ",\"sigma_m\":" + num(e.sigmaM) +
-               ",\"floor_probability\":" + formatNumber(e.floorProbability, 3) + ",\"lost\":" + (e.lost ? "true" : "false") + "}";
+               ",\"floor_probability\":" + formatNumber(e.floorProbability, 3) + ",\"lost\":" + (e.lost ? "true" : "false") +
+               ",\"fixed\":" + (e.fixed ? "true" : "false") + "}";
     }
 
     // The particles after the latest update, at most `maxCount` of them (evenly spaced through the
@@ -308,7 +309,7 @@ public:
     }
 
     // The figures `floor-localize replay --json` prints for the track so far, with its names and
-    // decimals: {"updates", "lost_updates", "ground_truth": null or {"points", "median_m", "p75_m",
+    // decimals: {"updates", "lost_updates", "ground_truth": null or {"points", "points_before_fix", "median_m", "p75_m",
     // "p90_m", "mean_m", "max_m", "floor_hit_rate", "lost_share"}}.
     std::string evaluationJson() const {
         const TrackEvaluation ev = evaluateTrack(m_track, truthOf().points);
@@ -316,7 +317,8 @@ public:
                           ",\"updates\":" + std::to_string(m_track.size()) + ",\"lost_updates\":" + std::to_string(m_lostUpdates) +
                           ",\"ground_truth\":";
         if (ev.points.empty()) return out + "null}";
-        return out + "{\"points\":" + std::to_string(ev.points.size()) + ",\"median_m\":" + formatNumber(ev.medianM, 3) +
+        return out + "{\"points\":" + std::to_string(ev.points.size()) + ",\"points_before_fix\":" +
+               std::to_string(ev.pointsBeforeFix) + ",\"median_m\":" + formatNumber(ev.medianM, 3) +
                ",\"p75_m\":" + formatNumber(ev.p75M, 3) + ",\"p90_m\":" + formatNumber(ev.p90M, 3) + ",\"mean_m\":" +
                formatNumber(ev.meanM, 3) + ",\"max_m\":" + formatNumber(ev.maxM, 3) + ",\"floor_hit_rate\":" +
                formatNumber(ev.floorHitRate, 4) + ",\"lost_share\":" + formatNumber(ev.lostShare, 4) + "}}";

@@ -77,6 +77,7 @@ floor_estimate toC(const PositionEstimate& e) {
     out.sigma_m = e.sigmaM;
     out.floor_probability = e.floorProbability;
     out.lost = e.lost ? 1 : 0;
+    out.fixed = e.fixed ? 1 : 0;
     return out;
 }
 

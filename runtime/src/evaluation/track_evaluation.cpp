@@ -26,6 +26,10 @@ TrackEvaluation evaluateTrack(std::span<const TrackPoint> track, std::span<const
                                             [](std::int64_t tMs, const TrackPoint& p) { return tMs < p.tMs; });
         if (after == track.begin()) continue;
         const TrackPoint& e = *(after - 1);
+        if (!e.fixed) {
+            ++ev.pointsBeforeFix;
+            continue;
+        }
         PointError pe;
         pe.tMs = t.tMs;
         pe.errorM = portable::hypot(e.x - t.x, e.y - t.y);

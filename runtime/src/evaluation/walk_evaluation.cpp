@@ -25,6 +25,7 @@ PooledScore poolWalkScores(std::span<const WalkScore> walks) {
         if (!w.scored()) continue;
         ++pooled.walks;
         points.insert(points.end(), w.evaluation.points.begin(), w.evaluation.points.end());
+        pooled.pointsBeforeFix += w.evaluation.pointsBeforeFix;
         firstFixS.push_back(static_cast<double>(w.firstFixOrDurationMs()) / 1000.0);
         pooled.walksWithoutFix += !w.timeToFirstFixMs.has_value();
         lostMs += w.lostMs;

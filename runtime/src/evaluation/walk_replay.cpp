@@ -27,7 +27,7 @@ bool started(Localizer& localizer, std::optional<KnownStart> start, ReplayedTrac
 void recordUpdate(const Localizer& localizer, ReplayedTrack& out) {
     const PositionEstimate& e = localizer.estimate();
     const UpdateReport& report = localizer.lastReport();
-    out.track.push_back({e.tMs, e.x, e.y, e.floor, e.lost});
+    out.track.push_back({e.tMs, e.x, e.y, e.floor, e.lost, e.fixed});
     out.lostUpdates += report.lost;
     out.reseeds += report.lost && report.reseeded > 0;
     out.elevatorRides += report.elevatorRides;
@@ -42,6 +42,7 @@ void placeSmoothed(ReplayedTrack& out, const std::map<std::uint64_t, std::size_t
     p.x = estimate.x;
     p.y = estimate.y;
     p.floor = estimate.floor;
+    p.fixed = estimate.fixed;
 }
 
 }  // namespace

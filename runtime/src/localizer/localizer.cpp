@@ -191,18 +191,26 @@ std::span<const Particle> Localizer::particles() const noexcept {
 
 const UpdateReport& Localizer::lastReport() const noexcept { return m_filter ? m_filter->lastReport() : m_noReport; }
 
+// A smoothed estimate has a fix where the filter's estimate of the same update had one.
 std::optional<FixedLagSmoother::Smoothed> Localizer::smoothedEstimate() const {
-    return m_filter ? m_filter->smoothedEstimate() : std::nullopt;
+    if (!m_filter) return std::nullopt;
+    std::optional<FixedLagSmoother::Smoothed> s = m_filter->smoothedEstimate();
+    if (s) s->estimate.fixed = m_filter->fixedAt(s->update);
+    return s;
 }
 
 std::vector<FixedLagSmoother::Smoothed> Localizer::flushSmoothed() const {
     if (!m_filter) return {};
-    return m_filter->smoother().flush(m_filter->particles(), m_map.floorElevations.size());
+    std::vector<FixedLagSmoother::Smoothed> out = m_filter->smoother().flush(m_filter->particles(), m_map.floorElevations.size());
+    for (FixedLagSmoother::Smoothed& s : out) s.estimate.fixed = m_filter->fixedAt(s.update);
+    return out;
 }
 
 SmoothedTrack Localizer::smoothTrack() const {
     if (!m_filter) return {};
-    return m_filter->trackRecorder().smooth(m_map, m_filter->locator(), m_filter->config(), m_config.threads);
+    SmoothedTrack track = m_filter->trackRecorder().smooth(m_map, m_filter->locator(), m_filter->config(), m_config.threads);
+    for (SmoothedEstimate& s : track.estimates) s.estimate.fixed = m_filter->fixedAt(s.update);
+    return track;
 }
 
 Status Localizer::setDestination(const DestinationField& field) {

@@ -69,6 +69,7 @@ void ParticleFilter::initializeUniform() {
         p.weight = 1.0 / static_cast<double>(n);
     }
     m_initialized = true;
+    m_firstFixUpdate.reset();
     m_awaitingFirstScan = m_config.wifiInitialization;
     m_floorEvidence.reset();
     m_baroReference.reset();
@@ -124,6 +125,7 @@ bool ParticleFilter::initializeAt(double x, double y, int floor, std::optional<d
     }
     m_particles.swap(particles);
     m_initialized = true;
+    m_firstFixUpdate = m_update + 1;  // a known start: every update from the next on
     m_awaitingFirstScan = false;
     m_baroReference.reset();
     m_smoother.clear();
@@ -278,6 +280,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
     const double apCount = static_cast<double>(std::max<std::size_t>(1, m_wifi.apCount()));
     const bool useBle = m_config.useBle && !obs.ble.empty();
     const bool useGps = m_config.useGps && obs.gps.has_value();
+    if (!m_firstFixUpdate && (useWifi || useBle || useGps)) m_firstFixUpdate = m_update;
     const double logMatch = portable::log(m_config.activityMatch), logMiss = portable::log(1.0 - m_config.activityMatch);
     m_logLikelihood.assign(n, 0.0);
     m_wifiRms.assign(n, 0.0);
@@ -513,6 +516,7 @@ void ParticleFilter::computeEstimate(std::int64_t tMs) {
     if (!e.valid) e = weightedMean(m_particles, floors);
     e.tMs = tMs;
     e.lost = m_report.lost;
+    e.fixed = fixedAt(m_update);
     e.effectiveSampleSize = effectiveSampleSize(m_particles);
     m_estimate = e;
 }

@@ -77,6 +77,7 @@ std::string walkScoreJson(const WalkScore& s, const std::string& indent) {
     const TrackEvaluation& ev = s.evaluation;
     std::string j = "{\n";
     j += indent + "  \"points\": " + std::to_string(ev.points.size()) + ",\n";
+    j += indent + "  \"points_before_fix\": " + std::to_string(ev.pointsBeforeFix) + ",\n";
     j += indent + "  \"median_m\": " + jsonNumber(ev.medianM) + ",\n";
     j += indent + "  \"p75_m\": " + jsonNumber(ev.p75M) + ",\n";
     j += indent + "  \"p90_m\": " + jsonNumber(ev.p90M) + ",\n";
@@ -95,6 +96,7 @@ std::string pooledJson(const PooledScore& p, const std::string& indent) {
     std::string j = "{\n";
     j += indent + "  \"walks\": " + std::to_string(p.walks) + ",\n";
     j += indent + "  \"points\": " + std::to_string(f.points) + ",\n";
+    j += indent + "  \"points_before_fix\": " + std::to_string(p.pointsBeforeFix) + ",\n";
     j += indent + "  \"median_m\": " + jsonNumber(f.medianM) + ",\n";
     j += indent + "  \"p75_m\": " + jsonNumber(f.p75M) + ",\n";
     j += indent + "  \"p90_m\": " + jsonNumber(f.p90M) + ",\n";
@@ -192,6 +194,9 @@ std::string evaluationText(const Evaluation& e) {
     out += format(header, "track", "points", "median", "p75", "p90", "mean", "floor%", "IPIN", "1st fix", "never", "lost%");
     out += pooledRow("real time", realTime, true);
     if (smoothed) out += pooledRow("smoothed", *smoothed, true);
+    if (realTime.pointsBeforeFix > 0)
+        out += format("(%zu truth points came before their walk's first fix (its first scan) and are not scored)\n",
+                      realTime.pointsBeforeFix);
 
     std::size_t scans = 0, fixes = 0;
     for (const WalkResult& w : e.walks) {

@@ -186,7 +186,7 @@ ExitCode runReplayCommand(const ReplayOptions& o) {
     const std::size_t geoWithoutReference = truthPoints.withoutGeoreference;
     const std::size_t unmappedFloors = truthPoints.onUnknownFloors;
     std::vector<TrackPoint> track;
-    for (const Row& r : rows) track.push_back({r.estimate.tMs, r.estimate.x, r.estimate.y, r.estimate.floor, r.report.lost});
+    for (const Row& r : rows) track.push_back({r.estimate.tMs, r.estimate.x, r.estimate.y, r.estimate.floor, r.report.lost, r.estimate.fixed});
     const TrackEvaluation ev = evaluateTrack(track, truth);
 
     if (!o.plot.empty()) {
@@ -221,10 +221,10 @@ ExitCode runReplayCommand(const ReplayOptions& o) {
         if (ev.points.empty()) {
             std::printf("  \"ground_truth\": null\n}\n");
         } else {
-            std::printf("  \"ground_truth\": {\n    \"points\": %zu,\n    \"median_m\": %s,\n    \"p75_m\": %s,\n"
-                        "    \"p90_m\": %s,\n    \"mean_m\": %s,\n    \"max_m\": %s,\n    \"floor_hit_rate\": %s,\n"
+            std::printf("  \"ground_truth\": {\n    \"points\": %zu,\n    \"points_before_fix\": %zu,\n    \"median_m\": %s,\n"
+                        "    \"p75_m\": %s,\n    \"p90_m\": %s,\n    \"mean_m\": %s,\n    \"max_m\": %s,\n    \"floor_hit_rate\": %s,\n"
                         "    \"lost_share\": %s\n  }\n}\n",
-                        ev.points.size(), formatNumber(ev.medianM, 3).c_str(), formatNumber(ev.p75M, 3).c_str(),
+                        ev.points.size(), ev.pointsBeforeFix, formatNumber(ev.medianM, 3).c_str(), formatNumber(ev.p75M, 3).c_str(),
                         formatNumber(ev.p90M, 3).c_str(), formatNumber(ev.meanM, 3).c_str(), formatNumber(ev.maxM, 3).c_str(),
                         formatNumber(ev.floorHitRate, 4).c_str(), formatNumber(ev.lostShare, 4).c_str());
         }
@@ -248,7 +248,11 @@ ExitCode runReplayCommand(const ReplayOptions& o) {
         std::printf("ground truth:        none\n");
         return ExitCode::Ok;
     }
-    std::printf("ground truth points: %zu\n", ev.points.size());
+    if (ev.pointsBeforeFix > 0)
+        std::printf("ground truth points: %zu (and %zu before the first fix, the first scan: not scored)\n", ev.points.size(),
+                    ev.pointsBeforeFix);
+    else
+        std::printf("ground truth points: %zu\n", ev.points.size());
     std::printf("error:               median %s m, p75 %s m, p90 %s m, mean %s m, max %s m\n", formatNumber(ev.medianM, 2).c_str(),
                 formatNumber(ev.p75M, 2).c_str(), formatNumber(ev.p90M, 2).c_str(), formatNumber(ev.meanM, 2).c_str(),
                 formatNumber(ev.maxM, 2).c_str());

@@ -27,7 +27,7 @@ inline ReplayRun replayLog(const LocalizerMap& map, const SensorEventLog& log, c
     for (const SensorEvent& e : log.events) {
         if (!localizer.push(e)) continue;
         const PositionEstimate& est = localizer.estimate();
-        run.track.push_back({est.tMs, est.x, est.y, est.floor, est.lost});
+        run.track.push_back({est.tMs, est.x, est.y, est.floor, est.lost, est.fixed});
         ++run.updates;
         run.elevatorRides += localizer.lastReport().elevatorRides;
         run.reseeds += localizer.lastReport().reseeded > 0;

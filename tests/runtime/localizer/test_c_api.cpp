@@ -52,6 +52,7 @@ TEST(CApi, LocalizesFromBundleBytes) {
     floor_estimate e;
     ASSERT_EQ(floor_localizer_get_estimate(h, &e), FLOOR_OK);
     EXPECT_EQ(e.valid, 1);
+    EXPECT_EQ(e.fixed, 1);  // a known start is a fix
     EXPECT_EQ(e.t_ms, 2000);
     EXPECT_EQ(e.floor, 0);
     EXPECT_LT(std::abs(e.x - 15.0) + std::abs(e.y - 7.5), 1.5);
@@ -72,6 +73,38 @@ TEST(CApi, LocalizesFromBundleBytes) {
     EXPECT_FALSE(std::string(floor_localizer_last_error(h)).empty());
     EXPECT_EQ(floor_localizer_clear_destination(h), FLOOR_OK);
     EXPECT_LT(floor_localizer_push_wifi_scan(h, 3000, nullptr, nullptr, 2), 0);
+    floor_localizer_destroy(h);
+}
+
+TEST(CApi, AnUnknownStartHasNoFixUntilItsFirstScan) {
+    const test::SampleBundle& sample = test::sampleBundle("office");
+    ASSERT_TRUE(sample.error.empty()) << sample.error;
+    floor_localizer_options options;
+    floor_localizer_default_options(&options);
+    options.particle_count = 500;
+    floor_localizer* h = nullptr;
+    ASSERT_EQ(floor_localizer_create(reinterpret_cast<const uint8_t*>(sample.bytes.data()), sample.bytes.size(), &options, &h),
+              FLOOR_OK);
+    floor_estimate e;
+    int updates = 0;
+    for (int k = 0; k <= 250; ++k) {  // 2.5 s lying still, a scan at 1.2 s
+        const int64_t t = 10 * k;
+        updates += floor_localizer_push_accelerometer(h, t, -1, 0.0, 0.0, 9.80665);
+        floor_localizer_push_gyroscope(h, t, -1, 0.0, 0.0, 0.0);
+        if (k == 100) {
+            ASSERT_EQ(floor_localizer_get_estimate(h, &e), FLOOR_OK);
+            EXPECT_EQ(e.valid, 1);
+            EXPECT_EQ(e.fixed, 0) << "no scan yet: the estimate is a guess over the building";
+        }
+        if (k == 120) {
+            const char* bssids[] = {"0a:4f:b1:10:02:30", "0a:4f:b1:10:01:30", "0a:4f:b1:10:03:30", "0a:4f:b1:10:04:30"};
+            const int32_t rssi[] = {-47, -66, -70, -72};
+            floor_localizer_push_wifi_scan(h, t, bssids, rssi, 4);
+        }
+    }
+    EXPECT_EQ(updates, 2);
+    ASSERT_EQ(floor_localizer_get_estimate(h, &e), FLOOR_OK);
+    EXPECT_EQ(e.fixed, 1);
     floor_localizer_destroy(h);
 }
 

@@ -2,7 +2,8 @@
 // Real data: ILC site 1 (../shared/data/msilc-site1). The building from its floor maps, Wi-Fi
 // models (oLDCPFi, thesis final system) fitted on every second survey walk of F1 and F2, a
 // bundle built the way `mapcompiler build` does; then the other walks are replayed with an
-// unknown start on an unknown floor (5 floors) and scored at their waypoints. Skips when the
+// unknown start on an unknown floor (5 floors) and scored at their waypoints from each walk's
+// first fix on (its first scan; the kNN peer scores from there too). Skips when the
 // data is absent. The bounds are what the system reaches (docs/localizer.md has the figures).
 #include "localizer_replay_helpers.hpp"
 
@@ -104,10 +105,10 @@ TEST(LocalizerRealData, IlcSite1HeldOutWalksFromAnUnknownStart) {
     // right floor: not reached. The Wi-Fi peer (../shared/tools/knn_peer.py, same split) gives
     // 9.77 / 19.42 / 42.36 m and 91.4 %.
     const auto centimetres = [](double v) { return std::round(v * 100.0) / 100.0; };
-    EXPECT_LE(centimetres(median), 6.27);
-    EXPECT_LE(centimetres(p75), 13.65);
-    EXPECT_LE(centimetres(p90), 32.27);
-    EXPECT_GE(std::round(floorRate * 1000.0) / 1000.0, 0.912);
+    EXPECT_LE(centimetres(median), 6.06);
+    EXPECT_LE(centimetres(p75), 12.45);
+    EXPECT_LE(centimetres(p90), 25.46);
+    EXPECT_GE(std::round(floorRate * 1000.0) / 1000.0, 0.941);
 }
 
 }  // namespace

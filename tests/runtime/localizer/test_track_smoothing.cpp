@@ -62,13 +62,13 @@ SmoothingRun localizeAndSmooth(const test::SampleBundle& sample, const Simulated
     for (const SensorEvent& e : walk.log.events) {
         if (!localizer.push(e)) continue;
         const PositionEstimate& est = localizer.estimate();
-        run.realTime.push_back({est.tMs, est.x, est.y, est.floor, est.lost});
+        run.realTime.push_back({est.tMs, est.x, est.y, est.floor, est.lost, est.fixed});
     }
     run.updates = run.realTime.size();
     run.recorderBytes = localizer.filter()->trackRecorder().workingSetBytes();
     run.track = localizer.smoothTrack();
     for (const SmoothedEstimate& s : run.track.estimates)
-        run.smoothed.push_back({s.estimate.tMs, s.estimate.x, s.estimate.y, s.estimate.floor, s.estimate.lost});
+        run.smoothed.push_back({s.estimate.tMs, s.estimate.x, s.estimate.y, s.estimate.floor, s.estimate.lost, s.estimate.fixed});
     for (const TruthSample& t : walk.truth)
         run.truth.push_back({static_cast<std::int64_t>(std::llround(t.tS * 1000.0)), t.x, t.y, t.floor});
     return run;

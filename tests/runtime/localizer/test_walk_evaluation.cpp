@@ -43,6 +43,23 @@ TEST(TrackScores, EvaluateTrackGivesTheFloorDifferenceAndTheIpinScore) {
     EXPECT_DOUBLE_EQ(ev.ipinScoreM, 26.5);
 }
 
+TEST(TrackScores, PointsBeforeTheFirstFixAreCountedNotScored) {
+    // An unknown start guesses until its first scan: the 40 m guess at 100 ms is not scored.
+    std::vector<TrackPoint> track{{0, 40.0, 0.0, 0, false}, {500, 3.0, 4.0, 0, false}};
+    track[0].fixed = false;
+    const std::vector<TruthPoint> truth{{100, 0.0, 0.0, 0}, {600, 0.0, 0.0, 0}, {700, 0.0, 0.0, 0}};
+    const TrackEvaluation ev = evaluateTrack(track, truth);
+    EXPECT_EQ(ev.pointsBeforeFix, 1u);
+    ASSERT_EQ(ev.points.size(), 2u);
+    EXPECT_EQ(ev.points[0].tMs, 600);
+    EXPECT_DOUBLE_EQ(ev.medianM, 5.0);
+    WalkScore walk;
+    walk.evaluation = ev;
+    const PooledScore pooled = poolWalkScores(std::vector<WalkScore>{walk, walk});
+    EXPECT_EQ(pooled.pointsBeforeFix, 2u);
+    EXPECT_EQ(pooled.errors.points, 4u);
+}
+
 TEST(TrackScores, TimeToFirstFixIsTheFirstPointWithinFiveMetresOnTheRightFloor) {
     const std::vector<PointError> points{point(1000, 8.0, 0), point(2000, 3.0, 1), point(3000, 4.9, 0), point(4000, 1.0, 0)};
     ASSERT_TRUE(timeToFirstFixMs(points, 500).has_value());

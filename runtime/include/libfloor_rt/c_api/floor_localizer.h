@@ -45,6 +45,7 @@ typedef struct floor_estimate {
     double sigma_m;          /* horizontal spread of the particles */
     double floor_probability;
     int32_t lost;            /* the lost-track detector fired in the last update */
+    int32_t fixed;           /* 0 while an unknown start has had no scan, beacon or GPS fix: a guess */
 } floor_estimate;
 
 typedef struct floor_particle {

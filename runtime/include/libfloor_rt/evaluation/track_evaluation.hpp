@@ -21,6 +21,7 @@ struct TrackPoint {
     double y = 0.0;
     int floor = 0;
     bool lost = false;
+    bool fixed = true;  // PositionEstimate::fixed: false while an unknown start is still a guess
 };
 
 struct TruthPoint {
@@ -54,7 +55,8 @@ struct ErrorFigures {
 };
 
 struct TrackEvaluation {
-    std::vector<PointError> points;  // one per truth point at or after the first estimate
+    std::vector<PointError> points;  // one per truth point at or after the first fixed estimate
+    std::size_t pointsBeforeFix = 0; // truth points whose estimate in force had no fix yet
     double medianM = 0.0;
     double p75M = 0.0;
     double p90M = 0.0;
@@ -65,7 +67,10 @@ struct TrackEvaluation {
     double ipinScoreM = 0.0;
 };
 
-// `track` ascending in time. Truth points before the first estimate are not scored.
+// `track` ascending in time. Truth points before the first estimate, or whose estimate in force
+// has no fix yet (TrackPoint::fixed), are not scored: before its first scan an unknown start has
+// no position to give, as a fingerprint lookup has none before its first scan. They are counted
+// in pointsBeforeFix; the time to the first fix measures that wait.
 TrackEvaluation evaluateTrack(std::span<const TrackPoint> track, std::span<const TruthPoint> truth);
 
 // The q-quantile (0..1) of the values by linear interpolation; 0 for none.

@@ -38,6 +38,7 @@ WalkScore scoreWalk(std::span<const TrackPoint> track, std::span<const TruthPoin
 struct PooledScore {
     std::size_t walks = 0;              // walks with at least one scored point; the others are left out
     ErrorFigures errors;                // over every scored point of those walks
+    std::size_t pointsBeforeFix = 0;    // truth points left unscored: no fix yet (TrackEvaluation)
     double medianTimeToFirstFixS = 0.0; // median over the walks of firstFixOrDurationMs()
     std::size_t walksWithoutFix = 0;    // walks that never got within the radius (counted as their duration)
     double lostTimeShare = 0.0;         // Σ lostMs / Σ trackMs over the walks

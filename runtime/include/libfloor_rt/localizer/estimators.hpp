@@ -34,6 +34,9 @@ struct PositionEstimate {
     double floorProbability = 0.0;   // weight on `floor`
     double effectiveSampleSize = 0.0;
     bool lost = false;               // the filter's deadlock detector fired in this update
+    // The filter has used evidence of where it is (a known start, a Wi-Fi scan, a beacon or a GPS
+    // fix) since it started. Before that, an unknown start is a guess over the whole building.
+    bool fixed = false;
 };
 
 PositionEstimate weightedMean(std::span<const Particle> particles, std::size_t floorCount);

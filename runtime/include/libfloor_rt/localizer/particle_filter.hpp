@@ -107,6 +107,9 @@ public:
     bool initialized() const noexcept { return m_initialized; }
     std::span<const Particle> particles() const noexcept { return m_particles; }
     const PositionEstimate& estimate() const noexcept { return m_estimate; }
+    // Whether the estimate of `update` rested on evidence of position (PositionEstimate::fixed):
+    // for smoothed estimates, which the filter's own estimate of that update does not carry.
+    bool fixedAt(std::uint64_t update) const noexcept { return m_firstFixUpdate && update >= *m_firstFixUpdate; }
     const UpdateReport& lastReport() const noexcept { return m_report; }
     std::uint64_t updateCount() const noexcept { return m_update; }
     const FixedLagSmoother& smoother() const noexcept { return m_smoother; }
@@ -168,6 +171,7 @@ private:
 
     WifiLikelihoodModel m_wifiModel;
     bool m_initialized = false;
+    std::optional<std::uint64_t> m_firstFixUpdate;  // PositionEstimate::fixed from this update on
     bool m_awaitingFirstScan = false;  // uniform start: the first usable scan re-draws the whole cloud
     std::uint64_t m_update = 0;
     std::optional<double> m_baroReference;
