@@ -314,7 +314,8 @@ TransmitterContribution transmitterContribution(const AccuracyModel& model, cons
     return out;
 }
 
-AccuracyModel prepareAccuracyModel(const rt::MapBundle& bundle, const AccuracyMapOptions& options) {
+AccuracyModel prepareAccuracyModel(const rt::MapBundle& bundle, const AccuracyMapOptions& options,
+                                   std::stop_token stop) {
     AccuracyModel model;
     model.options = options;
     const rt::NavMeshView& mesh = bundle.navMesh();
@@ -344,7 +345,9 @@ AccuracyModel prepareAccuracyModel(const rt::MapBundle& bundle, const AccuracyMa
         model.ringStart.push_back(static_cast<std::uint32_t>(model.ring.size()));
     }
     model.geometry = geometryInformation(model, mesh, options.maxChordM);
+    if (stop.stop_requested()) return model;
     computeReach(model, mesh, options.walkRadiusM);
+    if (stop.stop_requested()) return model;
     chooseSamples(model, options.ambiguityCellM, options.maxSamplesPerFloor);
     model.radio.assign(model.centroid.size(), Information2{0.0, 0.0, 0.0});
     const auto include = [&](const TransmitterContribution& c, std::size_t& heardCount) {
@@ -357,6 +360,7 @@ AccuracyModel prepareAccuracyModel(const rt::MapBundle& bundle, const AccuracyMa
     const double scanVariance = options.scanSigmaDb * options.scanSigmaDb;
     if (predictions.pointCount == vertices) {
         for (std::uint32_t ap = 0; ap < predictions.accessPointCount; ++ap) {
+            if (stop.stop_requested()) return model;
             TransmitterField field;
             field.detectionDbm = options.detectionDbm;
             field.rssi.assign(vertices, kNaN);
@@ -372,10 +376,12 @@ AccuracyModel prepareAccuracyModel(const rt::MapBundle& bundle, const AccuracyMa
     }
     // The height the bundle predicted at; a bundle without predictions: a phone in the hand.
     model.phoneHeight = predictions.pointCount == vertices ? double{predictions.height} : 1.2;
-    for (const rt::BundleBeacon& beacon : bundle.beacons())
+    for (const rt::BundleBeacon& beacon : bundle.beacons()) {
+        if (stop.stop_requested()) return model;
         include(transmitterContribution(model, beaconField(model, beacon.floor, {beacon.x, beacon.y, beacon.z}, beacon.txPower,
                                                            beacon.exponent)),
                 model.beaconsHeard);
+    }
     return model;
 }
 
@@ -400,7 +406,7 @@ double areaQuantile(const AccuracyModel& model, const std::vector<double>& value
 namespace {
 
 AccuracyMap evaluate(const AccuracyModel& model, std::optional<std::uint16_t> only,
-                     const std::vector<TransmitterContribution>& extra) {
+                     const std::vector<TransmitterContribution>& extra, std::stop_token stop = {}) {
     const std::size_t triangles = model.centroid.size();
     for (const TransmitterContribution& c : extra)
         if (c.information.size() != triangles || c.sampleLevel.size() != model.sampleTriangle.size() ||
@@ -433,6 +439,7 @@ AccuracyMap evaluate(const AccuracyModel& model, std::optional<std::uint16_t> on
     std::vector<double> ambiguity(model.sampleTriangle.size(), 0.0);
     for (std::uint16_t f = 0; f < model.floorIds.size(); ++f) {
         if (only && f != *only) continue;
+        if (stop.stop_requested()) return map;
         const std::uint32_t first = model.floorSampleStart[f];
         const std::uint32_t count = model.floorSampleStart[f + 1] - first;
         const std::vector<float>& d2 = model.distance2[f];
@@ -478,8 +485,9 @@ AccuracyMap evaluate(const AccuracyModel& model, std::optional<std::uint16_t> on
 
 }  // namespace
 
-AccuracyMap evaluateAccuracy(const AccuracyModel& model, const std::vector<TransmitterContribution>& extra) {
-    return evaluate(model, std::nullopt, extra);
+AccuracyMap evaluateAccuracy(const AccuracyModel& model, const std::vector<TransmitterContribution>& extra,
+                             std::stop_token stop) {
+    return evaluate(model, std::nullopt, extra, stop);
 }
 
 AccuracyMap evaluateFloorAccuracy(const AccuracyModel& model, std::uint16_t floor,

@@ -143,9 +143,12 @@ std::string checkPlacementOptions(const PlacementOptions& o) {
     return {};
 }
 
-PlacementResult proposeDevices(const Building& building, const AccuracyModel& model, const PlacementOptions& options) {
+PlacementResult proposeDevices(const Building& building, const AccuracyModel& model, const PlacementOptions& options,
+                               std::stop_token stop) {
     PlacementResult result;
-    result.before = evaluateAccuracy(model);
+    const auto cancelled = [&] { return result.cancelled = stop.stop_requested(); };
+    result.before = evaluateAccuracy(model, {}, stop);
+    if (cancelled()) return result;
     const WifiEnvironment environment(building);
     const std::vector<Candidate> candidates = candidatesOf(building, environment, model, options);
     std::set<std::string> taken;
@@ -175,11 +178,13 @@ PlacementResult proposeDevices(const Building& building, const AccuracyModel& mo
         }
         std::vector<bool> used(candidates.size(), false);
         for (int n = 0; n < wanted; ++n) {
+            if (cancelled()) return result;
             double bestGain = 0.0, bestP90 = 0.0;
             std::size_t best = candidates.size();
             std::vector<TransmitterContribution> trial = chosen;
             for (std::size_t i = 0; i < candidates.size(); ++i) {
                 if (used[i] || !contributions[i].heard()) continue;
+                if (cancelled()) return result;
                 const auto f = static_cast<std::uint16_t>(candidates[i].floor);
                 trial.push_back(contributions[i]);
                 const double after = evaluateFloorAccuracy(model, f, trial).floors[f].p90M;
@@ -214,7 +219,8 @@ PlacementResult proposeDevices(const Building& building, const AccuracyModel& mo
             for (std::size_t f = 0; f < p90.size(); ++f) p90[f] = now.floors[f].p90M;
         }
     }
-    result.after = evaluateAccuracy(model, chosen);
+    result.after = evaluateAccuracy(model, chosen, stop);
+    cancelled();
     return result;
 }
 

@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stop_token>
 
 namespace libfloor {
 namespace {
@@ -104,6 +105,30 @@ TEST(DevicePlacement, ProposedDevicesAreTaggedAndReadBack) {
     Planned after;
     ASSERT_NO_FATAL_FAILURE(plan(proposed, after));
     EXPECT_EQ(after.model.accessPointsHeard, p.model.accessPointsHeard + 1);
+}
+
+// A stop request (the editor's Cancel) ends the search and the map's preparation early: the
+// search says so and proposes nothing, the model hears nothing yet; without one the same calls
+// run to the end.
+TEST(DevicePlacement, AStopRequestEndsTheSearchMarkedCancelled) {
+    const Building building = test::corridorBuilding();
+    Planned p;
+    ASSERT_NO_FATAL_FAILURE(plan(building, p));
+    PlacementOptions options;
+    options.beacons = 2;
+    std::stop_source stop;
+    const PlacementResult running = proposeDevices(building, p.model, options, stop.get_token());
+    EXPECT_FALSE(running.cancelled);
+    EXPECT_EQ(running.devices.size(), 2u);
+    stop.request_stop();
+    const PlacementResult stopped = proposeDevices(building, p.model, options, stop.get_token());
+    EXPECT_TRUE(stopped.cancelled);
+    EXPECT_TRUE(stopped.devices.empty());
+    EXPECT_EQ(p.model.accessPointsHeard, 2u);
+    const AccuracyModel unfinished = prepareAccuracyModel(p.bundle, AccuracyMapOptions{}, stop.get_token());
+    EXPECT_EQ(unfinished.accessPointsHeard, 0u);
+    const AccuracyMap map = evaluateAccuracy(p.model, {}, stop.get_token());
+    EXPECT_TRUE(std::isnan(map.ambiguityM[0]));  // stopped before the floor's ambiguity
 }
 
 TEST(DevicePlacement, OptionsOutOfRangeAreNamed) {

@@ -45,6 +45,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -126,7 +127,10 @@ struct AccuracyMap {
 
 // The mesh, the bundle's access-point predictions (with σ) and beacons of `bundle`.
 // `options` must pass checkAccuracyMapOptions.
-AccuracyModel prepareAccuracyModel(const rt::MapBundle& bundle, const AccuracyMapOptions& options);
+// `stop` is checked between stages and transmitters: once a stop is requested the function
+// returns at once with a model that is not complete, for the caller (who asked) to throw away.
+AccuracyModel prepareAccuracyModel(const rt::MapBundle& bundle, const AccuracyMapOptions& options,
+                                   std::stop_token stop = {});
 
 // What one transmitter adds: its Fisher information per triangle (one reading) and its level
 // and variance at the ambiguity samples.
@@ -147,8 +151,9 @@ TransmitterField beaconField(const AccuracyModel& model, std::uint16_t floor, Ve
 TransmitterContribution transmitterContribution(const AccuracyModel& model, const TransmitterField& field);
 
 // The bound per triangle and the floor figures, with `extra` transmitters (e.g. proposed
-// devices) added to the bundle's.
-AccuracyMap evaluateAccuracy(const AccuracyModel& model, const std::vector<TransmitterContribution>& extra = {});
+// devices) added to the bundle's. `stop` as for prepareAccuracyModel, checked per floor.
+AccuracyMap evaluateAccuracy(const AccuracyModel& model, const std::vector<TransmitterContribution>& extra = {},
+                             std::stop_token stop = {});
 
 // The same for one floor only (the others' figures are left at zero and their bounds NaN): what
 // the placement search scores candidates with.

@@ -23,6 +23,7 @@
 #include <libfloor/plan/accuracy_map.hpp>
 
 #include <cstddef>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -60,11 +61,14 @@ struct PlacementResult {
     AccuracyMap before;
     AccuracyMap after;                    // with every proposed device
     std::vector<Diagnostic> diagnostics;  // "plan-no-candidates", "plan-no-improvement" (infos/warnings)
+    bool cancelled = false;               // stopped on request: devices, before and after are not complete
 };
 
 // `model` is prepareAccuracyModel of the building's compiled bundle; `options` must pass
-// checkPlacementOptions.
-PlacementResult proposeDevices(const Building& building, const AccuracyModel& model, const PlacementOptions& options);
+// checkPlacementOptions. `stop` is checked before every greedy step and every candidate scored
+// in it: once a stop is requested the search returns with `cancelled` set.
+PlacementResult proposeDevices(const Building& building, const AccuracyModel& model, const PlacementOptions& options,
+                               std::stop_token stop = {});
 
 // A copy of `building` with the devices added, each tagged `proposed` (access points without
 // BSSIDs, beacons without identity: they get theirs when installed).
