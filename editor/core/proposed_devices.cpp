@@ -67,12 +67,20 @@ QString acceptProposal(Document& document, const std::shared_ptr<ProposalList>& 
     return error;
 }
 
-QString dropProposal(Document& document, const std::shared_ptr<ProposalList>& list, std::size_t index) {
+QString dropProposal(const std::shared_ptr<ProposalList>& list, std::size_t index) {
     if (!list || index >= list->size()) return QStringLiteral("There is no such proposed device.");
     const Proposal& p = list->proposals()[index];
     if (p.state != ProposalState::Pending) return notPending(p);
-    const QString id = QString::fromStdString(p.device.id);
-    document.undoStack()->push(new SetProposalStateCommand(list, index, ProposalState::Dropped, QStringLiteral("Drop proposed %1").arg(id)));
+    list->setState(index, ProposalState::Dropped);
+    return {};
+}
+
+QString restoreProposal(const std::shared_ptr<ProposalList>& list, std::size_t index) {
+    if (!list || index >= list->size()) return QStringLiteral("There is no such proposed device.");
+    const Proposal& p = list->proposals()[index];
+    if (p.state != ProposalState::Dropped)
+        return QStringLiteral("The proposed device '%1' was not dropped.").arg(QString::fromStdString(p.device.id));
+    list->setState(index, ProposalState::Pending);
     return {};
 }
 

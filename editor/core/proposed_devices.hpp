@@ -3,9 +3,11 @@
 
 // The devices deployment planning proposed for the open document (Build ▸ Plan…,
 // libfloor/plan/device_placement.hpp), each to be accepted (added to the document tagged
-// "proposed", as `mapcompiler plan -o` writes it) or dropped, one by one. Both are one undo step
-// on the document's stack: accepting adds the element and marks the proposal accepted, dropping
-// marks it dropped; undo puts the proposal back to pending (and takes the element out again).
+// "proposed", as `mapcompiler plan -o` writes it) or dropped, one by one. The list is not part of
+// the document (nor of its file): accepting is one undo step on the document's stack (it adds
+// the element and marks the proposal accepted; undo takes the element out and puts the
+// proposal back to pending), dropping only marks the proposal dropped in the list and restoring
+// puts it back to pending; neither is an undo step nor makes the document unsaved.
 
 #include "core/document.hpp"
 #include "core/element_value.hpp"
@@ -43,7 +45,7 @@ public:
     // The index of the proposal of a device id, or size() when there is none.
     std::size_t indexOf(const std::string& id) const;
 
-    // Only for SetProposalStateCommand.
+    // For SetProposalStateCommand, dropProposal and restoreProposal.
     void setState(std::size_t index, ProposalState state);
 
 signals:
@@ -57,7 +59,10 @@ private:
 // change). A non-empty return value says why it cannot be (not pending, its id taken since, its
 // floor gone), and then nothing changed.
 QString acceptProposal(Document& document, const std::shared_ptr<ProposalList>& list, std::size_t index);
-// Drops a pending proposal (one undo step); the same kind of message when it is not pending.
-QString dropProposal(Document& document, const std::shared_ptr<ProposalList>& list, std::size_t index);
+// Drops a pending proposal (the list's state only: the document and its undo stack do not
+// change); the same kind of message when it is not pending.
+QString dropProposal(const std::shared_ptr<ProposalList>& list, std::size_t index);
+// Puts a dropped proposal back to pending; a message when it is not dropped.
+QString restoreProposal(const std::shared_ptr<ProposalList>& list, std::size_t index);
 
 }  // namespace libfloor::editor

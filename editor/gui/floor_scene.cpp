@@ -582,6 +582,10 @@ void FloorScene::setProposalOverlay(std::vector<ProposalMarker> markers) {
     rebuildOverlays();
 }
 
+QString FloorScene::AccuracyLegend::title() const {
+    return stale ? QStringLiteral("Expected accuracy (out of date: rebuild)") : QStringLiteral("Expected accuracy (RMS error bound)");
+}
+
 void FloorScene::setAccuracyLegend(std::optional<AccuracyLegend> legend) {
     m_accuracyLegend = std::move(legend);
     update();  // the legend is the views' foreground

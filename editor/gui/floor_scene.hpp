@@ -77,6 +77,8 @@ public:
         std::vector<QColor> bar;     // the colour bar, left to right: bar[i] is the colour of scaleMaxM * (i + 0.5) / size
         std::vector<double> ticksM;  // labelled ticks, metres (the last reads "≥")
         QString figures;             // the floor's figures, "median 2.10 m, p90 4.00 m, 80.0 % within 3.00 m"
+        bool stale = false;          // the document changed after the build: title() says so
+        QString title() const;
     };
     void setAccuracyLegend(std::optional<AccuracyLegend> legend);
     const std::optional<AccuracyLegend>& accuracyLegend() const { return m_accuracyLegend; }

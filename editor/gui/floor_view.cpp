@@ -247,13 +247,16 @@ void FloorView::drawAccuracyLegend(QPainter* painter, const FloorScene::Accuracy
     painter->resetTransform();
     constexpr double barWidth = 240.0, barHeight = 12.0;
     const QFontMetricsF metrics(painter->font());
-    const double width = std::max(barWidth + 40.0, metrics.horizontalAdvance(legend.figures) + 16.0);
+    const double width = std::max({barWidth + 40.0, metrics.horizontalAdvance(legend.figures) + 16.0,
+                                   metrics.horizontalAdvance(legend.title()) + 16.0});
     const QPointF origin(viewport()->width() - width - 12.0, 12.0);
     painter->setPen(Qt::NoPen);
     painter->setBrush(QColor(255, 255, 255, 220));
     painter->drawRoundedRect(QRectF(origin, QSizeF(width, 78)), 3, 3);
-    painter->setPen(Qt::black);
-    painter->drawText(origin + QPointF(8, 16), QStringLiteral("Expected accuracy (RMS error bound)"));
+    // Out of date: the title says so in dark red and the bar and figures are greyed like the cells.
+    painter->setPen(legend.stale ? QColor(160, 0, 0) : QColor(Qt::black));
+    painter->drawText(origin + QPointF(8, 16), legend.title());
+    if (legend.stale) painter->setOpacity(0.5);
     const QPointF bar = origin + QPointF(20, 24);
     const double step = barWidth / static_cast<double>(legend.bar.size());
     for (std::size_t i = 0; i < legend.bar.size(); ++i)

@@ -44,6 +44,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -94,6 +95,21 @@ MainWindow::MainWindow(QString recoveryDirectory, QWidget* parent)
                 }
                 ensureAccuracy();  // a newer build came in meanwhile
             });
+    connect(m_plan, &PlanController::cancelled, this, [this](bool plan) {
+        showStatus(plan ? QStringLiteral("Plan cancelled; the document is unchanged")
+                        : QStringLiteral("Expected-accuracy map cancelled"));
+        ensureAccuracy();  // for a newer build, if one came in meanwhile
+    });
+    connect(m_plan, &PlanController::runningChanged, this, [this](bool running) {
+        m_cancelPlanning->setEnabled(running);
+        m_cancelPlanningButton->setVisible(running);
+    });
+    m_cancelPlanningButton = new QPushButton(QStringLiteral("Cancel planning"));
+    m_cancelPlanningButton->setObjectName(QStringLiteral("planCancel"));
+    m_cancelPlanningButton->setToolTip(QStringLiteral("Stop the expected-accuracy map or Build ▸ Plan… that is running"));
+    m_cancelPlanningButton->hide();
+    connect(m_cancelPlanningButton, &QPushButton::clicked, this, &MainWindow::cancelPlanning);
+    statusBar()->addPermanentWidget(m_cancelPlanningButton);
     connect(m_plan, &PlanController::planFinished, this,
             [this](std::shared_ptr<const PlanResult> result, const Building& building) {
                 if (m_planGeneration == m_documentGeneration) applyPlan(std::move(result), building);
@@ -227,6 +243,7 @@ void MainWindow::createActions() {
     accuracy->setCheckable(true);
     connect(accuracy, &QAction::toggled, this, [this](bool on) {
         m_showAccuracy = on;
+        if (on) m_accuracyCancelledFor.reset();
         ensureAccuracy();
         refreshOverlays();
     });
@@ -237,6 +254,9 @@ void MainWindow::createActions() {
     build->addAction(QStringLiteral("&Save map bundle…"), this, &MainWindow::saveBundle);
     build->addSeparator();
     build->addAction(QStringLiteral("&Plan…"), this, &MainWindow::planDevices)->setObjectName(QStringLiteral("planDevices"));
+    m_cancelPlanning = build->addAction(QStringLiteral("&Cancel planning"), this, &MainWindow::cancelPlanning);
+    m_cancelPlanning->setObjectName(QStringLiteral("cancelPlanning"));
+    m_cancelPlanning->setEnabled(false);  // while an accuracy map or a plan is computed
 
     QToolBar* tools = addToolBar(QStringLiteral("Tools"));
     tools->setObjectName(QStringLiteral("tools"));
@@ -339,8 +359,13 @@ void MainWindow::createDocks() {
                                    : error);
     });
     connect(m_planPanel, &PlanPanel::dropRequested, this, [this](std::size_t index) {
-        const QString error = dropProposal(*m_document, m_proposals, index);
+        const QString error = dropProposal(m_proposals, index);
         showStatus(error.isEmpty() ? QStringLiteral("Dropped %1").arg(QString::fromStdString(m_proposals->proposals()[index].device.id))
+                                   : error);
+    });
+    connect(m_planPanel, &PlanPanel::restoreRequested, this, [this](std::size_t index) {
+        const QString error = restoreProposal(m_proposals, index);
+        showStatus(error.isEmpty() ? QStringLiteral("Restored %1").arg(QString::fromStdString(m_proposals->proposals()[index].device.id))
                                    : error);
     });
     connect(m_planPanel, &PlanPanel::proposalActivated, this, [this](std::size_t index) {
@@ -356,6 +381,7 @@ void MainWindow::createDocks() {
 }
 
 void MainWindow::setDocument(std::unique_ptr<Document> document) {
+    m_plan->cancel();  // its result would be dropped (m_planGeneration, m_accuracySource)
     for (Tool* t : m_tools) t->deactivate();
     m_autosaver.reset();
     m_properties->setDocument(nullptr);
@@ -366,6 +392,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     m_routeByFloor.clear();
     m_accuracy.reset();
     m_accuracySource.reset();
+    m_accuracyCancelledFor.reset();
     m_proposals.reset();  // undo commands of the old document keep their list
     ++m_documentGeneration;
     m_planPanel->setProposals(nullptr, QStringLiteral("Build ▸ Plan… proposes beacons and access points here."));
@@ -452,6 +479,8 @@ void MainWindow::setCurrentFloor(const std::string& floorId) {
 }
 
 void MainWindow::onDocumentChanged(const ChangeEvent& event) {
+    const bool wasStale = builtMapIsStale();
+    ++m_editCount;
     // A renamed floor stays the one shown (the views are rebuilt under the new id just below).
     if (!event.renamedFloor.empty() && !event.floorIds.empty() && event.floorIds.front() == m_floors->currentFloor())
         m_floors->setCurrentFloor(event.renamedFloor);
@@ -477,6 +506,7 @@ void MainWindow::onDocumentChanged(const ChangeEvent& event) {
     m_validationTimer->start();
     m_3dStale = true;
     if (m_tabs->currentIndex() == 1) update3d();
+    if (!wasStale && builtMapIsStale() && m_showAccuracy && m_accuracy) refreshOverlays();  // dim the overlay, once
 }
 
 BuildingView3D* MainWindow::view3d() {
@@ -519,8 +549,12 @@ void MainWindow::refreshOverlays() {
         if (built && m_showHeatmap && !heatmapAp.empty()) cells = m_builtMap->heatmap(id, heatmapAp);
         else if (accuracy && m_accuracy->figures(id)) {
             cells = m_accuracy->cells(id);
+            const bool stale = builtMapIsStale();
+            if (stale)
+                for (auto& cell : cells) cell.second = staleOverlayColour(cell.second);
             const FloorAccuracy& f = *m_accuracy->figures(id);
             FloorScene::AccuracyLegend l;
+            l.stale = stale;
             l.scaleMaxM = kAccuracyScaleMaxM;
             for (int i = 0; i < 20; ++i) l.bar.push_back(accuracyColour(kAccuracyScaleMaxM * (i + 0.5) / 20));
             for (int i = 0; i <= 4; ++i) l.ticksM.push_back(kAccuracyScaleMaxM * i / 4);
@@ -550,6 +584,11 @@ void MainWindow::refreshOverlays() {
 
 void MainWindow::startBuild() {
     if (m_build->isRunning()) return;
+    // A plan or accuracy map of the document as it was: the new build's map replaces it (and
+    // the overlay, when on, is computed for that one).
+    if (m_plan->isRunning() && !m_plan->isPlanRunning()) m_accuracyCancelledFor = m_builtMap;
+    m_plan->cancel();
+    m_buildStartEdit = m_editCount;
     auto* dialog = new QProgressDialog(QStringLiteral("Building the map…"), QStringLiteral("Cancel"), 0, 100, this);
     dialog->setObjectName(QStringLiteral("buildProgress"));
     dialog->setAttribute(Qt::WA_DeleteOnClose);
@@ -568,6 +607,7 @@ void MainWindow::startBuild() {
 
 void MainWindow::applyBuiltMap(std::shared_ptr<BuiltMap> map) {
     m_builtMap = std::move(map);
+    m_builtMapEdit = m_buildStartEdit;
     m_routeByFloor.clear();
     std::vector<Diagnostic> diagnostics = m_document->diagnostics();
     for (const Diagnostic& d : m_builtMap->diagnostics)
@@ -575,11 +615,21 @@ void MainWindow::applyBuiltMap(std::shared_ptr<BuiltMap> map) {
     m_issues->setDiagnostics(diagnostics);
     refreshOverlays();
     showStatus(QString::fromStdString(m_builtMap->summary));
+    ensureAccuracy();  // the overlay, when on, follows the new build
 }
 
 void MainWindow::ensureAccuracy() {
-    if (!m_showAccuracy || !m_builtMap || !m_builtMap->ok || m_accuracySource == m_builtMap || m_plan->isRunning()) return;
+    if (!m_showAccuracy || !m_builtMap || !m_builtMap->ok || m_accuracySource == m_builtMap || m_plan->isRunning() ||
+        m_accuracyCancelledFor == m_builtMap)
+        return;
     if (m_plan->startAccuracy(m_builtMap)) showStatus(QStringLiteral("Computing the expected-accuracy map…"));
+}
+
+void MainWindow::cancelPlanning() {
+    if (!m_plan->isRunning()) return;
+    if (!m_plan->isPlanRunning()) m_accuracyCancelledFor = m_builtMap;
+    m_plan->cancel();
+    showStatus(QStringLiteral("Cancelling…"));
 }
 
 void MainWindow::planDevices() {

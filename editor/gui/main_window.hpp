@@ -24,6 +24,7 @@ class QLabel;
 class QStackedWidget;
 class QTabWidget;
 class QComboBox;
+class QPushButton;
 class QDockWidget;
 class QTimer;
 
@@ -103,6 +104,11 @@ public:
     std::shared_ptr<ProposalList> proposals() const { return m_proposals; }
     // The expected-accuracy map of the current built map, once computed (View ▸ Expected accuracy).
     std::shared_ptr<const AccuracyOverlay> accuracyOverlay() const { return m_accuracy; }
+    // Whether the document was edited after the build the current built map came from (its
+    // overlays are then out of date; the accuracy overlay says so and is dimmed).
+    bool builtMapIsStale() const { return m_builtMap && m_editCount != m_builtMapEdit; }
+    // Build ▸ Cancel planning: stops the running accuracy map or plan; the document is untouched.
+    void cancelPlanning();
     // File > Import <format> after its dialog: the file or folder becomes a new unsaved document
     // and the importer's notes go to the Issues panel, each linked to the element it concerns.
     // On failure the importer's errors are shown and nothing changes.
@@ -188,6 +194,16 @@ private:
     bool m_showAccuracy = false;
     std::shared_ptr<const AccuracyOverlay> m_accuracy;
     std::shared_ptr<const BuiltMap> m_accuracySource;  // the built map m_accuracy is of
+    // The built map whose accuracy map was cancelled: not started again for it until the overlay
+    // is switched on again.
+    std::shared_ptr<const BuiltMap> m_accuracyCancelledFor;
+    QAction* m_cancelPlanning = nullptr;
+    QPushButton* m_cancelPlanningButton = nullptr;  // in the status bar while a job runs
+    // Document changes so far, the count when the running build started and when the current
+    // built map's build started.
+    long m_editCount = 0;
+    long m_buildStartEdit = 0;
+    long m_builtMapEdit = 0;
     std::shared_ptr<ProposalList> m_proposals;
     PlacementOptions m_planOptions;
     // Counts setDocument calls: a plan that finishes after another document was opened is dropped.

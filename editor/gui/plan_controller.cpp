@@ -55,7 +55,14 @@ AccuracyOverlay makeAccuracyOverlay(const AccuracyModel& model, AccuracyMap map)
     return overlay;
 }
 
+QColor staleOverlayColour(const QColor& colour) {
+    const QColor grey(200, 200, 200);
+    return QColor((colour.red() + grey.red()) / 2, (colour.green() + grey.green()) / 2, (colour.blue() + grey.blue()) / 2,
+                  colour.alpha());
+}
+
 struct PlanController::Outcome {
+    bool cancelled = false;
     std::shared_ptr<const AccuracyOverlay> overlay;
     std::shared_ptr<const BuiltMap> source;
     std::shared_ptr<const PlanResult> plan;
@@ -64,11 +71,14 @@ struct PlanController::Outcome {
 
 namespace {
 
-std::shared_ptr<PlanResult> runPlan(const Building& building, const PlacementOptions& options, const AccuracyMapOptions& accuracy) {
+// Null when stopped.
+std::shared_ptr<PlanResult> runPlan(const Building& building, const PlacementOptions& options, const AccuracyMapOptions& accuracy,
+                                    std::stop_token stop) {
     auto result = std::make_shared<PlanResult>();
     result->options = options;
     // As `mapcompiler plan` does: the default build, the bundle opened as the phone opens it.
-    const MapBuildResult built = buildMapBundle(building);
+    const MapBuildResult built = buildMapBundle(building, {}, {}, stop);
+    if (built.cancelled || stop.stop_requested()) return nullptr;
     result->diagnostics = built.diagnostics;
     if (!built.ok) {
         result->message = "The building does not compile; see the issues panel.";
@@ -79,8 +89,10 @@ std::shared_ptr<PlanResult> runPlan(const Building& building, const PlacementOpt
         result->message = "The compiled bundle cannot be read back: " + bundle.detail();
         return result;
     }
-    const AccuracyModel model = prepareAccuracyModel(bundle, accuracy);
-    PlacementResult placed = proposeDevices(building, model, options);
+    const AccuracyModel model = prepareAccuracyModel(bundle, accuracy, stop);
+    if (stop.stop_requested()) return nullptr;
+    PlacementResult placed = proposeDevices(building, model, options, stop);
+    if (placed.cancelled) return nullptr;
     result->diagnostics.insert(result->diagnostics.end(), placed.diagnostics.begin(), placed.diagnostics.end());
     result->devices = std::move(placed.devices);
     result->before = makeAccuracyOverlay(model, std::move(placed.before));
@@ -97,35 +109,58 @@ PlanController::PlanController(QObject* parent) : QObject(parent) {
     connect(&m_watcher, &QFutureWatcherBase::finished, this, [this] {
         if (m_watcher.future().resultCount() == 0) return;
         const std::shared_ptr<Outcome> outcome = m_watcher.result();
-        if (outcome->plan) emit planFinished(outcome->plan, std::move(outcome->building));
+        emit runningChanged(false);
+        if (outcome->cancelled) emit cancelled(m_planJob);
+        else if (outcome->plan) emit planFinished(outcome->plan, std::move(outcome->building));
         else emit accuracyFinished(outcome->overlay, outcome->source);
     });
 }
 
-PlanController::~PlanController() { m_watcher.waitForFinished(); }
+PlanController::~PlanController() {
+    m_stop.request_stop();
+    m_watcher.waitForFinished();
+}
 
 bool PlanController::isRunning() const { return m_watcher.isRunning(); }
 
+bool PlanController::isPlanRunning() const { return isRunning() && m_planJob; }
+
+void PlanController::cancel() {
+    if (isRunning()) m_stop.request_stop();
+}
+
 bool PlanController::startAccuracy(std::shared_ptr<const BuiltMap> map, AccuracyMapOptions options) {
     if (isRunning() || !map || !map->ok || !checkAccuracyMapOptions(options).empty()) return false;
-    m_watcher.setFuture(QtConcurrent::run([map = std::move(map), options] {
+    m_stop = std::stop_source();
+    m_planJob = false;
+    m_watcher.setFuture(QtConcurrent::run([map = std::move(map), options, stop = m_stop.get_token()] {
         auto outcome = std::make_shared<Outcome>();
-        const AccuracyModel model = prepareAccuracyModel(map->bundle, options);
-        outcome->overlay = std::make_shared<AccuracyOverlay>(makeAccuracyOverlay(model, evaluateAccuracy(model)));
+        const AccuracyModel model = prepareAccuracyModel(map->bundle, options, stop);
+        AccuracyMap accuracy = stop.stop_requested() ? AccuracyMap{} : evaluateAccuracy(model, {}, stop);
+        if (stop.stop_requested()) {
+            outcome->cancelled = true;
+            return outcome;
+        }
+        outcome->overlay = std::make_shared<AccuracyOverlay>(makeAccuracyOverlay(model, std::move(accuracy)));
         outcome->source = map;
         return outcome;
     }));
+    emit runningChanged(true);
     return true;
 }
 
 bool PlanController::startPlan(Building building, PlacementOptions options, AccuracyMapOptions accuracy) {
     if (isRunning() || !checkPlacementOptions(options).empty() || !checkAccuracyMapOptions(accuracy).empty()) return false;
-    m_watcher.setFuture(QtConcurrent::run([building = std::move(building), options, accuracy]() mutable {
+    m_stop = std::stop_source();
+    m_planJob = true;
+    m_watcher.setFuture(QtConcurrent::run([building = std::move(building), options, accuracy, stop = m_stop.get_token()]() mutable {
         auto outcome = std::make_shared<Outcome>();
-        outcome->plan = runPlan(building, options, accuracy);
+        outcome->plan = runPlan(building, options, accuracy, stop);
+        outcome->cancelled = !outcome->plan;
         outcome->building = std::move(building);
         return outcome;
     }));
+    emit runningChanged(true);
     return true;
 }
 

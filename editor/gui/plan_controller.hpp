@@ -8,8 +8,10 @@
 //             red at 10 m and beyond, as `mapcompiler plan --accuracy-svg` draws it;
 //   plan      Build ▸ Plan…: the building compiled as `mapcompiler plan` compiles it (default
 //             options), the map, and proposeDevices for the beacons and access points asked for.
-// Neither can be cancelled once started (the placement search has no stop points); closing the
-// window waits for the running one.
+// One job at a time. cancel() asks the running one to stop: the map build, the accuracy model
+// (between transmitters), the map's evaluation (per floor) and the placement search (before every
+// greedy step and every candidate) check the request, the worker returns soon after, and
+// cancelled() is emitted instead of the job's result. Destroying the controller cancels and waits.
 
 #include <libfloor/diagnostics.hpp>
 #include <libfloor/model/building.hpp>
@@ -23,6 +25,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stop_token>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +56,10 @@ struct AccuracyOverlay {
 // The map of `model` as an overlay (the model's mesh is the bundle's).
 AccuracyOverlay makeAccuracyOverlay(const AccuracyModel& model, AccuracyMap map);
 
+// An overlay colour dimmed (half-way to light grey): the overlay of a build the document has
+// changed since.
+QColor staleOverlayColour(const QColor& colour);
+
 struct PlanResult {
     bool ok = false;
     std::string message;                 // the status line: what was proposed, or why nothing was
@@ -70,9 +77,13 @@ public:
     ~PlanController() override;
 
     bool isRunning() const;
+    // Whether the running job is Build ▸ Plan… (else the accuracy map); false when none runs.
+    bool isPlanRunning() const;
     // Both refuse (return false) while a job is running.
     bool startAccuracy(std::shared_ptr<const BuiltMap> map, AccuracyMapOptions options = {});
     bool startPlan(Building building, PlacementOptions options, AccuracyMapOptions accuracy = {});
+    // Asks the running job to stop (nothing when none runs); it then ends with cancelled().
+    void cancel();
     // Blocks until the running job is done (tests).
     void waitForFinished();
 
@@ -81,10 +92,16 @@ signals:
     void accuracyFinished(std::shared_ptr<const libfloor::editor::AccuracyOverlay> overlay,
                           std::shared_ptr<const libfloor::editor::BuiltMap> source);
     void planFinished(std::shared_ptr<const libfloor::editor::PlanResult> result, libfloor::Building building);
+    // A job stopped by cancel(): `plan` for Build ▸ Plan…, else the accuracy map. No result.
+    void cancelled(bool plan);
+    // A job started or ended (finished or cancelled): for the window's Cancel controls.
+    void runningChanged(bool running);
 
 private:
     struct Outcome;
     QFutureWatcher<std::shared_ptr<Outcome>> m_watcher;
+    std::stop_source m_stop;
+    bool m_planJob = false;
 };
 
 }  // namespace libfloor::editor

@@ -31,10 +31,12 @@ QString stateName(ProposalState state) {
 
 PlanPanel::PlanPanel(QWidget* parent)
     : QWidget(parent), m_summary(new QLabel), m_table(new QTableWidget(0, 5)), m_accept(new QPushButton(QStringLiteral("Accept"))),
-      m_drop(new QPushButton(QStringLiteral("Drop"))) {
+      m_drop(new QPushButton(QStringLiteral("Drop"))), m_restore(new QPushButton(QStringLiteral("Restore"))) {
     m_table->setObjectName(QStringLiteral("planProposals"));
     m_accept->setObjectName(QStringLiteral("planAccept"));
     m_drop->setObjectName(QStringLiteral("planDrop"));
+    m_restore->setObjectName(QStringLiteral("planRestore"));
+    m_drop->setToolTip(QStringLiteral("Take the proposal off the plan (the document does not change; Restore brings it back)"));
     m_summary->setWordWrap(true);
     m_summary->setText(QStringLiteral("Build ▸ Plan… proposes beacons and access points here."));
     m_table->setHorizontalHeaderLabels({QStringLiteral("Device"), QStringLiteral("Floor"), QStringLiteral("Position (m)"),
@@ -47,6 +49,7 @@ PlanPanel::PlanPanel(QWidget* parent)
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(m_accept);
     buttons->addWidget(m_drop);
+    buttons->addWidget(m_restore);
     buttons->addStretch();
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_summary);
@@ -61,6 +64,9 @@ PlanPanel::PlanPanel(QWidget* parent)
     });
     connect(m_drop, &QPushButton::clicked, this, [this] {
         if (selectedRow() >= 0) emit dropRequested(static_cast<std::size_t>(selectedRow()));
+    });
+    connect(m_restore, &QPushButton::clicked, this, [this] {
+        if (selectedRow() >= 0) emit restoreRequested(static_cast<std::size_t>(selectedRow()));
     });
     updateButtons();
 }
@@ -105,10 +111,11 @@ int PlanPanel::selectedRow() const {
 
 void PlanPanel::updateButtons() {
     const int row = selectedRow();
-    const bool pending = m_list && row >= 0 && static_cast<std::size_t>(row) < m_list->size() &&
-                         m_list->proposals()[static_cast<std::size_t>(row)].state == ProposalState::Pending;
-    m_accept->setEnabled(pending);
-    m_drop->setEnabled(pending);
+    const bool valid = m_list && row >= 0 && static_cast<std::size_t>(row) < m_list->size();
+    const ProposalState state = valid ? m_list->proposals()[static_cast<std::size_t>(row)].state : ProposalState::Accepted;
+    m_accept->setEnabled(valid && state == ProposalState::Pending);
+    m_drop->setEnabled(valid && state == ProposalState::Pending);
+    m_restore->setEnabled(valid && state == ProposalState::Dropped);
 }
 
 }  // namespace libfloor::editor

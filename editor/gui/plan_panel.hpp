@@ -3,7 +3,8 @@
 
 // The Plan dock: the devices Build ▸ Plan… proposed, one row each (id, floor, position, its
 // floor's p90 before → after it, pending / accepted / dropped), with Accept and Drop for
-// the selected pending one. The window does the edits (acceptProposal, dropProposal).
+// the selected pending one and Restore for a dropped one. The window does the edits
+// (acceptProposal, dropProposal, restoreProposal).
 
 #include <QWidget>
 
@@ -33,6 +34,7 @@ public:
 signals:
     void acceptRequested(std::size_t index);
     void dropRequested(std::size_t index);
+    void restoreRequested(std::size_t index);
     void proposalActivated(std::size_t index);
 
 private:
@@ -43,6 +45,7 @@ private:
     QTableWidget* m_table;
     QPushButton* m_accept;
     QPushButton* m_drop;
+    QPushButton* m_restore;
 };
 
 }  // namespace libfloor::editor

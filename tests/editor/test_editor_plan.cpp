@@ -2,7 +2,8 @@
 // Deployment planning in the editor under QT_QPA_PLATFORM=offscreen: the expected-accuracy
 // overlay of a built sample against libfloor's own map and SVG colours, and Build ▸ Plan… on the
 // 60 m corridor heard from its west end (tests/libfloor/plan): the proposal in the east, accepted
-// and undone, dropped and undone.
+// and undone, dropped and restored (the document stays saved); cancelling a plan or an accuracy
+// map, and the overlay marked out of date after an edit.
 
 #include "core/document.hpp"
 #include "core/document_edits.hpp"
@@ -32,6 +33,7 @@
 #include <QGraphicsPathItem>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTest>
@@ -205,19 +207,33 @@ private slots:
         trigger("undo");
         QCOMPARE(documentText(), original);
 
-        // Drop the access point: gone from the plan, the document untouched; undo brings it back.
+        // Drop the access point: gone from the plan, the document untouched and not unsaved (the
+        // proposals are not in the file), no undo step; Restore brings it back.
+        QVERIFY(!m_window->document()->isDirty());
+        const int steps = m_window->document()->undoStack()->count();
+        const int stepIndex = m_window->document()->undoStack()->index();
         table->selectRow(1);
+        QVERIFY(!button("planRestore")->isEnabled());
         QTest::mouseClick(button("planDrop"), Qt::LeftButton);
         QCOMPARE(list->proposals()[1].state, ProposalState::Dropped);
         QCOMPARE(scene->proposalOverlay().size(), std::size_t{1});
         QVERIFY(scene->proposalOverlay()[0].beacon);
         QCOMPARE(table->item(1, 4)->text(), QStringLiteral("dropped"));
         QCOMPARE(documentText(), original);
+        QVERIFY(!m_window->document()->isDirty());
+        QVERIFY(!m_window->windowTitle().contains(QStringLiteral(" *")));
+        QCOMPARE(m_window->document()->undoStack()->count(), steps);
+        QCOMPARE(m_window->document()->undoStack()->index(), stepIndex);
         QVERIFY(!acceptProposal(*m_window->document(), list, 1).isEmpty());  // a dropped one cannot be accepted
-        trigger("undo");
+        QVERIFY(!button("planDrop")->isEnabled());
+        QVERIFY(button("planRestore")->isEnabled());
+        QTest::mouseClick(button("planRestore"), Qt::LeftButton);
         QCOMPARE(list->proposals()[1].state, ProposalState::Pending);
         QCOMPARE(scene->proposalOverlay().size(), std::size_t{2});
         QCOMPARE(documentText(), original);
+        QVERIFY(!m_window->document()->isDirty());
+        QVERIFY(!restoreProposal(list, 1).isEmpty());  // only a dropped one can be restored
+        QCOMPARE(m_window->document()->undoStack()->count(), steps);
 
         // The picture: the corridor's map (red in the east) under the two pending proposals.
         m_window->startBuild();
@@ -277,6 +293,147 @@ private slots:
         QCoreApplication::processEvents();
         QVERIFY(!m_window->proposals());
         QCOMPARE(m_window->currentScene()->proposalOverlay().size(), std::size_t{0});
+    }
+
+    // Build ▸ Cancel planning (and the status bar's button) stops a running plan: no proposals,
+    // the document untouched, and the controller free again well before the whole search.
+    void cancellingAPlanLeavesTheDocumentUntouched() {
+        m_window->setDocument(std::make_unique<Document>(test::symmetricBuilding()));
+        const std::string original = documentText();
+        PlacementOptions options;
+        options.beacons = 6;
+        options.accessPoints = 6;
+        options.mount = DeviceMount::Ceiling;
+        QAction* cancel = m_window->findChild<QAction*>(QStringLiteral("cancelPlanning"));
+        QVERIFY(cancel);
+        QVERIFY(!cancel->isEnabled());
+        QVERIFY(button("planCancel")->isHidden());
+
+        // The whole search first, for its time.
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(m_window->startPlan(options));
+        m_window->planController()->waitForFinished();
+        const qint64 wholeMs = clock.elapsed();
+        QTRY_VERIFY(m_window->proposals() != nullptr);
+        QCOMPARE(documentText(), original);
+        m_window->setDocument(std::make_unique<Document>(test::symmetricBuilding()));
+
+        QSignalSpy cancelled(m_window->planController(), &PlanController::cancelled);
+        QVERIFY(m_window->startPlan(options));
+        QVERIFY(cancel->isEnabled());
+        QVERIFY(!button("planCancel")->isHidden());
+        QTest::qWait(static_cast<int>(wholeMs / 4));  // into the search (the build takes less)
+        clock.restart();
+        cancel->trigger();
+        m_window->planController()->waitForFinished();
+        const qint64 stopMs = clock.elapsed();
+        QTRY_COMPARE(cancelled.count(), 1);
+        QCOMPARE(cancelled.front().front().toBool(), true);
+        qInfo("the whole plan: %lld ms; stopped %lld ms after Cancel (asked %lld ms in)", static_cast<long long>(wholeMs),
+              static_cast<long long>(stopMs), static_cast<long long>(wholeMs / 4));
+        QVERIFY(stopMs < wholeMs / 4);
+        QVERIFY(!m_window->proposals());
+        QCOMPARE(m_window->currentScene()->proposalOverlay().size(), std::size_t{0});
+        QCOMPARE(documentText(), original);
+        QCOMPARE(m_window->document()->undoStack()->count(), 0);
+        QVERIFY(!m_window->document()->isDirty());
+        QVERIFY(!cancel->isEnabled());
+        QVERIFY(button("planCancel")->isHidden());
+
+        // Closing the document (opening another) cancels the running plan too.
+        QVERIFY(m_window->startPlan(options));
+        m_window->setDocument(std::make_unique<Document>(test::corridorBuilding()));
+        m_window->planController()->waitForFinished();
+        QTRY_COMPARE(cancelled.count(), 2);
+        QVERIFY(!m_window->proposals());
+    }
+
+    // The accuracy map's job is cancelled by Build ▸ Cancel planning (and not started again for
+    // the same build), and a new build cancels it and computes the new build's map instead.
+    void cancellingTheAccuracyMapAndANewBuildCancelsIt() {
+        QVERIFY(m_window->openFile(QStringLiteral(FLOOR_SOURCE_DIR "/samples/office/office.floorplan.json")));
+        m_window->startBuild();
+        m_window->buildController()->waitForFinished();
+        QTRY_VERIFY(m_window->builtMap() != nullptr);
+        QSignalSpy cancelled(m_window->planController(), &PlanController::cancelled);
+        trigger("accuracy");
+        QVERIFY(m_window->planController()->isRunning());
+        trigger("cancelPlanning");
+        m_window->planController()->waitForFinished();
+        QTRY_COMPARE(cancelled.count(), 1);
+        QCOMPARE(cancelled.front().front().toBool(), false);
+        QVERIFY(!m_window->accuracyOverlay());
+        QVERIFY(!m_window->currentScene()->accuracyLegend());
+        QVERIFY(!m_window->planController()->isRunning());  // not restarted for the same build
+        QCOMPARE(m_window->document()->undoStack()->count(), 0);
+
+        // On again: computed; then a build while it runs cancels it, and the new build's map follows.
+        trigger("accuracy");
+        trigger("accuracy");
+        QVERIFY(m_window->planController()->isRunning());
+        const std::shared_ptr<const BuiltMap> first = m_window->builtMap();
+        m_window->startBuild();
+        m_window->planController()->waitForFinished();
+        QTRY_COMPARE(cancelled.count(), 2);
+        m_window->buildController()->waitForFinished();
+        QTRY_VERIFY(m_window->builtMap() != first);
+        m_window->planController()->waitForFinished();
+        QTRY_VERIFY(m_window->accuracyOverlay() != nullptr);
+        QVERIFY(m_window->currentScene()->accuracyLegend());
+    }
+
+    // After an edit the overlay is of a build the document has left: dimmed, the legend says
+    // "out of date: rebuild"; the next build's map clears it.
+    void theOverlayIsMarkedOutOfDateAfterAnEditUntilTheNextBuild() {
+        m_window->setDocument(std::make_unique<Document>(test::corridorBuilding()));
+        m_window->startBuild();
+        m_window->buildController()->waitForFinished();
+        QTRY_VERIFY(m_window->builtMap() != nullptr);
+        trigger("accuracy");
+        m_window->planController()->waitForFinished();
+        QTRY_VERIFY(m_window->accuracyOverlay() != nullptr);
+        FloorScene* scene = m_window->currentScene();
+        const AccuracyOverlay& overlay = *m_window->accuracyOverlay();
+        const auto fresh = overlay.cells("f0");
+        QVERIFY(!fresh.empty());
+        QVERIFY(scene->accuracyLegend());
+        QVERIFY(!scene->accuracyLegend()->stale);
+        QCOMPARE(scene->accuracyLegend()->title(), QStringLiteral("Expected accuracy (RMS error bound)"));
+        QCOMPARE(scene->heatmapOverlay().size(), fresh.size());
+        for (std::size_t i = 0; i < fresh.size(); ++i) QCOMPARE(scene->heatmapOverlay()[i].second, fresh[i].second);
+        QVERIFY(!m_window->builtMapIsStale());
+
+        Beacon added;
+        added.id = "b-east";
+        added.floor = "f0";
+        added.position = Vec3{50.0, 1.5, 2.5};
+        QVERIFY(addElement(*m_window->document(), added, "f0").isEmpty());
+        QVERIFY(m_window->builtMapIsStale());
+        QVERIFY(scene->accuracyLegend());
+        QVERIFY(scene->accuracyLegend()->stale);
+        QCOMPARE(scene->accuracyLegend()->title(), QStringLiteral("Expected accuracy (out of date: rebuild)"));
+        QCOMPARE(scene->heatmapOverlay().size(), fresh.size());
+        for (std::size_t i = 0; i < fresh.size(); ++i) {
+            QCOMPARE(scene->heatmapOverlay()[i].second, staleOverlayColour(fresh[i].second));
+            QVERIFY(scene->heatmapOverlay()[i].second != fresh[i].second);
+        }
+        QCOMPARE(staleOverlayColour(QColor(26, 150, 65)), QColor(113, 175, 132));
+        const QString shot = QStringLiteral(FLOOR_BINARY_DIR "/tests/editor/editor-accuracy-stale.png");
+        QVERIFY(m_window->grab().save(shot));
+        qInfo("screenshot: %s", qPrintable(shot));
+        // Undo is an edit too: the map is still of the build before both.
+        trigger("undo");
+        QVERIFY(m_window->builtMapIsStale());
+
+        // The next build: the overlay follows it (computed again by itself) and is current.
+        m_window->startBuild();
+        m_window->buildController()->waitForFinished();
+        QTRY_VERIFY(!m_window->builtMapIsStale());
+        m_window->planController()->waitForFinished();
+        QTRY_VERIFY(m_window->accuracyOverlay() != nullptr && scene->accuracyLegend());
+        QVERIFY(!scene->accuracyLegend()->stale);
+        for (std::size_t i = 0; i < fresh.size(); ++i) QCOMPARE(scene->heatmapOverlay()[i].second, fresh[i].second);
     }
 
     void acceptRefusesAnIdTakenSinceThePlan() {
