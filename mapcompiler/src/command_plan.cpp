@@ -9,7 +9,8 @@
 // devices tagged "proposed", the figures are printed before and after, the pictures show the map
 // with the devices. With --survey or --survey-svg, the survey plan (libfloor/plan/survey_plan.hpp)
 // of the building as it is: where a reference would most reduce the radio map's variance, the
-// places to measure and a route through them, one <floor>.survey.svg per floor.
+// places to measure and one route through them over every floor (joined by the router through
+// stairs and elevators, its floor changes marked), one <floor>.survey.svg per floor.
 #include "building_files.hpp"
 #include "command_error.hpp"
 #include "commands.hpp"
@@ -158,19 +159,21 @@ private:
         return prior;
     }
 
-    // A warning per floor whose survey places the router does not connect.
+    // A warning per leg of the survey route the router does not find a way for.
     static std::vector<Diagnostic> routeDiagnostics(const Building& building, const SurveyPlan& plan) {
         std::vector<Diagnostic> out;
-        for (const SurveyRoute& r : plan.routes) {
-            if (r.complete) continue;
+        for (const SurveyLeg& leg : plan.route.legs) {
+            if (leg.routed) continue;
+            const SurveyPlace &a = plan.places[leg.from], &b = plan.places[leg.to];
             Diagnostic d;
             d.severity = Severity::Warning;
             d.code = "plan-survey-unrouted";
-            d.elementId = building.floors[r.floor].id;
-            d.pointer = "/floors/" + std::to_string(r.floor);
-            d.message = "the router finds no way between some survey places on floor '" + building.floors[r.floor].id +
-                        "': the survey route there is in parts and its length counts the routed legs only";
-            d.hint = "connect the floor's walkable areas (doors, openings) or survey its parts separately";
+            d.elementId = building.floors[a.floor].id;
+            d.pointer = "/floors/" + std::to_string(a.floor);
+            d.message = "the router finds no way from survey place " + std::to_string(leg.from + 1) + " (floor '" +
+                        building.floors[a.floor].id + "') to place " + std::to_string(leg.to + 1) + " (floor '" +
+                        building.floors[b.floor].id + "'): the survey route is in parts and its length counts the routed legs only";
+            d.hint = "connect the walkable areas (doors, openings, stairs, elevators) or survey the parts separately";
             out.push_back(std::move(d));
         }
         return out;
@@ -250,12 +253,19 @@ private:
             out << "  " << (i + 1) << "  " << building.floors[s.floor].id << " at (" << metres(s.position.x) << ", "
                 << metres(s.position.y) << "): variance -" << libfloor::formatNumber(s.reductionDb2, 3) << " dB2\n";
         }
-        for (const SurveyRoute& r : plan.routes) {
-            out << "route on " << building.floors[r.floor].id << ": " << metres(r.lengthM) << " m" << (r.complete ? "" : " (in parts)")
-                << ", places";
-            for (std::size_t i : r.order) out << " " << (i + 1);
-            out << "\n";
-        }
+        const SurveyRoute& r = plan.route;
+        if (r.order.empty()) return;
+        out << "route: " << metres(r.lengthM) << " m" << (r.complete ? "" : " (in parts)") << " through floor"
+            << (r.floors.size() > 1 ? "s" : "");
+        for (std::size_t k = 0; k < r.floors.size(); ++k) out << (k ? " -> " : " ") << building.floors[r.floors[k]].id;
+        out << ", places";
+        for (std::size_t i : r.order) out << " " << (i + 1);
+        out << "\n";
+        for (const SurveyFloorChange& c : r.floorChanges)
+            out << "  " << building.floors[c.fromFloor].id << " -> " << building.floors[c.toFloor].id << " between places "
+                << (r.legs[c.leg].from + 1) << " and " << (r.legs[c.leg].to + 1) << ": " << rt::toString(c.move)
+                << (c.via.empty() ? "" : " '" + c.via + "'") << " from (" << metres(c.from.x) << ", " << metres(c.from.y) << ") to ("
+                << metres(c.to.x) << ", " << metres(c.to.y) << ")\n";
     }
 
     static nlohmann::ordered_json surveyJson(const Building& building, const SurveyPlan& plan) {
@@ -271,25 +281,36 @@ private:
             places.push_back({{"floor", building.floors[s.floor].id},
                               {"position", {s.position.x, s.position.y}},
                               {"varianceReductionDb2", s.reductionDb2}});
-        nlohmann::ordered_json routes = nlohmann::ordered_json::array();
-        for (const SurveyRoute& r : plan.routes) {
-            nlohmann::ordered_json legs = nlohmann::ordered_json::array();
-            nlohmann::ordered_json polyline = nlohmann::ordered_json::array();
-            for (const SurveyLeg& leg : r.legs) {
-                legs.push_back({{"from", leg.from}, {"to", leg.to}, {"routed", leg.routed}, {"lengthM", leg.lengthM}});
-                for (std::size_t k = 0; k < leg.points.size(); ++k) {
-                    const nlohmann::ordered_json point = {leg.points[k].x, leg.points[k].y};
-                    if (k == 0 && !polyline.empty() && polyline.back() == point) continue;
-                    polyline.push_back(point);
-                }
+        const SurveyRoute& r = plan.route;
+        nlohmann::ordered_json legs = nlohmann::ordered_json::array();
+        // The legs' points joined, in pieces of one floor each (a new piece where the route
+        // changes floor; a stair's own points count with its lower floor).
+        nlohmann::ordered_json polyline = nlohmann::ordered_json::array();
+        for (const SurveyLeg& leg : r.legs) {
+            legs.push_back({{"from", leg.from}, {"to", leg.to}, {"routed", leg.routed}, {"lengthM", leg.lengthM}});
+            for (const rt::RoutePoint& q : leg.points) {
+                const std::string& floorId = building.floors[q.floor].id;
+                const nlohmann::ordered_json point = {q.x, q.y};
+                if (polyline.empty() || polyline.back()["floor"] != floorId)
+                    polyline.push_back({{"floor", floorId}, {"points", nlohmann::ordered_json::array()}});
+                nlohmann::ordered_json& points = polyline.back()["points"];
+                if (points.empty() || points.back() != point) points.push_back(point);
             }
-            routes.push_back({{"floor", building.floors[r.floor].id},
-                              {"lengthM", r.lengthM},
-                              {"complete", r.complete},
-                              {"order", r.order},
-                              {"legs", legs},
-                              {"polyline", polyline}});
         }
+        nlohmann::ordered_json changes = nlohmann::ordered_json::array();
+        for (const SurveyFloorChange& c : r.floorChanges)
+            changes.push_back({{"leg", c.leg},
+                               {"fromFloor", building.floors[c.fromFloor].id},
+                               {"toFloor", building.floors[c.toFloor].id},
+                               {"move", std::string(rt::toString(c.move))},
+                               {"via", c.via},
+                               {"from", {c.from.x, c.from.y}},
+                               {"to", {c.to.x, c.to.y}}});
+        nlohmann::ordered_json routeFloors = nlohmann::ordered_json::array();
+        for (std::uint16_t f : r.floors) routeFloors.push_back(building.floors[f].id);
+        nlohmann::ordered_json route = {{"lengthM", r.lengthM}, {"complete", r.complete}, {"floors", routeFloors},
+                                        {"order", r.order},     {"legs", legs},           {"floorChanges", changes},
+                                        {"polyline", polyline}};
         return {{"fitted", p.fitted},
                 {"lengthScaleM", p.lengthScale},
                 {"signalSigmaDb", std::sqrt(p.signalVariance)},
@@ -297,7 +318,7 @@ private:
                 {"placesSoFar", p.places.size()},
                 {"floors", floors},
                 {"places", places},
-                {"routes", routes}};
+                {"route", route}};
     }
 
     void printTextReport(std::ostream& out, const Building& building, const AccuracyModel& model, const AccuracyMap& map,

@@ -4,6 +4,7 @@
 #include <libfloor_rt/routing/router.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -194,11 +195,55 @@ rt::RouteQuery queryBetween(const SurveyPlace& a, const SurveyPlace& b) {
     return q;
 }
 
-std::vector<SurveyRoute> routeThrough(const rt::MapBundle& bundle, const std::vector<SurveyPlace>& places,
-                                      std::size_t floorCount) {
-    std::vector<SurveyRoute> routes;
-    if (places.empty()) return routes;
+bool onFoot(rt::RouteMove move) { return move == rt::RouteMove::Walk || move == rt::RouteMove::Door; }
+
+// The floor changes of a routed leg, as the router's instructions find them
+// (route_instructions.cpp): a run of points with one vertical move on one element; the floor
+// reached is that of the point after it (a stair's own triangles carry their lower floor). A
+// ramp that rises less than 0.3 m stays on its floor.
+void addFloorChanges(const rt::Router& router, const SurveyLeg& leg, std::size_t legIndex, std::uint16_t startFloor,
+                     std::vector<SurveyFloorChange>& out) {
+    const std::vector<rt::RoutePoint>& p = leg.points;
+    if (p.size() < 2) return;
+    std::uint16_t floor = startFloor;
+    const std::size_t last = p.size() - 1;
+    for (std::size_t i = 0; i < last;) {
+        if (onFoot(p[i].move)) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j < last && p[j].move == p[i].move && p[j].element == p[i].element) ++j;
+        const bool flatRamp = p[i].move == rt::RouteMove::Ramp && std::abs(p[j].z - p[i].z) < 0.3;
+        if (!flatRamp && p[j].floor != floor) {
+            SurveyFloorChange change;
+            change.leg = legIndex;
+            change.point = i;
+            change.endPoint = j;
+            change.fromFloor = floor;
+            change.toFloor = p[j].floor;
+            change.move = p[i].move;
+            if (p[i].element < router.map().elements.size()) change.via = router.map().elements[p[i].element].id;
+            change.from = {p[i].x, p[i].y};
+            change.to = {p[j].x, p[j].y};
+            out.push_back(std::move(change));
+            floor = p[j].floor;
+        }
+        i = j;
+    }
+}
+
+SurveyRoute routeThrough(const rt::MapBundle& bundle, const std::vector<SurveyPlace>& places, std::size_t floorCount) {
+    SurveyRoute route;
+    route.floorLengthM.assign(floorCount, 0.0);
+    if (places.empty()) return route;
     const rt::Router router = rt::Router::fromBundle(bundle);
+    const auto distance = [&](std::size_t a, std::size_t b) {
+        const rt::RouteResult r = router.route(queryBetween(places[a], places[b]));
+        return r.ok() ? r.length : kUnroutedM;
+    };
+    // Each floor's open path.
+    std::vector<std::vector<std::size_t>> paths;
     for (std::uint16_t f = 0; f < floorCount; ++f) {
         std::vector<std::size_t> here;
         for (std::size_t i = 0; i < places.size(); ++i)
@@ -207,31 +252,59 @@ std::vector<SurveyRoute> routeThrough(const rt::MapBundle& bundle, const std::ve
         const std::size_t n = here.size();
         std::vector<double> d(n * n, 0.0);
         for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = i + 1; j < n; ++j) {
-                const rt::RouteResult r = router.route(queryBetween(places[here[i]], places[here[j]]));
-                d[i * n + j] = d[j * n + i] = r.ok() ? r.length : kUnroutedM;
-            }
-        SurveyRoute route;
-        route.floor = f;
-        for (std::size_t k : shortestOpenPath(d, n)) route.order.push_back(here[k]);
-        for (std::size_t k = 0; k + 1 < route.order.size(); ++k) {
-            SurveyLeg leg;
-            leg.from = route.order[k];
-            leg.to = route.order[k + 1];
-            const rt::RouteResult r = router.route(queryBetween(places[leg.from], places[leg.to]));
-            leg.routed = r.ok();
-            if (leg.routed) {
-                leg.lengthM = r.length;
-                for (const rt::RoutePoint& p : r.points) leg.points.push_back({p.x, p.y});
-                route.lengthM += r.length;
-            } else {
-                route.complete = false;
-            }
-            route.legs.push_back(std::move(leg));
-        }
-        routes.push_back(std::move(route));
+            for (std::size_t j = i + 1; j < n; ++j) d[i * n + j] = d[j * n + i] = distance(here[i], here[j]);
+        std::vector<std::size_t> path;
+        for (std::size_t k : shortestOpenPath(d, n)) path.push_back(here[k]);
+        paths.push_back(std::move(path));
+        route.floors.push_back(f);
     }
-    return routes;
+    // Which way to walk each floor's path: the connections between floors shortest in sum
+    // (dynamic programming over the floors, two states each; 0 forwards, 1 backwards).
+    const std::size_t floors = paths.size();
+    const auto first = [&](std::size_t k, int way) { return way == 0 ? paths[k].front() : paths[k].back(); };
+    const auto lastOf = [&](std::size_t k, int way) { return way == 0 ? paths[k].back() : paths[k].front(); };
+    std::vector<std::array<double, 2>> cost(floors, {0.0, 0.0});
+    std::vector<std::array<int, 2>> previous(floors, {0, 0});
+    for (std::size_t k = 1; k < floors; ++k)
+        for (int way = 0; way < 2; ++way) {
+            double best = std::numeric_limits<double>::infinity();
+            for (int before = 0; before < 2; ++before) {
+                const double c = cost[k - 1][before] + distance(lastOf(k - 1, before), first(k, way));
+                if (c < best - 1e-9) {
+                    best = c;
+                    previous[k][way] = before;
+                }
+            }
+            cost[k][way] = best;
+        }
+    std::vector<int> ways(floors, 0);
+    if (floors > 0) {
+        ways.back() = cost.back()[1] < cost.back()[0] - 1e-9 ? 1 : 0;
+        for (std::size_t k = floors - 1; k > 0; --k) ways[k - 1] = previous[k][ways[k]];
+    }
+    for (std::size_t k = 0; k < floors; ++k) {
+        if (ways[k] == 1) std::reverse(paths[k].begin(), paths[k].end());
+        route.order.insert(route.order.end(), paths[k].begin(), paths[k].end());
+    }
+    // The legs, as the router walks them.
+    for (std::size_t k = 0; k + 1 < route.order.size(); ++k) {
+        SurveyLeg leg;
+        leg.from = route.order[k];
+        leg.to = route.order[k + 1];
+        const rt::RouteResult r = router.route(queryBetween(places[leg.from], places[leg.to]));
+        leg.routed = r.ok();
+        if (leg.routed) {
+            leg.lengthM = r.length;
+            leg.points = r.points;
+            route.lengthM += r.length;
+            if (places[leg.from].floor == places[leg.to].floor) route.floorLengthM[places[leg.from].floor] += r.length;
+            addFloorChanges(router, leg, route.legs.size(), places[leg.from].floor, route.floorChanges);
+        } else {
+            route.complete = false;
+        }
+        route.legs.push_back(std::move(leg));
+    }
+    return route;
 }
 
 }  // namespace
@@ -328,7 +401,7 @@ SurveyPlan planSurvey(const rt::MapBundle& bundle, const AccuracyModel& model, c
             if (planeDistance(state.position[i], place.position) < options.spacingM || i == bestSample) state.excluded[i] = true;
     }
     for (std::size_t f = 0; f < floors.size(); ++f) plan.floors[f].varianceAfterDb2 = floors[f].meanVariance();
-    plan.routes = routeThrough(bundle, plan.places, model.floorIds.size());
+    plan.route = routeThrough(bundle, plan.places, model.floorIds.size());
     return plan;
 }
 

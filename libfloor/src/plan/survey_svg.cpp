@@ -41,11 +41,16 @@ std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, c
     for (std::uint32_t s = model.floorSampleStart[floor]; s < model.floorSampleStart[floor + 1]; ++s)
         top = std::max(top, plan.sampleValue[s]);
     const SurveyFloorFigures& figures = plan.floors[floor];
-    double routeLength = 0.0;
+    const SurveyRoute& route = plan.route;
+    const double routeLength = floor < route.floorLengthM.size() ? route.floorLengthM[floor] : 0.0;
     std::size_t chosen = 0;
-    for (const SurveyRoute& r : plan.routes)
-        if (r.floor == floor) routeLength = r.lengthM;
     for (const SurveyPlace& p : plan.places) chosen += p.floor == floor ? 1 : 0;
+    std::string wholeRoute = "blue: the route";
+    if (route.floors.size() > 1) {
+        wholeRoute += ", " + num(route.lengthM, 1) + " m through floors";
+        for (std::size_t k = 0; k < route.floors.size(); ++k) wholeRoute += (k ? " → " : " ") + model.floorIds[route.floors[k]];
+        wholeRoute += "; orange: where it changes floor";
+    }
 
     const std::string widthText = num(width, 0), heightText = num(height, 0);
     SvgDocument svg({{"width", widthText}, {"height", heightText}, {"viewBox", "0 0 " + widthText + " " + heightText}},
@@ -63,14 +68,49 @@ std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, c
         if (p.floor == floor) svg.element("circle", {{"cx", px(p.position.x)}, {"cy", py(p.position.y)}, {"r", "1.5"}});
     svg.endGroup();
     svg.beginGroup({{"fill", "none"}, {"stroke", "#1f3bb3"}, {"stroke-width", "2.5"}, {"stroke-linejoin", "round"}});
-    for (const SurveyRoute& r : plan.routes) {
-        if (r.floor != floor) continue;
-        for (const SurveyLeg& leg : r.legs) {
-            if (leg.points.size() < 2) continue;
-            std::string points;
-            for (std::size_t k = 0; k < leg.points.size(); ++k) points += (k ? " " : "") + px(leg.points[k].x) + "," + py(leg.points[k].y);
-            svg.element("polyline", {{"points", points}});
+    // Every leg's stretches on this floor (a stair's own points carry its lower floor: it shows
+    // there; an elevator ride is drawn as its floor-change markers only), as polylines.
+    for (const SurveyLeg& leg : route.legs) {
+        std::string points;
+        std::size_t count = 0;
+        const auto flush = [&] {
+            if (count >= 2) svg.element("polyline", {{"points", points}});
+            points.clear();
+            count = 0;
+        };
+        for (std::size_t k = 0; k + 1 < leg.points.size(); ++k) {
+            const rt::RoutePoint &a = leg.points[k], &b = leg.points[k + 1];
+            if (a.move == rt::RouteMove::Elevator || (a.floor != floor && b.floor != floor)) {
+                flush();
+                continue;
+            }
+            if (count == 0) {
+                points = px(a.x) + "," + py(a.y);
+                count = 1;
+            }
+            points += " " + px(b.x) + "," + py(b.y);
+            ++count;
         }
+        flush();
+    }
+    svg.endGroup();
+    // Where the route changes floor: an orange diamond where it leaves this floor ("↑ L1" or
+    // "↓ L0" and the element) and where it arrives from another.
+    svg.beginGroup({{"fill", "#ff7f0e"}, {"stroke", "#ffffff"}, {"stroke-width", "1"}, {"font-family", "sans-serif"}, {"font-size", "10"}});
+    const auto diamond = [&](Vec2 at, const std::string& label) {
+        const double x = sx(at.x), y = sy(at.y);
+        svg.element("polygon", {{"class", "floor-change"},
+                                {"points", num(x) + "," + num(y - 7) + " " + num(x + 7) + "," + num(y) + " " + num(x) + "," +
+                                               num(y + 7) + " " + num(x - 7) + "," + num(y)}});
+        svg.textElement("text", {{"x", num(x + 9)}, {"y", num(y + 4)}, {"stroke", "#ffffff"}, {"stroke-width", "3"},
+                                 {"paint-order", "stroke"}, {"fill", "#8a3f00"}},
+                        label);
+    };
+    for (const SurveyFloorChange& c : route.floorChanges) {
+        const bool up = model.floorElevation[c.toFloor] > model.floorElevation[c.fromFloor];
+        const std::string how = std::string(rt::toString(c.move)) + (c.via.empty() ? "" : " " + c.via);
+        if (c.fromFloor == floor) diamond(c.from, std::string(up ? "↑ " : "↓ ") + model.floorIds[c.toFloor] + " (" + how + ")");
+        if (c.toFloor == floor) diamond(c.to, "from " + model.floorIds[c.fromFloor] + " (" + how + ")");
     }
     svg.endGroup();
     svg.beginGroup({{"fill", "#d400d4"}, {"stroke", "#ffffff"}, {"stroke-width", "1"}, {"font-family", "sans-serif"}, {"font-size", "10"}});
@@ -94,7 +134,9 @@ std::string surveySvg(const rt::MapBundle& bundle, const AccuracyModel& model, c
                                  {"font-size", "10"}, {"text-anchor", i == 0 ? "start" : "middle"}},
                         num(top * i / 4.0, 3) + " dB²");
     svg.textElement("text", {{"x", num(margin)}, {"y", num(legendTop + 44)}, {"font-family", "sans-serif"}, {"font-size", "10"}},
-                    "grey: survey places so far, magenta: places to measure (in the order chosen), blue: the route");
+                    "grey: survey places so far, magenta: places to measure (in the order chosen)");
+    svg.textElement("text", {{"x", num(margin)}, {"y", num(legendTop + 58)}, {"font-family", "sans-serif"}, {"font-size", "10"}},
+                    wholeRoute);
     return svg.finish();
 }
 

@@ -2,10 +2,12 @@
 // The survey plan on synthetic buildings whose answer is known: a corridor walked only at one
 // end gets its survey places along the rest of it (either end); the route visits every chosen
 // place in corridor order and its length is the sum of the router's legs; the same input gives
-// the same plan and picture.
+// the same plan and picture. On the two-floor office sample one route covers both floors,
+// joined up the stairs, and the pictures mark where it changes floor.
 #include "plan_test_support.hpp"
 
 #include <libfloor/bundle/map_build.hpp>
+#include <libfloor/io/floorplan_json.hpp>
 #include <libfloor/plan/accuracy_map.hpp>
 #include <libfloor/plan/survey_plan.hpp>
 #include <libfloor/plan/survey_svg.hpp>
@@ -77,7 +79,7 @@ void printPlan(const char* title, const SurveyPlan& plan) {
     std::printf("%s: %zu places so far, variance %.3f -> %.3f dB2\n", title, plan.prior.places.size(),
                 plan.floors[0].varianceBeforeDb2, plan.floors[0].varianceAfterDb2);
     for (const SurveyPlace& p : plan.places) std::printf("  (%.2f, %.2f) -%.3f dB2\n", p.position.x, p.position.y, p.reductionDb2);
-    for (const SurveyRoute& r : plan.routes) std::printf("  route %.2f m over %zu legs\n", r.lengthM, r.legs.size());
+    std::printf("  route %.2f m over %zu legs\n", plan.route.lengthM, plan.route.legs.size());
 }
 
 TEST(SurveyPlan, CorridorWalkedAtOneEndGetsItsPlacesAlongTheRest) {
@@ -121,8 +123,11 @@ TEST(SurveyPlan, RouteVisitsEveryPlaceAndItsLengthIsTheSumOfRouterLegs) {
     Surveyed s;
     ASSERT_NO_FATAL_FAILURE(build(walkedCorridor(1.0, 12.0), s));
     const SurveyPlan plan = planSurvey(s.bundle, s.model, s.prior, SurveyPlanOptions{});
-    ASSERT_EQ(plan.routes.size(), 1u);
-    const SurveyRoute& route = plan.routes[0];
+    const SurveyRoute& route = plan.route;
+    EXPECT_EQ(route.floors, std::vector<std::uint16_t>{0});
+    EXPECT_TRUE(route.floorChanges.empty());
+    ASSERT_EQ(route.floorLengthM.size(), 1u);
+    EXPECT_EQ(route.floorLengthM[0], route.lengthM);
     std::vector<std::size_t> visited = route.order;
     std::sort(visited.begin(), visited.end());
     std::vector<std::size_t> all(plan.places.size());
@@ -188,8 +193,7 @@ TEST(SurveyPlan, SameInputGivesTheSamePlanAndPicture) {
         return n;
     };
     std::size_t legs = 0;
-    for (const SurveyRoute& r : pa.routes)
-        for (const SurveyLeg& leg : r.legs) legs += leg.points.size() >= 2 ? 1 : 0;
+    for (const SurveyLeg& leg : pa.route.legs) legs += leg.points.size() >= 2 ? 1 : 0;
     ASSERT_FALSE(pa.places.empty());
     EXPECT_EQ(count("r=\"5\""), pa.places.size());
     EXPECT_EQ(count("r=\"1.5\""), pa.prior.places.size());
@@ -197,7 +201,103 @@ TEST(SurveyPlan, SameInputGivesTheSamePlanAndPicture) {
     EXPECT_GT(legs, 0u);
     for (std::size_t i = 0; i < pa.places.size(); ++i)
         EXPECT_NE(svg.find(">" + std::to_string(i + 1) + "</text>"), std::string::npos) << "place " << i + 1;
+    EXPECT_EQ(count("class=\"floor-change\""), 0u);  // one floor
     EXPECT_EQ(surveySvg(a.bundle, a.model, pa, 1), "");    // no such floor
+}
+
+// The office sample without its references (office-base: two floors joined by stairs and an elevator, no
+// survey yet, so the assumed prior spreads the places over both floors): one route through
+// every place, the ground floor's first, then the first floor's, joined by the router up the
+// stairs; the floor change is named and drawn on both floors' pictures.
+TEST(SurveyPlan, OneRouteJoinsTheTwoFloorsOfTheOfficeUpTheStairs) {
+    const LoadResult loaded = loadFloorplan(FLOOR_SOURCE_DIR "/samples/office/office-base.floorplan.json");
+    ASSERT_TRUE(loaded.building) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics.front().message);
+    Surveyed s;
+    ASSERT_NO_FATAL_FAILURE(build(*loaded.building, s));
+    ASSERT_EQ(s.model.floorIds, (std::vector<std::string>{"F0", "F1"}));
+    const SurveyPlan plan = planSurvey(s.bundle, s.model, s.prior, SurveyPlanOptions{});
+    const SurveyRoute& route = plan.route;
+    std::size_t onFloor[2] = {0, 0};
+    for (const SurveyPlace& p : plan.places) ++onFloor[p.floor];
+    std::printf("office-base: %zu places (%zu on F0, %zu on F1), route %.2f m (F0 %.2f m, F1 %.2f m)\n", plan.places.size(),
+                onFloor[0], onFloor[1], route.lengthM, route.floorLengthM[0], route.floorLengthM[1]);
+    ASSERT_GT(onFloor[0], 0u);
+    ASSERT_GT(onFloor[1], 0u);
+    EXPECT_EQ(route.floors, (std::vector<std::uint16_t>{0, 1}));
+    ASSERT_EQ(route.order.size(), plan.places.size());
+    std::vector<std::size_t> visited = route.order;
+    std::sort(visited.begin(), visited.end());
+    for (std::size_t i = 0; i < visited.size(); ++i) EXPECT_EQ(visited[i], i);
+    // Floor by floor: F0's places first.
+    for (std::size_t k = 0; k < route.order.size(); ++k)
+        EXPECT_EQ(plan.places[route.order[k]].floor, k < onFloor[0] ? 0 : 1) << "stop " << k;
+    ASSERT_EQ(route.legs.size(), route.order.size() - 1);
+    EXPECT_TRUE(route.complete);
+    double sum = 0.0, within = 0.0;
+    for (const SurveyLeg& leg : route.legs) {
+        ASSERT_TRUE(leg.routed);
+        sum += leg.lengthM;
+        if (plan.places[leg.from].floor == plan.places[leg.to].floor) within += leg.lengthM;
+    }
+    EXPECT_DOUBLE_EQ(route.lengthM, sum);
+    EXPECT_DOUBLE_EQ(route.floorLengthM[0] + route.floorLengthM[1], within);
+
+    // The one floor change: on the leg from F0's last place to F1's first, through the elevator.
+    ASSERT_EQ(route.floorChanges.size(), 1u);
+    const SurveyFloorChange& change = route.floorChanges[0];
+    const std::size_t connector = onFloor[0] - 1;
+    EXPECT_EQ(change.leg, connector);
+    EXPECT_EQ(change.fromFloor, 0);
+    EXPECT_EQ(change.toFloor, 1);
+    // The router's default profile takes the main stairs (stair-1: its foot at (16.40, 12.00) on
+    // F0, 1.2 m wide, its head at (22.64, 12.00) on F1), not the elevator.
+    EXPECT_EQ(change.move, rt::RouteMove::Stairs);
+    EXPECT_EQ(change.via, "stair-1");
+    EXPECT_NEAR(change.from.x, 16.40, 0.05);
+    EXPECT_NEAR(change.from.y, 12.00, 0.6);
+    EXPECT_NEAR(change.to.x, 22.64, 0.05);
+    EXPECT_NEAR(change.to.y, 12.00, 0.6);
+    const SurveyLeg& leg = route.legs[connector];
+    EXPECT_EQ(leg.points[change.point].floor, 0);
+    EXPECT_EQ(leg.points[change.endPoint].floor, 1);
+    std::printf("floor change on leg %zu (place %zu -> %zu, %.2f m): %s '%s' at (%.2f, %.2f)\n", change.leg, leg.from + 1,
+                leg.to + 1, leg.lengthM, std::string(rt::toString(change.move)).c_str(), change.via.c_str(), change.from.x,
+                change.from.y);
+
+    // Each floor's path walked the way that makes the connection shortest: no other pair of ends
+    // of the two floors' paths is nearer by the router.
+    const rt::Router router = rt::Router::fromBundle(s.bundle);
+    const auto between = [&](std::size_t a, std::size_t b) {
+        rt::RouteQuery q;
+        q.from = {plan.places[a].position.x, plan.places[a].position.y, plan.places[a].floor, std::nullopt};
+        q.to = {plan.places[b].position.x, plan.places[b].position.y, plan.places[b].floor, std::nullopt};
+        q.allowRestricted = true;
+        const rt::RouteResult r = router.route(q);
+        EXPECT_TRUE(r.ok()) << r.message;
+        return r.length;
+    };
+    EXPECT_EQ(leg.lengthM, between(leg.from, leg.to));
+    const std::size_t ends0[2] = {route.order.front(), route.order[connector]};
+    const std::size_t ends1[2] = {route.order[connector + 1], route.order.back()};
+    for (std::size_t a : ends0)
+        for (std::size_t b : ends1) EXPECT_LE(leg.lengthM, between(a, b) + 1e-9) << a << " -> " << b;
+
+    // The pictures: F0's marks where the route leaves for F1, F1's where it arrives; the route's
+    // stretches drawn on each floor.
+    const std::string f0 = surveySvg(s.bundle, s.model, plan, 0), f1 = surveySvg(s.bundle, s.model, plan, 1);
+    const auto count = [](const std::string& svg, const std::string& needle) {
+        std::size_t n = 0;
+        for (std::size_t at = svg.find(needle); at != std::string::npos; at = svg.find(needle, at + 1)) ++n;
+        return n;
+    };
+    EXPECT_EQ(count(f0, "class=\"floor-change\""), 1u);
+    EXPECT_EQ(count(f1, "class=\"floor-change\""), 1u);
+    EXPECT_NE(f0.find("↑ F1 (stairs stair-1)"), std::string::npos);
+    EXPECT_NE(f1.find("from F0 (stairs stair-1)"), std::string::npos);
+    EXPECT_NE(f0.find("m through floors F0 → F1; orange: where it changes floor"), std::string::npos);
+    EXPECT_GT(count(f0, "<polyline"), 0u);
+    EXPECT_GT(count(f1, "<polyline"), 0u);
+    EXPECT_EQ(f0, surveySvg(s.bundle, s.model, planSurvey(s.bundle, s.model, s.prior, SurveyPlanOptions{}), 0));
 }
 
 TEST(SurveyPlan, OptionsOutOfRangeAreNamed) {

@@ -21,11 +21,16 @@
 //             the places chosen on its floor; C is then conditioned on it (the reference taken)
 //             and the values recomputed; `places` times, or fewer when no sample is left or the
 //             next would remove less than `minShareOfFirst` of what the first removes.
-//   route     Per floor, an open path through that floor's places: router distances between
-//             every pair (the runtime router on the bundle, default profile, restricted areas
-//             allowed: a surveyor is staff), a nearest-neighbour tour from every place, each
-//             improved by 2-opt, the shortest kept (ties: the lowest start). The route is the
-//             router's legs in that order; its length their sum.
+//   route     One route through every place, floor by floor: per floor an open path through
+//             that floor's places (router distances between every pair: the runtime router on
+//             the bundle, default profile, restricted areas allowed, a surveyor is staff; a
+//             nearest-neighbour tour from every place, each improved by 2-opt, the shortest kept,
+//             ties: the lowest start); the floors in ascending order, each path walked forwards
+//             or backwards so that the router's connections between one floor's last place and
+//             the next floor's first (through the building's stairs, escalators, ramps or
+//             elevators) are shortest in sum (ties: forwards). The route is the router's legs in
+//             that order, its length their sum; where a leg rides or climbs to another floor is
+//             a floor change.
 //
 // Deterministic: the same bundle, survey and options give the same numbers.
 
@@ -33,6 +38,7 @@
 #include <libfloor/plan/accuracy_map.hpp>
 
 #include <libfloor_rt/map_bundle.hpp>
+#include <libfloor_rt/routing/router.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -73,18 +79,31 @@ struct SurveyPlace {
 };
 
 struct SurveyLeg {
-    std::size_t from = 0, to = 0;  // indices into SurveyPlan::places
-    bool routed = false;           // the router found a way
-    double lengthM = 0.0;          // the router's length (0 when not routed)
-    std::vector<Vec2> points;      // the router's points (empty when not routed)
+    std::size_t from = 0, to = 0;      // indices into SurveyPlan::places
+    bool routed = false;               // the router found a way
+    double lengthM = 0.0;              // the router's length (0 when not routed)
+    std::vector<rt::RoutePoint> points;  // the router's points, with their floor and move (empty when not routed)
+};
+
+// Where the route leaves one floor for another: a stretch of stairs, escalator, ramp or an
+// elevator ride on one element, from points[point] to points[endPoint] of the leg.
+struct SurveyFloorChange {
+    std::size_t leg = 0;               // index into SurveyRoute::legs
+    std::size_t point = 0, endPoint = 0;
+    std::uint16_t fromFloor = 0, toFloor = 0;
+    rt::RouteMove move = rt::RouteMove::Stairs;
+    std::string via;                   // the element's id (the stairs, the elevator)
+    Vec2 from, to;                     // where it leaves fromFloor and arrives on toFloor
 };
 
 struct SurveyRoute {
-    std::uint16_t floor = 0;
-    std::vector<std::size_t> order;  // places of this floor in walking order (indices into SurveyPlan::places)
-    std::vector<SurveyLeg> legs;     // order.size() − 1 of them
-    double lengthM = 0.0;            // sum of the routed legs
-    bool complete = true;            // every leg routed
+    std::vector<std::uint16_t> floors;   // the floors with places, in the order walked (ascending)
+    std::vector<std::size_t> order;      // every place in walking order (indices into SurveyPlan::places)
+    std::vector<SurveyLeg> legs;         // order.size() − 1 of them
+    std::vector<SurveyFloorChange> floorChanges;  // in walking order
+    std::vector<double> floorLengthM;    // per floor: the routed legs between two of its places
+    double lengthM = 0.0;                // sum of the routed legs
+    bool complete = true;                // every leg routed
 };
 
 struct SurveyFloorFigures {
@@ -99,7 +118,7 @@ struct SurveyPlan {
     std::vector<double> sampleValue;     // per ambiguity sample: the value of one reference there, before any choice (dB²)
     std::vector<double> sampleVariance;  // per sample: the map's variance summed over heard APs, before (dB²)
     std::vector<SurveyPlace> places;     // in the order chosen
-    std::vector<SurveyRoute> routes;     // floors with places, ascending
+    SurveyRoute route;                   // through every place (empty without places)
     std::vector<SurveyFloorFigures> floors;
 };
 
