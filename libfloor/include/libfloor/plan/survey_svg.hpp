@@ -5,7 +5,9 @@
 // triangle filled by the value of one reference measurement at its ambiguity sample (white:
 // nothing to gain, through yellow and orange to dark red at the floor's largest value), the
 // bundle's walls, the survey places so far (grey dots), the chosen places (magenta, numbered in
-// the order chosen) and the route through them (blue), a legend in dB² and the floor's figures.
+// the order chosen), the route's stretches on the floor (blue; a stair's on its lower floor),
+// orange diamonds labelled with the floor and element where the route leaves the floor or
+// arrives on it, a legend in dB² and the floor's figures.
 // Deterministic text (fixed number format).
 
 #include <libfloor/plan/accuracy_map.hpp>
