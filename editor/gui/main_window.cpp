@@ -100,16 +100,22 @@ MainWindow::MainWindow(QString recoveryDirectory, QWidget* parent)
                         : QStringLiteral("Expected-accuracy map cancelled"));
         ensureAccuracy();  // for a newer build, if one came in meanwhile
     });
-    connect(m_plan, &PlanController::runningChanged, this, [this](bool running) {
-        m_cancelPlanning->setEnabled(running);
-        m_cancelPlanningButton->setVisible(running);
-    });
-    m_cancelPlanningButton = new QPushButton(QStringLiteral("Cancel planning"));
+    // The status bar holds the button only while a job runs: a button in it, even hidden, makes
+    // the bar taller and the plan smaller.
+    m_cancelPlanningButton = new QPushButton(QStringLiteral("Cancel planning"), statusBar());
     m_cancelPlanningButton->setObjectName(QStringLiteral("planCancel"));
     m_cancelPlanningButton->setToolTip(QStringLiteral("Stop the expected-accuracy map or Build ▸ Plan… that is running"));
     m_cancelPlanningButton->hide();
     connect(m_cancelPlanningButton, &QPushButton::clicked, this, &MainWindow::cancelPlanning);
-    statusBar()->addPermanentWidget(m_cancelPlanningButton);
+    connect(m_plan, &PlanController::runningChanged, this, [this](bool running) {
+        m_cancelPlanning->setEnabled(running);
+        if (running) {
+            statusBar()->addPermanentWidget(m_cancelPlanningButton);
+            m_cancelPlanningButton->show();
+        } else {
+            statusBar()->removeWidget(m_cancelPlanningButton);  // and hides it
+        }
+    });
     connect(m_plan, &PlanController::planFinished, this,
             [this](std::shared_ptr<const PlanResult> result, const Building& building) {
                 if (m_planGeneration == m_documentGeneration) applyPlan(std::move(result), building);
