@@ -30,13 +30,14 @@ namespace {
 
 // The columns of an estimate row and of a particle row.
 constexpr const char* kEstimateColumns[] = {"t_ms", "x", "y", "z", "floor", "heading", "sigma_m", "floor_probability",
-                                            "effective_sample_size", "lost"};
+                                            "effective_sample_size", "lost", "fixed"};
 constexpr const char* kParticleColumns[] = {"x", "y", "z", "heading", "weight", "floor"};
 constexpr std::size_t kEstimateWidth = std::size(kEstimateColumns);
 
 void writeEstimate(const PositionEstimate& e, double* row) {
     const double values[kEstimateWidth] = {static_cast<double>(e.tMs), e.x, e.y, e.z, static_cast<double>(e.floor), e.heading,
-                                           e.sigmaM, e.floorProbability, e.effectiveSampleSize, e.lost ? 1.0 : 0.0};
+                                           e.sigmaM, e.floorProbability, e.effectiveSampleSize, e.lost ? 1.0 : 0.0,
+                                           e.fixed ? 1.0 : 0.0};
     std::copy(std::begin(values), std::end(values), row);
 }
 
@@ -127,7 +128,8 @@ py::dict replay(const std::shared_ptr<const OpenedBundle>& bundle, const ReadLog
     const auto rows = estimates.unchecked<2>();
     std::vector<TrackPoint> track;
     for (py::ssize_t i = 0; i < rows.shape(0); ++i)
-        track.push_back({static_cast<std::int64_t>(rows(i, 0)), rows(i, 1), rows(i, 2), static_cast<int>(rows(i, 4)), rows(i, 9) != 0.0});
+        track.push_back({static_cast<std::int64_t>(rows(i, 0)), rows(i, 1), rows(i, 2), static_cast<int>(rows(i, 4)), rows(i, 9) != 0.0,
+                         rows(i, 10) != 0.0});
     const TruthPoints truth = truthPointsOf(groundTruthOf(log.log),
                                             truthFloorIndices(bundle->bundle.metadata(), truthFloorNumberingOf(log.format)),
                                             bundle->map.geo);
@@ -150,6 +152,7 @@ py::dict replay(const std::shared_ptr<const OpenedBundle>& bundle, const ReadLog
     } else {
         py::dict figures;
         figures["points"] = ev.points.size();
+        figures["points_before_fix"] = ev.pointsBeforeFix;
         figures["median_m"] = ev.medianM;
         figures["p75_m"] = ev.p75M;
         figures["p90_m"] = ev.p90M;
@@ -203,7 +206,8 @@ void bindLocalizer(py::module_& m) {
         py::arg("wifi_reseed") = 0.02,
         "A log through a fresh Localizer, scored like floor-localize replay: a dict of estimates (rows of "
         "ESTIMATE_COLUMNS), errors (per scored truth point: t_ms, error_m, floor hit 1/0 or NaN), updates, and "
-        "ground_truth (median_m, p75_m, p90_m, mean_m, max_m, floor_hit_rate, lost_share, ipin_score_m, points; None "
+        "ground_truth (median_m, p75_m, p90_m, mean_m, max_m, floor_hit_rate, lost_share, ipin_score_m, points, "
+        "points_before_fix: truth points before the first fix, not scored; None "
         "without truth). start: (x, y, floor index), default unknown");
 }
 

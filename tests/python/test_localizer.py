@@ -20,6 +20,7 @@ def test_replay_equals_floor_localize_replay(office_bundle, office_walk):
     assert result["updates"] == native["updates"]
     figures, expected = result["ground_truth"], native["ground_truth"]
     assert figures["points"] == expected["points"]
+    assert figures["points_before_fix"] == expected["points_before_fix"] > 0  # the office walk scans 2 s in
     # The tool prints 3 decimals (4 for the rates).
     for key in ("median_m", "p75_m", "p90_m", "mean_m", "max_m"):
         assert round(figures[key], 3) == pytest.approx(expected[key], abs=1e-9), key
