@@ -9,6 +9,9 @@ project(libfloor
 option(FLOOR_BUILD_TESTS "Build the GoogleTest/QTest suites" ON)
 option(FLOOR_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(FLOOR_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+# The tsan preset's: libfloor's Wi-Fi loops on std::thread rather than TBB, whose threads
+# ThreadSanitizer cannot follow (Debian's libtbb is not instrumented).
+option(FLOOR_PARALLEL_STD_THREADS "Run libfloor's Wi-Fi loops on std::thread rather than TBB (for ThreadSanitizer)" OFF)
 option(FLOOR_WARNINGS_AS_ERRORS "Treat warnings in our own code as errors" OFF)
 set(FLOOR_BUILD_EDITOR "AUTO" CACHE STRING "Build the Qt 6 editor: ON, OFF or AUTO (when Qt 6 is found)")
 set_property(CACHE FLOOR_BUILD_EDITOR PROPERTY STRINGS AUTO ON OFF)

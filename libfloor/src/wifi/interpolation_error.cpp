@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/wifi/interpolation_error.hpp>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +40,8 @@ InterpolationErrorStats measureInterpolationError(const WifiEnvironment& environ
     }
     const int samples = std::max(options.samplesPerTriangle, 0);
     std::vector<std::vector<double>> errorsPerTriangle(triangles.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t t = range.begin(); t != range.end(); ++t) {
+    detail::parallelFor(0, triangles.size(), 16, [&](std::size_t rangeBegin, std::size_t rangeEnd) {
+        for (std::size_t t = rangeBegin; t != rangeEnd; ++t) {
             const InterpolationTriangle& triangle = triangles[t];
             std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + t);
             std::vector<double>& errors = errorsPerTriangle[t];

@@ -3,8 +3,7 @@
 
 #include "bounded_least_squares.hpp"
 #include "nelder_mead.hpp"
-
-#include <tbb/parallel_for.h>
+#include "parallel_for.hpp"
 
 #include <Eigen/Dense>
 
@@ -331,11 +330,13 @@ WifiModelFit fitWifiModel(const WifiEnvironment& environment, const Building& bu
     std::mutex reportMutex;
     std::size_t fittedCount = 0;
     const double total = static_cast<double>(building.accessPoints.size());
-    tbb::parallel_for(std::size_t{0}, building.accessPoints.size(), [&](std::size_t i) {
-        progress.throwIfStopped();
-        fit.accessPoints[i] = fitAccessPoint(environment, building, training, i, kind, options);
-        const std::lock_guard lock(reportMutex);
-        progress.checkpoint(static_cast<double>(++fittedCount) / total);
+    detail::parallelFor(0, building.accessPoints.size(), 1, [&](std::size_t from, std::size_t to) {
+        for (std::size_t i = from; i < to; ++i) {
+            progress.throwIfStopped();
+            fit.accessPoints[i] = fitAccessPoint(environment, building, training, i, kind, options);
+            const std::lock_guard lock(reportMutex);
+            progress.checkpoint(static_cast<double>(++fittedCount) / total);
+        }
     });
     return fit;
 }

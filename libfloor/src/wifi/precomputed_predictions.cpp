@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/wifi/precomputed_predictions.hpp>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,9 +14,9 @@ namespace libfloor {
 std::vector<double> predictAtPoints(const WifiEnvironment& environment, const std::vector<AccessPointModel>& models,
                                     const std::vector<PredictionPoint>& points, const WorkProgress& progress) {
     std::vector<double> out(points.size() * models.size(), std::numeric_limits<double>::quiet_NaN());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 64), [&](const tbb::blocked_range<std::size_t>& range) {
+    detail::parallelFor(0, points.size(), 64, [&](std::size_t rangeBegin, std::size_t rangeEnd) {
         progress.throwIfStopped();
-        for (std::size_t p = range.begin(); p != range.end(); ++p) {
+        for (std::size_t p = rangeBegin; p != rangeEnd; ++p) {
             for (std::size_t m = 0; m < models.size(); ++m) {
                 if (auto v = predictRssi(environment, models[m], points[p].floor, points[p].position)) {
                     out[p * models.size() + m] = *v;

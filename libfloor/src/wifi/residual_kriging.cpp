@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <libfloor/wifi/residual_kriging.hpp>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "parallel_for.hpp"
 
 #include <Eigen/Dense>
 
@@ -176,11 +175,13 @@ struct Candidate {
 
 void evaluate(const std::vector<CvFloor>& floors, std::vector<Candidate>& candidates, bool weighNonDetections,
               const WorkProgress& progress) {
-    tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
-        progress.throwIfStopped();
-        CvScore& score = candidates[i].score;
-        score = crossValidate(floors, candidates[i].lengthScale, candidates[i].ratio);
-        if (weighNonDetections) score.weight = score.cc > 0.0 ? std::clamp(-score.dc / score.cc, 0.0, 1.0) : 1.0;
+    detail::parallelFor(0, candidates.size(), 1, [&](std::size_t from, std::size_t to) {
+        for (std::size_t i = from; i < to; ++i) {
+            progress.throwIfStopped();
+            CvScore& score = candidates[i].score;
+            score = crossValidate(floors, candidates[i].lengthScale, candidates[i].ratio);
+            if (weighNonDetections) score.weight = score.cc > 0.0 ? std::clamp(-score.dc / score.cc, 0.0, 1.0) : 1.0;
+        }
     });
 }
 
@@ -357,12 +358,12 @@ std::vector<double> applyResidualKriging(const ResidualKriging& kriging, const s
 
     const KrigingHyperparameters& hp = kriging.parameters;
     const double cutoff = kriging.cutoffDistance;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 64), [&](const tbb::blocked_range<std::size_t>& range) {
+    detail::parallelFor(0, points.size(), 64, [&](std::size_t rangeBegin, std::size_t rangeEnd) {
         progress.throwIfStopped();
         std::vector<std::uint32_t> near;
         std::vector<double> weight;
         Eigen::VectorXd sum;
-        for (std::size_t p = range.begin(); p != range.end(); ++p) {
+        for (std::size_t p = rangeBegin; p != rangeEnd; ++p) {
             const std::size_t floorIndex = points[p].floor;
             const FloorKriging* f = floorIndex < floorOf.size() ? floorOf[floorIndex] : nullptr;
             if (f == nullptr) continue;
