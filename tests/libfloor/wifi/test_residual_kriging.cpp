@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <optional>
 #include <random>
 
 namespace libfloor {
@@ -251,6 +253,40 @@ TEST(ResidualKriging, CrossValidationEqualsRefittingWithoutEachWalk) {
     }
     EXPECT_EQ(count, selection->scoredReadings);
     EXPECT_NEAR(std::sqrt(squared / count), selection->crossValidatedRmse, 1e-9);
+}
+
+// A 2 x 2 grid, then its refinement, scored on the workers: the choice is no worse than any grid
+// point scored alone (one candidate, one piece), and the same bits every time. The small grid is
+// what runs under ThreadSanitizer (scripts/test-threads.sh); the default grid's tests do not.
+TEST(ResidualKriging, TheCandidatesScoredInParallelGiveTheBestOfTheGrid) {
+    const Survey s = plainSurvey();
+    const WifiEnvironment environment(s.building);
+    ResidualKrigingOptions grid;
+    grid.minLengthScale = 2.0;
+    grid.maxLengthScale = 8.0;
+    grid.minNoiseRatio = 0.1;
+    grid.maxNoiseRatio = 1.0;
+    grid.lengthScaleSteps = grid.noiseRatioSteps = 2;
+    const SurveyResiduals residuals = collectSurveyResiduals(environment, s.models, s.readingsOf, s.observations, grid);
+    const std::optional<KrigingSelection> selection = selectKrigingHyperparameters(residuals, grid);
+    ASSERT_TRUE(selection.has_value());
+    EXPECT_GT(selection->candidates, 4);
+    for (double length : {grid.minLengthScale, grid.maxLengthScale}) {
+        for (double ratio : {grid.minNoiseRatio, grid.maxNoiseRatio}) {
+            ResidualKrigingOptions one = grid;
+            one.minLengthScale = one.maxLengthScale = length;
+            one.minNoiseRatio = one.maxNoiseRatio = ratio;
+            one.lengthScaleSteps = one.noiseRatioSteps = 1;
+            const std::optional<KrigingSelection> alone = selectKrigingHyperparameters(residuals, one);
+            ASSERT_TRUE(alone.has_value());
+            EXPECT_EQ(alone->scoredReadings, selection->scoredReadings);
+            EXPECT_LE(selection->crossValidatedRmse, alone->crossValidatedRmse) << length << " m, ratio " << ratio;
+        }
+    }
+    const std::optional<KrigingSelection> again = selectKrigingHyperparameters(residuals, grid);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(std::memcmp(&again->parameters, &selection->parameters, sizeof(KrigingHyperparameters)), 0);
+    EXPECT_EQ(std::memcmp(&again->crossValidatedRmse, &selection->crossValidatedRmse, sizeof(double)), 0);
 }
 
 TEST(ResidualKriging, TruncatingTheKernelAtFiveLengthScalesChangesTheMapByLittle) {
