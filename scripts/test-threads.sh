@@ -9,6 +9,8 @@
 # libfloor/src/wifi/parallel_for.hpp), not on TBB as elsewhere: Debian's libtbb is not
 # instrumented, so TSan would not see TBB hand work to its threads and back and would report
 # every parallel_for. Each loop body writes only its own indices, so both give the same bits.
+# The tsan test preset leaves out test_wifi_parallel's five residual-kriging tests on the default
+# 99-candidate grid (minutes under TSan); its 2 x 2 grid test scores candidates in parallel.
 # What does not run under TSan: the map build on a worker thread (test_map_build_worker), which
 # links the CGAL-heavy bundle and nav components, and the editor's build worker: Qt is not
 # instrumented either (the preset builds no editor). Both run uninstrumented in the default build.

@@ -155,7 +155,7 @@ floor_add_test(test_runtime_simulation_bundle
     LIBS libfloor::bundle libfloor::io libfloor::runtime libfloor::runtime_tools)
 
 # Worker threads; the tests labelled "threads" are what scripts/test.sh also runs under
-# ThreadSanitizer, in a build of the runtime alone. Their bundle is made by FLOOR_TEST_MAPCOMPILER (tests/CMakeLists.txt).
+# ThreadSanitizer, in a build of the runtime and libfloor's Wi-Fi component alone. Their bundle is made by FLOOR_TEST_MAPCOMPILER (tests/CMakeLists.txt).
 set(threads_data_dir ${CMAKE_CURRENT_BINARY_DIR}/out/threads)
 file(MAKE_DIRECTORY ${threads_data_dir})
 add_test(NAME runtime.threads_bundle

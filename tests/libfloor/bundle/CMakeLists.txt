@@ -14,8 +14,8 @@ find_package(nlohmann_json 3.10 REQUIRED)  # to mutate the samples
 floor_add_test(test_mutated_samples
     SOURCES test_mutated_samples.cpp
     LIBS libfloor::bundle libfloor::io libfloor::nav libfloor::validate nlohmann_json::nlohmann_json)
-# The editor's build worker without the GUI (not under ThreadSanitizer: the build's Wi-Fi fit runs
-# on TBB, see scripts/test-threads.sh).
+# The editor's build worker without the GUI (not under ThreadSanitizer: it links the CGAL-heavy
+# nav and bundle components, too slow to build instrumented; see scripts/test-threads.sh).
 floor_add_test(test_map_build_worker
     SOURCES test_map_build_worker.cpp
     LIBS libfloor::bundle libfloor::generate)
