@@ -9,6 +9,7 @@
 #include <libfloor/generate/building_generator.hpp>
 
 #include <libfloor_rt/localizer/localizer_map.hpp>
+#include <libfloor_rt/localizer/observation_likelihoods.hpp>
 #include <libfloor_rt/localizer/particle_filter.hpp>
 #include <libfloor_rt/map_bundle.hpp>
 
@@ -56,6 +57,7 @@ WifiObservation scanAt(const LocalizerMap& map, const NavMeshLocator& locator, d
 struct Figures {
     double msPerUpdate = 0.0;
     std::size_t bytes = 0;
+    int wifiUpdates = 0;  // measured updates whose scan passed the quality gate and was weighed
 };
 
 Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_t particles, unsigned threads, int updates,
@@ -68,6 +70,7 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
     filter.initializeUniform();
     constexpr int kWarmUp = 5;
     double seconds = 0.0;
+    int wifiUpdates = 0;
     for (int k = 0; k < kWarmUp + updates; ++k) {
         FilterObservations o;
         o.tMs = 550 * (k + 1);
@@ -80,9 +83,12 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
         o.wifi = scan;
         const auto t0 = Clock::now();
         filter.update(o);
-        if (k >= kWarmUp) seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (k >= kWarmUp) {
+            seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+            wifiUpdates += filter.lastReport().wifiUsed ? 1 : 0;
+        }
     }
-    return {seconds * 1e3 / updates, filter.workingSetBytes()};
+    return {seconds * 1e3 / updates, filter.workingSetBytes(), wifiUpdates};
 }
 
 }  // namespace
@@ -104,7 +110,7 @@ int main(int argc, char** argv) {
     generator.floors = 3;
     generator.width = 80.0;
     generator.depth = 60.0;
-    generator.accessPoints = 45;
+    generator.accessPoints = 90;
     const auto t0 = Clock::now();
     const libfloor::MapBuildResult built = libfloor::buildMapBundle(libfloor::generateBuilding(generator));
     if (!built.ok) {
@@ -124,8 +130,16 @@ int main(int argc, char** argv) {
     std::printf("building: generated, %d floors %.0f x %.0f m, %zu APs, mesh %zu triangles / %zu vertices (built in %.1f s)\n",
                 generator.floors, generator.width, generator.depth, map.accessPointBssids.size(), map.mesh.triangles.size(),
                 map.mesh.vertices.size(), std::chrono::duration<double>(Clock::now() - t0).count());
-    std::printf("scan: %zu visible APs; every update is a step with a turn, compass, activity, barometer%s\n",
-                scan.readings.size(), scan.readings.empty() ? " (no scan: the point is off the mesh)" : " and this scan");
+    const LocalizerConfig defaults;
+    const double quality = wifiQuality(scan, defaults.wifiQualityMinDbm, defaults.wifiQualityMaxDbm);
+    std::printf("scan: %zu visible APs, quality %.2f (the filter weighs scans from %.2f); every update is a step with a turn,"
+                " compass, activity, barometer and this scan\n",
+                scan.readings.size(), quality, defaults.wifiQualityCutoff);
+    if (scan.readings.size() < 30 || quality < defaults.wifiQualityCutoff) {
+        std::fprintf(stderr, "bench_localizer: the scan at the hall's centre would not be weighed (%zu APs, quality %.2f)\n",
+                     scan.readings.size(), quality);
+        return 1;
+    }
     std::printf("hardware threads: %u; sizeof(Particle) = %zu B\n\n", hardware, sizeof(Particle));
     // The floor evidence (on by default) weighs every scan at every mesh vertex: its own column.
     std::printf("%10s  %8s  %16s  %22s  %18s  %14s\n", "particles", "threads", "ms/update Wi-Fi", "Wi-Fi, no floor evidence",
@@ -141,6 +155,11 @@ int main(int argc, char** argv) {
             const Figures wifi = measure(map, &scan, n, threads, updates);
             const Figures withoutEvidence = measure(map, &scan, n, threads, updates, false);
             const Figures none = measure(map, nullptr, n, threads, updates);
+            if (wifi.wifiUpdates != updates || withoutEvidence.wifiUpdates != updates) {
+                std::fprintf(stderr, "bench_localizer: the filter weighed the scan in %d and %d of %d updates, not all\n",
+                             wifi.wifiUpdates, withoutEvidence.wifiUpdates, updates);
+                return 1;
+            }
             std::printf("%10zu  %8u  %16.3f  %22.3f  %18.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate,
                         withoutEvidence.msPerUpdate, none.msPerUpdate,
                         static_cast<double>(wifi.bytes) / 1024.0);
