@@ -11,7 +11,7 @@ namespace libfloor::rt {
 
 namespace {
 
-// Rows are filled this many vertices at a time, so the working set stays a block's rows.
+// Likelihoods are computed this many vertices at a time, so the working set stays a block's.
 constexpr std::uint32_t kVerticesPerBlock = 4096;
 
 }  // namespace
@@ -56,31 +56,38 @@ void FloorEvidence::update(const WifiPredictionView& view, const WifiObservation
     for (std::size_t f = 0; f < floors; ++f)
         if (m_floorArea[f] > 0.0) m_probability[f] = (1.0 - epsilon) * m_probability[f] + epsilon / static_cast<double>(withMesh);
 
-    // Evidence: a log-sum-exp per floor over every vertex, block by block.
-    std::vector<double> maxLog(floors, -std::numeric_limits<double>::infinity());
-    std::vector<double> sum(floors, 0.0);
+    // Evidence: a log-sum-exp per floor over every vertex, block by block: the blocks' likelihoods
+    // in parallel (each vertex's residual row only in a scratch row, never kept), the sums in
+    // vertex order.
+    m_maxLog.assign(floors, -std::numeric_limits<double>::infinity());
+    m_sum.assign(floors, 0.0);
+    m_residuals.begin(view, observation, model, level);
+    m_blockLog.resize(std::min<std::size_t>(kVerticesPerBlock, view.pointCount));
+    const std::size_t rowSize = m_residuals.rowSize();
     for (std::uint32_t first = 0; first < view.pointCount; first += kVerticesPerBlock) {
         const std::uint32_t end = std::min(view.pointCount, first + kVerticesPerBlock);
-        m_residuals.begin(view, observation, model, level);
-        for (std::uint32_t p = first; p < end; ++p) m_residuals.markPoint(p);
-        runner.run(m_residuals.markedCount(), [&](std::size_t b, std::size_t e) {
-            for (std::size_t i = b; i < e; ++i) m_residuals.fillRow(i);
+        runner.run(end - first, [&](std::size_t b, std::size_t e) {
+            constexpr std::size_t kStackRow = 256;
+            float stackRow[kStackRow];
+            std::vector<float> heapRow(rowSize > kStackRow ? rowSize : 0);
+            const std::span<float> row = rowSize > kStackRow ? std::span<float>(heapRow) : std::span<float>(stackRow, rowSize);
+            for (std::size_t i = b; i < e; ++i)
+                m_blockLog[i] = m_residuals.pointLogLikelihood(first + static_cast<std::uint32_t>(i), model, row);
         });
         for (std::uint32_t p = first; p < end; ++p) {
-            double squared = 0.0;
-            const double ll = m_residuals.logLikelihood(p, model, squared);
+            const double ll = m_blockLog[p - first];
             const std::uint16_t f = m_vertexFloor[p];
-            if (m_vertexArea[p] > 0.0f && ll > maxLog[f]) {
+            if (m_vertexArea[p] > 0.0f && ll > m_maxLog[f]) {
                 // Rescale what the floor has summed so far to the new maximum.
-                if (std::isfinite(maxLog[f])) sum[f] *= portable::exp(maxLog[f] - ll);
-                maxLog[f] = ll;
+                if (std::isfinite(m_maxLog[f])) m_sum[f] *= portable::exp(m_maxLog[f] - ll);
+                m_maxLog[f] = ll;
             }
-            if (m_vertexArea[p] > 0.0f) sum[f] += static_cast<double>(m_vertexArea[p]) * portable::exp(ll - maxLog[f]);
+            if (m_vertexArea[p] > 0.0f) m_sum[f] += static_cast<double>(m_vertexArea[p]) * portable::exp(ll - m_maxLog[f]);
         }
     }
     double best = -std::numeric_limits<double>::infinity();
     for (std::size_t f = 0; f < floors; ++f) {
-        m_logEvidence[f] = m_floorArea[f] > 0.0 && sum[f] > 0.0 ? maxLog[f] + portable::log(sum[f] / m_floorArea[f])
+        m_logEvidence[f] = m_floorArea[f] > 0.0 && m_sum[f] > 0.0 ? m_maxLog[f] + portable::log(m_sum[f] / m_floorArea[f])
                                                                  : -std::numeric_limits<double>::infinity();
         if (m_probability[f] > 0.0) best = std::max(best, portable::log(m_probability[f]) + m_config.temperature * m_logEvidence[f]);
     }
@@ -103,7 +110,8 @@ int FloorEvidence::mostLikelyFloor() const noexcept {
 
 std::size_t FloorEvidence::workingSetBytes() const noexcept {
     return m_vertexFloor.capacity() * sizeof(std::uint16_t) + m_vertexArea.capacity() * sizeof(float) +
-           (m_floorArea.capacity() + m_probability.capacity() + m_logEvidence.capacity()) * sizeof(double) +
+           (m_floorArea.capacity() + m_probability.capacity() + m_logEvidence.capacity() + m_maxLog.capacity() + m_sum.capacity() +
+            m_blockLog.capacity()) * sizeof(double) +
            m_residuals.workingSetBytes();
 }
 

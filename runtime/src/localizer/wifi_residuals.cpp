@@ -10,8 +10,11 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
                           const ScanLevel& level) {
     m_view = view;
     m_model = model;
-    m_unheard = model.unheardDbm > static_cast<double>(view.threshold);
-    if (m_unheard) fillUnheardCosts();
+    const bool unheard = model.unheardDbm > static_cast<double>(view.threshold);
+    if (unheard && (!m_unheard || m_unheardCost.empty() || m_unheardCostDbm != model.unheardDbm ||
+                    m_unheardCostSigma != model.sigmaDb || m_unheardCostCap != model.outlierCap))
+        fillUnheardCosts();
+    m_unheard = unheard;
     m_levelMinPredicted = level.minPredictedDbm;
     m_apIndex.clear();
     m_measured.clear();
@@ -20,10 +23,14 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
         m_apIndex.push_back(r.apIndex);
         m_measured.push_back(static_cast<float>(r.rssi - level.offsetDb));
     }
-    if (m_stamp.size() != view.pointCount) {
-        m_stamp.assign(view.pointCount, 0);
-        m_rowOf.assign(view.pointCount, 0);
-        m_scan = 0;
+    // The scan's slot of every access point, for rows filled in one pass over a point's stored
+    // values; only when the scan's APs strictly ascend (otherwise rows take the merge).
+    m_strictlyAscending = std::adjacent_find(m_apIndex.begin(), m_apIndex.end(),
+                                             [](std::uint32_t a, std::uint32_t b) { return a >= b; }) == m_apIndex.end() &&
+                          m_apIndex.size() < static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max());
+    if (m_strictlyAscending) {
+        m_slotOf.assign(view.accessPointCount, -1);
+        for (std::size_t a = 0; a < m_apIndex.size(); ++a) m_slotOf[m_apIndex[a]] = static_cast<std::int16_t>(a);
     }
     if (++m_scan == 0) {  // wrapped: stamps of 0 must never look current
         std::fill(m_stamp.begin(), m_stamp.end(), 0);
@@ -33,6 +40,9 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
 }
 
 void WifiResiduals::fillUnheardCosts() {
+    m_unheardCostDbm = m_model.unheardDbm;
+    m_unheardCostSigma = m_model.sigmaDb;
+    m_unheardCostCap = m_model.outlierCap;
     m_unheardCost.assign(256, 0.0f);
     const double scale = 0.5 / (m_model.sigmaDb * m_model.sigmaDb);
     const double cap = m_model.outlierCap > 0.0 ? m_model.outlierCap : std::numeric_limits<double>::infinity();
@@ -43,16 +53,58 @@ void WifiResiduals::fillUnheardCosts() {
 }
 
 void WifiResiduals::markPoint(std::uint32_t point) {
-    if (point >= m_stamp.size() || m_stamp[point] == m_scan) return;
+    if (point >= m_view.pointCount) return;
+    if (m_stamp.size() != m_view.pointCount) {  // the first point of a view of another size: m_scan ≥ 1 is current
+        m_stamp.assign(m_view.pointCount, 0);
+        m_rowOf.assign(m_view.pointCount, 0);
+    }
+    if (m_stamp[point] == m_scan) return;
     m_stamp[point] = m_scan;
     m_rowOf[point] = static_cast<std::uint32_t>(m_marked.size());
     m_marked.push_back(point);
     m_rows.resize(m_marked.size() * stride());
 }
 
-void WifiResiduals::fillRow(std::size_t i) noexcept {
-    const std::uint32_t p = m_marked[i];
-    float* out = m_rows.data() + i * stride();
+void WifiResiduals::fillRow(std::size_t i) noexcept { computeRow(m_marked[i], m_rows.data() + i * stride()); }
+
+void WifiResiduals::computeRow(std::uint32_t p, float* out) const noexcept {
+    if (!m_strictlyAscending) {
+        mergeRow(p, out);
+        return;
+    }
+    // One pass over the point's stored values: each lands in its scan slot or, unheard, adds its
+    // cost. Both sums run in ascending stored order, as the merge below adds them.
+    const std::size_t aps = m_apIndex.size();
+    const float absent = static_cast<float>(m_view.absentAt(p));
+    for (std::size_t a = 0; a < aps; ++a) out[a] = m_measured[a] - absent;
+    const std::uint32_t begin = m_view.pointStart[p];
+    const std::uint32_t end = m_view.pointStart[p + 1];
+    const std::size_t slots = m_slotOf.size();
+    double unheard = 0.0;
+    double storedSum = 0.0;
+    int storedCount = 0;
+    for (std::uint32_t k = begin; k < end; ++k) {
+        const std::uint16_t ap = m_view.accessPoint[k];
+        const std::int8_t value = m_view.rssi[k];
+        const std::int16_t slot = ap < slots ? m_slotOf[ap] : std::int16_t{-1};
+        if (slot >= 0) {
+            const double predicted = value;
+            const float r = m_measured[static_cast<std::size_t>(slot)] - static_cast<float>(predicted);
+            out[slot] = r;
+            if (predicted >= m_levelMinPredicted) {
+                storedSum += static_cast<double>(r);
+                ++storedCount;
+            }
+        } else if (m_unheard) {
+            unheard += static_cast<double>(m_unheardCost[static_cast<std::size_t>(value + 128)]);
+        }
+    }
+    if (m_unheard) out[aps] = static_cast<float>(unheard);
+    out[stride() - 2] = static_cast<float>(storedSum);
+    out[stride() - 1] = static_cast<float>(storedCount);
+}
+
+void WifiResiduals::mergeRow(std::uint32_t p, float* out) const noexcept {
     double unheard = 0.0;
     const auto addUnheard = [&](std::int8_t predicted) { unheard += m_unheardCost[static_cast<std::size_t>(predicted + 128)]; };
     // Both the stored values of the point and the scan's APs ascend: one merge.
@@ -146,20 +198,31 @@ double WifiResiduals::logLikelihood(const std::uint32_t points[3], const float b
 }
 
 double WifiResiduals::logLikelihood(std::uint32_t point, const WifiLikelihoodModel& model, double& squared) const noexcept {
+    return rowLogLikelihood(rowData(point), model, squared);
+}
+
+double WifiResiduals::pointLogLikelihood(std::uint32_t point, const WifiLikelihoodModel& model, std::span<float> scratch) const noexcept {
+    computeRow(point, scratch.data());
+    double squared = 0.0;
+    return rowLogLikelihood(scratch.data(), model, squared);
+}
+
+double WifiResiduals::rowLogLikelihood(const float* row, const WifiLikelihoodModel& model, double& squared) const noexcept {
     const double scale = 0.5 / (model.sigmaDb * model.sigmaDb);
     const double cap = model.outlierCap > 0.0 ? model.outlierCap : std::numeric_limits<double>::infinity();
     double sum = 0.0, penalty = 0.0, level = 0.0;
-    const std::span<const float> r = row(point);
-    for (const float v : r) {
+    const std::size_t aps = m_apIndex.size();
+    for (std::size_t a = 0; a < aps; ++a) {
+        const float v = row[a];
         const double x = static_cast<double>(v) * v;
         sum += x;
         level += v;
         penalty += std::min(x * scale, cap);
     }
-    penalty -= commonModeRelief(model, level, r.size());
-    penalty += unheardPenalty(point);
+    penalty -= commonModeRelief(model, level, aps);
+    penalty += m_unheard ? row[aps] : 0.0f;
     squared = sum;
-    return -penalty * scanWeight(model, r.size());
+    return -penalty * scanWeight(model, aps);
 }
 
 double WifiResiduals::squaredResidual(std::uint32_t point) const noexcept {

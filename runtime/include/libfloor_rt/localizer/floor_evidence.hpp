@@ -53,6 +53,8 @@ private:
     std::vector<double> m_floorArea;
     std::vector<double> m_probability;
     std::vector<double> m_logEvidence;   // this scan's E_f
+    std::vector<double> m_maxLog, m_sum; // per floor: the log-sum-exp's running maximum and sum
+    std::vector<double> m_blockLog;      // a block's vertex log-likelihoods
     WifiResiduals m_residuals;
     std::optional<double> m_lastAltitudeM;
     std::size_t m_scans = 0;

@@ -95,10 +95,16 @@ public:
     double logLikelihood(const std::uint32_t points[3], const float b[3], const WifiLikelihoodModel& model,
                          double& squared) const noexcept;
     double logLikelihood(std::uint32_t point, const WifiLikelihoodModel& model, double& squared) const noexcept;
+    // The same as logLikelihood(point, ...) for any point, marked or not, with its row computed
+    // into `scratch` (at least rowSize() floats) instead of kept: for a pass over every point.
+    // Thread-safe.
+    double pointLogLikelihood(std::uint32_t point, const WifiLikelihoodModel& model, std::span<float> scratch) const noexcept;
+    std::size_t rowSize() const noexcept { return stride(); }
 
     std::size_t workingSetBytes() const noexcept {
         return (m_apIndex.capacity() + m_stamp.capacity() + m_rowOf.capacity() + m_marked.capacity()) * 4 +
-               (m_measured.capacity() + m_rows.capacity()) * sizeof(float);
+               (m_measured.capacity() + m_rows.capacity() + m_unheardCost.capacity()) * sizeof(float) +
+               m_slotOf.capacity() * sizeof(std::int16_t);
     }
 
 private:
@@ -110,16 +116,24 @@ private:
     }
 
     void fillUnheardCosts();
+    // The row of point p into out (stride() floats): one pass over its stored values when the
+    // scan's APs strictly ascend (m_slotOf), else the merge; the same floats either way.
+    void computeRow(std::uint32_t p, float* out) const noexcept;
+    void mergeRow(std::uint32_t p, float* out) const noexcept;
+    double rowLogLikelihood(const float* row, const WifiLikelihoodModel& model, double& squared) const noexcept;
 
     WifiPredictionView m_view;
     WifiLikelihoodModel m_model;
     bool m_unheard = false;
     // What an unheard AP predicted at v dBm costs, indexed v + 128 (predictions are whole dBm).
     std::vector<float> m_unheardCost;
+    double m_unheardCostDbm = 0.0, m_unheardCostSigma = 0.0, m_unheardCostCap = 0.0;  // the model m_unheardCost is for
     double m_levelMinPredicted = -1000.0;
     std::vector<std::uint32_t> m_apIndex;  // the scan's APs, ascending
     std::vector<float> m_measured;
-    std::vector<std::uint32_t> m_stamp;    // per point: scan number when marked
+    bool m_strictlyAscending = false;
+    std::vector<std::int16_t> m_slotOf;    // per access point of the view: its index in the scan, −1 when not in it
+    std::vector<std::uint32_t> m_stamp;    // per point: scan number when marked (sized at the first markPoint)
     std::vector<std::uint32_t> m_rowOf;    // per point
     std::vector<std::uint32_t> m_marked;
     std::vector<float> m_rows;
