@@ -83,8 +83,10 @@ bool predictOnMesh(Particle& particle, const MotionInput& input, const Localizer
     const double base = headingBase(particle, in, config, random);
     double heading = wrapHeading(base + headingNoise(in, config) * random.normal());
     for (int attempt = 0;; ++attempt) {
-        const double tx = particle.x + d * portable::cos(heading);
-        const double ty = particle.y + d * portable::sin(heading);
+        double sine = 0.0, cosine = 0.0;
+        portable::sincos(heading, sine, cosine);  // the same bits as cos and sin apart
+        const double tx = particle.x + d * cosine;
+        const double ty = particle.y + d * sine;
         const MoveResult move = locator.moveOnMesh({particle.x, particle.y, particle.z}, particle.cell, tx, ty);
         if (move.outcome == MoveOutcome::Reached) {
             particle.heading = heading;

@@ -10,20 +10,28 @@
 
 namespace libfloor::rt {
 
-double regionLogDensity(double offset, double halfWidth) noexcept {
-    const double height = 1.0 / (2.0 * halfWidth);
-    if (offset < halfWidth) return portable::log(0.5 * height);
-    const double sigma = 2.0 * halfWidth / std::sqrt(2.0 * std::numbers::pi);
+RegionLogDensity::RegionLogDensity(double halfWidthIn) noexcept
+    : halfWidth(halfWidthIn), logPeak(portable::log(0.5 * (1.0 / (2.0 * halfWidthIn)))),
+      sigmaSquared((2.0 * halfWidthIn / std::sqrt(2.0 * std::numbers::pi)) * (2.0 * halfWidthIn / std::sqrt(2.0 * std::numbers::pi))) {}
+
+double RegionLogDensity::operator()(double offset) const noexcept {
+    if (offset < halfWidth) return logPeak;
     const double tail = offset - halfWidth;
     // ½ N(tail | 0, σ²) = ½ · height · exp(−tail²/2σ²), since the Gaussian's peak is `height`.
-    return portable::log(0.5 * height) - 0.5 * tail * tail / (sigma * sigma);
+    return logPeak - 0.5 * tail * tail / sigmaSquared;
 }
 
-double compassLogLikelihood(double particleHeading, double compassHeading, double width) noexcept {
+double regionLogDensity(double offset, double halfWidth) noexcept { return RegionLogDensity(halfWidth)(offset); }
+
+double compassLogLikelihood(double particleHeading, double compassHeading, const RegionLogDensity& density) noexcept {
     // The signed difference in [−π, π) without atan2 (this runs per particle and update).
     constexpr double kTwoPi = 2.0 * std::numbers::pi;
     const double d = compassHeading - particleHeading;
-    return regionLogDensity(std::abs(d - kTwoPi * std::floor((d + std::numbers::pi) / kTwoPi)), 0.5 * width);
+    return density(std::abs(d - kTwoPi * std::floor((d + std::numbers::pi) / kTwoPi)));
+}
+
+double compassLogLikelihood(double particleHeading, double compassHeading, double width) noexcept {
+    return compassLogLikelihood(particleHeading, compassHeading, RegionLogDensity(0.5 * width));
 }
 
 double activityLikelihood(Activity activity, NavSurfaceClass ground, double climbM, double kappaMatch) noexcept {

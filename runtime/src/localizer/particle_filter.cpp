@@ -278,7 +278,11 @@ void ParticleFilter::update(const FilterObservations& obs) {
     const double apCount = static_cast<double>(std::max<std::size_t>(1, m_wifi.apCount()));
     const bool useBle = m_config.useBle && !obs.ble.empty();
     const bool useGps = m_config.useGps && obs.gps.has_value();
+    // Per-update constants of the terms, worked out once rather than per particle.
     const double logMatch = portable::log(m_config.activityMatch), logMiss = portable::log(1.0 - m_config.activityMatch);
+    const RegionLogDensity compassDensity(0.5 * m_config.compassWidthRad);
+    const double logCloser = useDestination ? portable::log(m_config.destinationKappa) : 0.0;
+    const double logFarther = useDestination ? portable::log(1.0 - m_config.destinationKappa) : 0.0;
     m_logLikelihood.assign(n, 0.0);
     m_wifiRms.assign(n, 0.0);
     m_baroResidual.assign(n, 0.0);
@@ -287,7 +291,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
             const Particle& p = m_particles[i];
             double ll = 0.0;
             if (m_config.useCompass && obs.compassHeading)
-                ll += compassLogLikelihood(p.heading, *obs.compassHeading, m_config.compassWidthRad);
+                ll += compassLogLikelihood(p.heading, *obs.compassHeading, compassDensity);
             if (m_config.useActivity && obs.activity) {
                 const NavSurfaceClass ground = grid ? m_map.grid.surfaceClass(p.cell)
                                                     : static_cast<NavSurfaceClass>(m_map.mesh.triangles[p.cell].surfaceClass);
@@ -317,8 +321,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
             }
             if (useDestination) {
                 // (3.43): moving closer to the destination is κ_dest likely.
-                ll += destinationAt(p) < m_previousDestination[i] ? portable::log(m_config.destinationKappa)
-                                                                       : portable::log(1.0 - m_config.destinationKappa);
+                ll += destinationAt(p) < m_previousDestination[i] ? logCloser : logFarther;
             }
             m_logLikelihood[i] = ll;
         }

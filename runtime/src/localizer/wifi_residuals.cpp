@@ -28,6 +28,8 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
     m_strictlyAscending = std::adjacent_find(m_apIndex.begin(), m_apIndex.end(),
                                              [](std::uint32_t a, std::uint32_t b) { return a >= b; }) == m_apIndex.end() &&
                           m_apIndex.size() < static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max());
+    m_measured.resize(stride(), 0.0f);  // indexable at every slot of a row (computeRow)
+    if (m_noUnheardCost.empty()) m_noUnheardCost.assign(256, 0.0f);
     if (m_strictlyAscending) {
         m_slotOf.assign(view.accessPointCount, -1);
         for (std::size_t a = 0; a < m_apIndex.size(); ++a) m_slotOf[m_apIndex[a]] = static_cast<std::int16_t>(a);
@@ -73,13 +75,17 @@ void WifiResiduals::computeRow(std::uint32_t p, float* out) const noexcept {
         return;
     }
     // One pass over the point's stored values: each lands in its scan slot or, unheard, adds its
-    // cost. Both sums run in ascending stored order, as the merge below adds them.
+    // cost. Both sums run in ascending stored order, as the merge below adds them; what a value
+    // does not add is +0.0, which leaves either sum as it is (neither is ever −0). Without
+    // branches: a value not in the scan writes the last float of the row, written last below.
     const std::size_t aps = m_apIndex.size();
+    const std::size_t last = stride() - 1;
     const float absent = static_cast<float>(m_view.absentAt(p));
     for (std::size_t a = 0; a < aps; ++a) out[a] = m_measured[a] - absent;
     const std::uint32_t begin = m_view.pointStart[p];
     const std::uint32_t end = m_view.pointStart[p + 1];
     const std::size_t slots = m_slotOf.size();
+    const float* cost = m_unheard ? m_unheardCost.data() : m_noUnheardCost.data();
     double unheard = 0.0;
     double storedSum = 0.0;
     int storedCount = 0;
@@ -87,21 +93,19 @@ void WifiResiduals::computeRow(std::uint32_t p, float* out) const noexcept {
         const std::uint16_t ap = m_view.accessPoint[k];
         const std::int8_t value = m_view.rssi[k];
         const std::int16_t slot = ap < slots ? m_slotOf[ap] : std::int16_t{-1};
-        if (slot >= 0) {
-            const double predicted = value;
-            const float r = m_measured[static_cast<std::size_t>(slot)] - static_cast<float>(predicted);
-            out[slot] = r;
-            if (predicted >= m_levelMinPredicted) {
-                storedSum += static_cast<double>(r);
-                ++storedCount;
-            }
-        } else if (m_unheard) {
-            unheard += static_cast<double>(m_unheardCost[static_cast<std::size_t>(value + 128)]);
-        }
+        const bool heard = slot >= 0;
+        const std::size_t at = heard ? static_cast<std::size_t>(slot) : last;
+        const double predicted = value;
+        const float r = m_measured[at] - static_cast<float>(predicted);
+        out[at] = r;
+        const bool level = heard && predicted >= m_levelMinPredicted;
+        storedSum += level ? static_cast<double>(r) : 0.0;
+        storedCount += level ? 1 : 0;
+        unheard += heard ? 0.0 : static_cast<double>(cost[static_cast<std::size_t>(value + 128)]);
     }
     if (m_unheard) out[aps] = static_cast<float>(unheard);
     out[stride() - 2] = static_cast<float>(storedSum);
-    out[stride() - 1] = static_cast<float>(storedCount);
+    out[last] = static_cast<float>(storedCount);
 }
 
 void WifiResiduals::mergeRow(std::uint32_t p, float* out) const noexcept {

@@ -14,10 +14,21 @@ namespace libfloor::rt {
 // log R(x | µ, r_a) of (2.19)-(2.21): uniform within ±halfWidth of the mean, Gaussian tails of
 // σ = 2 r_a / √(2π) outside, continuous at the border. `offset` = |x − µ|.
 double regionLogDensity(double offset, double halfWidth) noexcept;
+// The same with the constants of one half width worked out once (the same bits): for a term
+// evaluated per particle.
+struct RegionLogDensity {
+    explicit RegionLogDensity(double halfWidth) noexcept;
+    double operator()(double offset) const noexcept;
+    double halfWidth;
+    double logPeak;       // log(height / 2)
+    double sigmaSquared;  // σ²
+};
 
 // eCompass: the particle's walking direction against the compass heading, (2.21) with the
 // full `width` (60° in the final system).
 double compassLogLikelihood(double particleHeading, double compassHeading, double width) noexcept;
+// With RegionLogDensity(width / 2) made once.
+double compassLogLikelihood(double particleHeading, double compassHeading, const RegionLogDensity& density) noexcept;
 
 // Activity against ground type ((2.80) as reconstructed, L2895-2906): κ_match when the detected
 // activity fits the ground the particle walked on (stairs going the right way up or down, or

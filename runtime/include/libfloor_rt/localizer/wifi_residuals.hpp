@@ -103,7 +103,7 @@ public:
 
     std::size_t workingSetBytes() const noexcept {
         return (m_apIndex.capacity() + m_stamp.capacity() + m_rowOf.capacity() + m_marked.capacity()) * 4 +
-               (m_measured.capacity() + m_rows.capacity() + m_unheardCost.capacity()) * sizeof(float) +
+               (m_measured.capacity() + m_rows.capacity() + m_unheardCost.capacity() + m_noUnheardCost.capacity()) * sizeof(float) +
                m_slotOf.capacity() * sizeof(std::int16_t);
     }
 
@@ -130,7 +130,8 @@ private:
     double m_unheardCostDbm = 0.0, m_unheardCostSigma = 0.0, m_unheardCostCap = 0.0;  // the model m_unheardCost is for
     double m_levelMinPredicted = -1000.0;
     std::vector<std::uint32_t> m_apIndex;  // the scan's APs, ascending
-    std::vector<float> m_measured;
+    std::vector<float> m_measured;         // per scan AP, then zeros up to the row's length
+    std::vector<float> m_noUnheardCost;    // 256 zeros: the costs while the unheard term is off
     bool m_strictlyAscending = false;
     std::vector<std::int16_t> m_slotOf;    // per access point of the view: its index in the scan, −1 when not in it
     std::vector<std::uint32_t> m_stamp;    // per point: scan number when marked (sized at the first markPoint)
