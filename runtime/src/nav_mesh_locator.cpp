@@ -20,6 +20,27 @@ Vec at(const NavMeshView& mesh, std::uint32_t vertex) { return {mesh.vertices[ve
 
 double orient(Vec a, Vec b, double x, double y) { return (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x); }
 
+// The location of (x, y) on a triangle from its doubled area orient(v0, v1, v2) and the
+// orientations of (x, y) against the edges (v1, v2) and (v2, v0): the numerators of the first two
+// barycentric weights. Shared by locationOn and moveOnMesh, which has them already.
+NavLocation locationFrom(const NavMeshView& mesh, std::uint32_t triangle, double x, double y, double area2, double sideBC,
+                         double sideCA) {
+    const NavTriangle& t = mesh.triangles[triangle];
+    NavLocation location;
+    location.triangle = triangle;
+    if (area2 == 0.0) {
+        location.barycentric[0] = 1.0;
+    } else {
+        location.barycentric[0] = sideBC / area2;
+        location.barycentric[1] = sideCA / area2;
+        location.barycentric[2] = 1.0 - location.barycentric[0] - location.barycentric[1];
+    }
+    double z = 0.0;
+    for (int i = 0; i < 3; ++i) z += location.barycentric[i] * mesh.vertices[t.v[i]].z;
+    location.position = {x, y, z};
+    return location;
+}
+
 // A visited mark per triangle that resets in O(1): one generation counter per thread.
 struct VisitMarks {
     std::vector<std::uint32_t> marks;
@@ -114,20 +135,7 @@ bool NavMeshLocator::contains(std::uint32_t triangle, double x, double y) const 
 NavLocation NavMeshLocator::locationOn(std::uint32_t triangle, double x, double y) const {
     const NavTriangle& t = m_mesh.triangles[triangle];
     const Vec a = at(m_mesh, t.v[0]), b = at(m_mesh, t.v[1]), c = at(m_mesh, t.v[2]);
-    const double area2 = orient(a, b, c.x, c.y);
-    NavLocation location;
-    location.triangle = triangle;
-    if (area2 == 0.0) {
-        location.barycentric[0] = 1.0;
-    } else {
-        location.barycentric[0] = orient(b, c, x, y) / area2;
-        location.barycentric[1] = orient(c, a, x, y) / area2;
-        location.barycentric[2] = 1.0 - location.barycentric[0] - location.barycentric[1];
-    }
-    double z = 0.0;
-    for (int i = 0; i < 3; ++i) z += location.barycentric[i] * m_mesh.vertices[t.v[i]].z;
-    location.position = {x, y, z};
-    return location;
+    return locationFrom(m_mesh, triangle, x, y, orient(a, b, c.x, c.y), orient(b, c, x, y), orient(c, a, x, y));
 }
 
 double NavMeshLocator::triangleDistance(std::uint32_t triangle, double x, double y) const {
@@ -200,41 +208,49 @@ std::optional<NavLocation> NavMeshLocator::locateNear(NavPosition position, std:
 MoveResult NavMeshLocator::moveOnMesh(NavPosition start, std::uint32_t startTriangle, double targetX, double targetY) const {
     MoveResult result;
     if (startTriangle >= m_mesh.triangles.size()) return result;
-    result.location = locationOn(startTriangle, start.x, start.y);
-    result.outcome = MoveOutcome::Blocked;
+    const auto blocked = [&] {
+        result.outcome = MoveOutcome::Blocked;
+        result.location = locationOn(startTriangle, start.x, start.y);
+        return result;
+    };
     std::uint32_t current = startTriangle;
     std::int32_t cameFrom = -1;
     // A straight line crosses each triangle at most once; the bound only guards against
     // cycling on degenerate input.
     for (std::size_t step = 0; step <= m_mesh.triangles.size(); ++step) {
-        if (contains(current, targetX, targetY)) {
+        // The target against each edge (v[i], v[(i+1)%3]): once for the inside test (contains),
+        // the location on the triangle (locationOn) and the choice of the exit edge.
+        const NavTriangle& t = m_mesh.triangles[current];
+        const Vec corner[3] = {at(m_mesh, t.v[0]), at(m_mesh, t.v[1]), at(m_mesh, t.v[2])};
+        double side[3];
+        for (int i = 0; i < 3; ++i) side[i] = orient(corner[i], corner[(i + 1) % 3], targetX, targetY);
+        const double area2 = orient(corner[0], corner[1], corner[2].x, corner[2].y);
+        const double slack = -kInsideTolerance * std::abs(area2);
+        if (side[0] >= slack && side[1] >= slack && side[2] >= slack) {
             result.outcome = MoveOutcome::Reached;
-            result.location = locationOn(current, targetX, targetY);
+            result.location = locationFrom(m_mesh, current, targetX, targetY, area2, side[1], side[2]);
             return result;
         }
         // Leave through the edge whose line the segment crosses first, among those with the
         // target on their outer side (never back through the edge we came in by).
-        const NavTriangle& t = m_mesh.triangles[current];
         int exitEdge = -1;
         double exitParameter = std::numeric_limits<double>::max();
         for (int i = 0; i < 3; ++i) {
             if (t.neighbour[i] == cameFrom && cameFrom >= 0) continue;
-            const Vec a = at(m_mesh, t.v[i]), b = at(m_mesh, t.v[(i + 1) % 3]);
-            const double side = orient(a, b, targetX, targetY);
-            if (side >= 0.0) continue;
-            const double startSide = orient(a, b, start.x, start.y);
-            const double denominator = startSide - side;
+            if (side[i] >= 0.0) continue;
+            const double startSide = orient(corner[i], corner[(i + 1) % 3], start.x, start.y);
+            const double denominator = startSide - side[i];
             const double parameter = denominator > 0.0 ? startSide / denominator : 0.0;
             if (parameter < exitParameter) {
                 exitParameter = parameter;
                 exitEdge = i;
             }
         }
-        if (exitEdge < 0 || t.neighbour[exitEdge] < 0) return result;
+        if (exitEdge < 0 || t.neighbour[exitEdge] < 0) return blocked();
         cameFrom = static_cast<std::int32_t>(current);
         current = static_cast<std::uint32_t>(t.neighbour[exitEdge]);
     }
-    return result;
+    return blocked();
 }
 
 }  // namespace libfloor::rt
