@@ -14,6 +14,7 @@
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +28,14 @@ namespace {
 
 using namespace libfloor::rt;
 using Clock = std::chrono::steady_clock;
+
+// CPU seconds of the whole process (every thread): what an update costs the phone's cores,
+// whatever else the machine runs.
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 long peakRssKiB() {
     rusage usage{};
@@ -56,6 +65,7 @@ WifiObservation scanAt(const LocalizerMap& map, const NavMeshLocator& locator, d
 
 struct Figures {
     double msPerUpdate = 0.0;
+    double cpuMsPerUpdate = 0.0;  // CPU time of every thread
     std::size_t bytes = 0;
     int wifiUpdates = 0;  // measured updates whose scan passed the quality gate and was weighed
 };
@@ -69,7 +79,7 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
     ParticleFilter filter(map, config);
     filter.initializeUniform();
     constexpr int kWarmUp = 5;
-    double seconds = 0.0;
+    double seconds = 0.0, cpuSeconds = 0.0;
     int wifiUpdates = 0;
     for (int k = 0; k < kWarmUp + updates; ++k) {
         FilterObservations o;
@@ -82,13 +92,15 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
         o.barometricAltitudeM = 0.0;
         o.wifi = scan;
         const auto t0 = Clock::now();
+        const double cpu0 = processCpuSeconds();
         filter.update(o);
         if (k >= kWarmUp) {
             seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+            cpuSeconds += processCpuSeconds() - cpu0;
             wifiUpdates += filter.lastReport().wifiUsed ? 1 : 0;
         }
     }
-    return {seconds * 1e3 / updates, filter.workingSetBytes(), wifiUpdates};
+    return {seconds * 1e3 / updates, cpuSeconds * 1e3 / updates, filter.workingSetBytes(), wifiUpdates};
 }
 
 }  // namespace
@@ -142,8 +154,9 @@ int main(int argc, char** argv) {
     }
     std::printf("hardware threads: %u; sizeof(Particle) = %zu B\n\n", hardware, sizeof(Particle));
     // The floor evidence (on by default) weighs every scan at every mesh vertex: its own column.
-    std::printf("%10s  %8s  %16s  %22s  %18s  %14s\n", "particles", "threads", "ms/update Wi-Fi", "Wi-Fi, no floor evidence",
-                "ms/update no Wi-Fi", "filter memory");
+    // Each column: wall-clock ms per update / CPU ms per update (every thread of the process).
+    std::printf("%10s  %8s  %20s  %26s  %20s  %14s\n", "particles", "threads", "Wi-Fi: wall / CPU ms", "no floor evidence: wall / CPU",
+                "no Wi-Fi: wall / CPU", "filter memory");
     std::vector<std::size_t> particleCounts{1000u, 5000u, 10000u};
     std::vector<unsigned> threadCounts{1u, hardware};
     if (onlyParticles > 0) {
@@ -160,9 +173,9 @@ int main(int argc, char** argv) {
                              wifi.wifiUpdates, withoutEvidence.wifiUpdates, updates);
                 return 1;
             }
-            std::printf("%10zu  %8u  %16.3f  %22.3f  %18.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate,
-                        withoutEvidence.msPerUpdate, none.msPerUpdate,
-                        static_cast<double>(wifi.bytes) / 1024.0);
+            std::printf("%10zu  %8u  %11.3f / %6.3f  %17.3f / %6.3f  %11.3f / %6.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate,
+                        wifi.cpuMsPerUpdate, withoutEvidence.msPerUpdate, withoutEvidence.cpuMsPerUpdate, none.msPerUpdate,
+                        none.cpuMsPerUpdate, static_cast<double>(wifi.bytes) / 1024.0);
             if (hardware == 1 && onlyParticles == 0) break;
         }
     }
