@@ -73,15 +73,47 @@ MotionInput sampledInput(const MotionInput& input, const LocalizerConfig& config
 
 }  // namespace
 
+MeshMoveDraws drawMeshMove(const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    // predictOnMesh's draws in its order: sampledInput, walkStepScale, stepLengthOf, headingBase,
+    // the heading noise; each under the condition it is drawn under there.
+    MeshMoveDraws draws;
+    draws.step = sampledInput(input, config, random).step;
+    if (draws.step && !(config.stepScaleWalk <= 0.0)) draws.stepScaleWalk = random.normal();
+    draws.stepLength = random.normal();
+    if (input.absoluteHeading) draws.headingBiasWalk = random.normal();
+    draws.heading = random.normal();
+    return draws;
+}
+
 bool predictOnMesh(Particle& particle, const MotionInput& input, const LocalizerConfig& config,
                    const NavMeshLocator& locator, const LocalizerMap& map, RandomStream& random) noexcept {
-    const MotionInput in = sampledInput(input, config, random);
+    const MeshMoveDraws draws = drawMeshMove(input, config, random);
+    return predictOnMesh(particle, input, config, locator, map, draws, random);
+}
+
+bool predictOnMesh(Particle& particle, const MotionInput& input, const LocalizerConfig& config, const NavMeshLocator& locator,
+                   const LocalizerMap& map, const MeshMoveDraws& draws, RandomStream& random) noexcept {
+    MotionInput in = input;
+    in.step = draws.step;
     const NavTriangle& triangle = map.mesh.triangles[particle.cell];
-    walkStepScale(particle, in, config, random);
-    const double d = stepLengthOf(particle, in, static_cast<NavSurfaceClass>(triangle.surfaceClass), config, random);
+    // walkStepScale, stepLengthOf and headingBase on the drawn normals.
+    if (in.step && !(config.stepScaleWalk <= 0.0))
+        particle.stepScale = static_cast<float>(
+            std::clamp(particle.stepScale + config.stepScaleWalk * draws.stepScaleWalk, config.stepScaleMin, config.stepScaleMax));
+    const auto ground = static_cast<NavSurfaceClass>(triangle.surfaceClass);
+    double mean = 0.0, sigma = 0.0;
+    stepLengthFor(in, ground, config, mean, sigma);
+    if (in.step && ground != NavSurfaceClass::Stair) mean *= particle.stepScale;  // a tread is a tread
+    const double d = mean + sigma * draws.stepLength;
     const float biasBefore = particle.headingBias;
-    const double base = headingBase(particle, in, config, random);
-    double heading = wrapHeading(base + headingNoise(in, config) * random.normal());
+    double base = 0.0;
+    if (!in.absoluteHeading) {
+        base = particle.heading + in.headingChange;
+    } else {
+        particle.headingBias = static_cast<float>(wrapHeading(particle.headingBias + config.headingBiasWalkRad * draws.headingBiasWalk));
+        base = *in.absoluteHeading + particle.headingBias;
+    }
+    double heading = wrapHeading(base + headingNoise(in, config) * draws.heading);
     for (int attempt = 0;; ++attempt) {
         double sine = 0.0, cosine = 0.0;
         portable::sincos(heading, sine, cosine);  // the same bits as cos and sin apart
@@ -100,7 +132,6 @@ bool predictOnMesh(Particle& particle, const MotionInput& input, const Localizer
         }
         // Only on stairs: on level ground a blocked move is the evidence that sorts out wrong
         // headings (retrying everywhere doubled the median error of unknown starts).
-        const auto ground = static_cast<NavSurfaceClass>(triangle.surfaceClass);
         if (attempt >= config.blockedRetries || (ground != NavSurfaceClass::Stair && ground != NavSurfaceClass::Landing)) {
             particle.headingBias = biasBefore;  // "unchanged" (the caller may keep it)
             return false;

@@ -243,16 +243,36 @@ void ParticleFilter::update(const FilterObservations& obs) {
     m_blocked.assign(n, 0);
     m_rode.assign(n, 0);
     const bool elevators = climb && !grid && !m_elevators.stops.empty();
+    const auto afterMove = [&](std::size_t i, bool moved, RandomStream& random) {
+        Particle& p = m_particles[i];
+        m_blocked[i] = moved ? 0 : 1;
+        if (elevators && rideElevator(p, p.zAnchor + *climb, m_config.elevatorMarginM, m_elevators, m_map, random)) {
+            m_rode[i] = 1;
+            m_blocked[i] = 0;
+        }
+    };
     m_runner.run(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            RandomStream random(m_config.seed, m_update, i);
-            Particle& p = m_particles[i];
-            const bool moved = grid ? predictOnGrid(p, obs.motion, motionConfig, m_map, random)
-                                    : predictOnMesh(p, obs.motion, motionConfig, m_locator, m_map, random);
-            m_blocked[i] = moved ? 0 : 1;
-            if (elevators && rideElevator(p, p.zAnchor + *climb, m_config.elevatorMarginM, m_elevators, m_map, random)) {
-                m_rode[i] = 1;
-                m_blocked[i] = 0;
+        if (grid) {
+            for (std::size_t i = begin; i < end; ++i) {
+                RandomStream random(m_config.seed, m_update, i);
+                afterMove(i, predictOnGrid(m_particles[i], obs.motion, motionConfig, m_map, random), random);
+            }
+            return;
+        }
+        // A block's draws first, then its moves (MeshMoveDraws): each particle's own stream, in
+        // the same order as drawing and moving one particle at a time.
+        constexpr std::size_t kBlock = 32;
+        std::optional<RandomStream> streams[kBlock];
+        MeshMoveDraws draws[kBlock];
+        for (std::size_t first = begin; first < end; first += kBlock) {
+            const std::size_t count = std::min(kBlock, end - first);
+            for (std::size_t j = 0; j < count; ++j) {
+                streams[j].emplace(m_config.seed, m_update, first + j);
+                draws[j] = drawMeshMove(obs.motion, motionConfig, *streams[j]);
+            }
+            for (std::size_t j = 0; j < count; ++j) {
+                const bool moved = predictOnMesh(m_particles[first + j], obs.motion, motionConfig, m_locator, m_map, draws[j], *streams[j]);
+                afterMove(first + j, moved, *streams[j]);
             }
         }
     });

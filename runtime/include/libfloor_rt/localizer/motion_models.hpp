@@ -54,6 +54,24 @@ void stepLengthFor(const MotionInput& input, NavSurfaceClass ground, const Local
 bool predictOnMesh(Particle& particle, const MotionInput& input, const LocalizerConfig& config,
                    const NavMeshLocator& locator, const LocalizerMap& map, RandomStream& random) noexcept;
 
+// The draws predictOnMesh starts with, in its order: whether the particle takes the step
+// (probabilistic steps), then the normals of the gait's walk, the step length, the heading bias's
+// walk (with an absolute heading) and the heading noise. Only the retries of a blocked move on
+// stairs draw more, afterwards. Drawn for a block of particles first and moved after, the
+// elementary functions of neighbouring particles overlap in the processor instead of one
+// waiting for the other; the same draws from the same stream, so the same particles.
+struct MeshMoveDraws {
+    bool step = false;
+    double stepScaleWalk = 0.0;    // drawn when step and stepScaleWalk > 0
+    double stepLength = 0.0;
+    double headingBiasWalk = 0.0;  // drawn with an absolute heading
+    double heading = 0.0;
+};
+MeshMoveDraws drawMeshMove(const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept;
+// predictOnMesh on draws drawMeshMove took from `random`, which then continues the stream.
+bool predictOnMesh(Particle& particle, const MotionInput& input, const LocalizerConfig& config, const NavMeshLocator& locator,
+                   const LocalizerMap& map, const MeshMoveDraws& draws, RandomStream& random) noexcept;
+
 bool predictOnGrid(Particle& particle, const MotionInput& input, const LocalizerConfig& config, const LocalizerMap& map,
                    RandomStream& random) noexcept;
 
