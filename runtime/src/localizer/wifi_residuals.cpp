@@ -2,9 +2,24 @@
 #include <libfloor_rt/localizer/wifi_residuals.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace libfloor::rt {
+
+namespace {
+
+// v when keep, else +0.0, without a branch (a mask on the bits: NaN and infinities stay as they are).
+double keepIf(double v, bool keep) noexcept {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    bits &= ~static_cast<std::uint64_t>(0) * static_cast<std::uint64_t>(keep);
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
+}  // namespace
 
 void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation& observation, const WifiLikelihoodModel& model,
                           const ScanLevel& level) {
@@ -15,6 +30,10 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
                     m_unheardCostSigma != model.sigmaDb || m_unheardCostCap != model.outlierCap))
         fillUnheardCosts();
     m_unheard = unheard;
+    // A point stores at most accessPointCount values (the bundle reader checks it): when that many
+    // of the largest cost stay below 2^53 units, the costs' sum is exact in any order.
+    m_unheardExact = unheard && std::isfinite(m_unheardCostMax) && std::isfinite(m_unheardCostQuantum) &&
+                     static_cast<double>(view.accessPointCount) * m_unheardCostMax < std::ldexp(m_unheardCostQuantum, 53);
     m_levelMinPredicted = level.minPredictedDbm;
     m_apIndex.clear();
     m_measured.clear();
@@ -27,12 +46,20 @@ void WifiResiduals::begin(const WifiPredictionView& view, const WifiObservation&
     // values; only when the scan's APs strictly ascend (otherwise rows take the merge).
     m_strictlyAscending = std::adjacent_find(m_apIndex.begin(), m_apIndex.end(),
                                              [](std::uint32_t a, std::uint32_t b) { return a >= b; }) == m_apIndex.end() &&
-                          m_apIndex.size() < static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max());
+                          m_apIndex.size() + 3 < static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max());
     m_measured.resize(stride(), 0.0f);  // indexable at every slot of a row (computeRow)
     if (m_noUnheardCost.empty()) m_noUnheardCost.assign(256, 0.0f);
     if (m_strictlyAscending) {
-        m_slotOf.assign(view.accessPointCount, -1);
+        m_slotOf.assign(view.accessPointCount, static_cast<std::int16_t>(stride() - 1));
         for (std::size_t a = 0; a < m_apIndex.size(); ++a) m_slotOf[m_apIndex[a]] = static_cast<std::int16_t>(a);
+    }
+    // The smallest whole dBm the level estimate counts (predictions are whole dBm); 128: none.
+    m_levelMinValue = 128;
+    for (int v = -128; v < 128; ++v) {
+        if (static_cast<double>(v) >= m_levelMinPredicted) {
+            m_levelMinValue = v;
+            break;
+        }
     }
     if (++m_scan == 0) {  // wrapped: stamps of 0 must never look current
         std::fill(m_stamp.begin(), m_stamp.end(), 0);
@@ -52,6 +79,18 @@ void WifiResiduals::fillUnheardCosts() {
         const double excess = static_cast<double>(v) - m_model.unheardDbm;
         if (excess > 0.0) m_unheardCost[static_cast<std::size_t>(v + 128)] = static_cast<float>(std::min(excess * excess * scale, cap));
     }
+    // Every cost is a whole multiple of the smallest unit in the last place among them (a float's
+    // ulp is a power of two), and so is every partial sum of costs: such sums are exact in a
+    // double while below 2^53 units. begin() checks that bound for a point's most values.
+    m_unheardCostMax = 0.0;
+    m_unheardCostQuantum = std::numeric_limits<double>::infinity();
+    for (const float c : m_unheardCost) {
+        if (!(c > 0.0f)) continue;
+        int exponent = 0;
+        std::frexp(c, &exponent);  // c = m · 2^exponent, 0.5 ≤ m < 1: its ulp is 2^(exponent − 24), at least 2^−149
+        m_unheardCostQuantum = std::min(m_unheardCostQuantum, std::ldexp(1.0, std::max(exponent - 24, -149)));
+        m_unheardCostMax = std::max(m_unheardCostMax, static_cast<double>(c));
+    }
 }
 
 void WifiResiduals::markPoint(std::uint32_t point) {
@@ -70,14 +109,19 @@ void WifiResiduals::markPoint(std::uint32_t point) {
 void WifiResiduals::fillRow(std::size_t i) noexcept { computeRow(m_marked[i], m_rows.data() + i * stride()); }
 
 void WifiResiduals::computeRow(std::uint32_t p, float* out) const noexcept {
-    if (!m_strictlyAscending) {
+    constexpr std::size_t kFlags = 256;
+    if (!m_strictlyAscending || stride() > kFlags) {
         mergeRow(p, out);
         return;
     }
-    // One pass over the point's stored values: each lands in its scan slot or, unheard, adds its
-    // cost. Both sums run in ascending stored order, as the merge below adds them; what a value
-    // does not add is +0.0, which leaves either sum as it is (neither is ever −0). Without
-    // branches: a value not in the scan writes the last float of the row, written last below.
+    // One pass over the point's stored values: each lands in its scan slot (a value not in the
+    // scan writes the last float of the row, written last below) or, unheard, adds its cost; then
+    // the sum of the residuals the level estimate uses, over the slots. Both sums add what the
+    // merge below adds, in its order: the scan's slots ascend with the access points, so the
+    // stored residuals come in slot order; the costs either in stored order or, where every
+    // order gives the exact sum (m_unheardExact), in four interleaved partial sums. What a value
+    // does not add is +0.0 (keepIf), which leaves a sum as it is (none is ever −0). No branches
+    // per value: whether it is in the scan is unpredictable.
     const std::size_t aps = m_apIndex.size();
     const std::size_t last = stride() - 1;
     const float absent = static_cast<float>(m_view.absentAt(p));
@@ -85,23 +129,39 @@ void WifiResiduals::computeRow(std::uint32_t p, float* out) const noexcept {
     const std::uint32_t begin = m_view.pointStart[p];
     const std::uint32_t end = m_view.pointStart[p + 1];
     const std::size_t slots = m_slotOf.size();
+    const std::int16_t* slotOf = m_slotOf.data();
+    const float* measured = m_measured.data();
     const float* cost = m_unheard ? m_unheardCost.data() : m_noUnheardCost.data();
-    double unheard = 0.0;
-    double storedSum = 0.0;
-    int storedCount = 0;
-    for (std::uint32_t k = begin; k < end; ++k) {
+    const int levelMin = m_levelMinValue;
+    std::uint8_t counted[kFlags];  // per slot: the residual counts towards the level estimate
+    std::fill_n(counted, stride(), std::uint8_t{0});
+    const auto place = [&](std::uint32_t k) noexcept {
         const std::uint16_t ap = m_view.accessPoint[k];
         const std::int8_t value = m_view.rssi[k];
-        const std::int16_t slot = ap < slots ? m_slotOf[ap] : std::int16_t{-1};
-        const bool heard = slot >= 0;
-        const std::size_t at = heard ? static_cast<std::size_t>(slot) : last;
-        const double predicted = value;
-        const float r = m_measured[at] - static_cast<float>(predicted);
-        out[at] = r;
-        const bool level = heard && predicted >= m_levelMinPredicted;
-        storedSum += level ? static_cast<double>(r) : 0.0;
-        storedCount += level ? 1 : 0;
-        unheard += heard ? 0.0 : static_cast<double>(cost[static_cast<std::size_t>(value + 128)]);
+        const std::size_t at = ap < slots ? static_cast<std::size_t>(slotOf[ap]) : last;
+        out[at] = measured[at] - static_cast<float>(value);
+        const bool notHeard = at == last;
+        counted[at] = static_cast<std::uint8_t>(static_cast<unsigned>(!notHeard) & static_cast<unsigned>(value >= levelMin));
+        return keepIf(static_cast<double>(cost[static_cast<std::size_t>(value + 128)]), notHeard);
+    };
+    double unheard = 0.0;
+    std::uint32_t k = begin;
+    if (m_unheardExact) {
+        double u1 = 0.0, u2 = 0.0, u3 = 0.0;
+        for (; k + 4 <= end; k += 4) {
+            unheard += place(k);
+            u1 += place(k + 1);
+            u2 += place(k + 2);
+            u3 += place(k + 3);
+        }
+        unheard = (unheard + u1) + (u2 + u3);
+    }
+    for (; k < end; ++k) unheard += place(k);
+    double storedSum = 0.0;
+    int storedCount = 0;
+    for (std::size_t a = 0; a < aps; ++a) {
+        storedSum += keepIf(static_cast<double>(out[a]), counted[a] != 0);
+        storedCount += counted[a];
     }
     if (m_unheard) out[aps] = static_cast<float>(unheard);
     out[stride() - 2] = static_cast<float>(storedSum);

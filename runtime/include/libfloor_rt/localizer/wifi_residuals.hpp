@@ -128,12 +128,16 @@ private:
     // What an unheard AP predicted at v dBm costs, indexed v + 128 (predictions are whole dBm).
     std::vector<float> m_unheardCost;
     double m_unheardCostDbm = 0.0, m_unheardCostSigma = 0.0, m_unheardCostCap = 0.0;  // the model m_unheardCost is for
+    double m_unheardCostMax = 0.0;       // the largest cost
+    double m_unheardCostQuantum = 0.0;   // the smallest ulp of a nonzero cost
+    bool m_unheardExact = false;         // a point's costs sum exactly in a double in any order
     double m_levelMinPredicted = -1000.0;
     std::vector<std::uint32_t> m_apIndex;  // the scan's APs, ascending
     std::vector<float> m_measured;         // per scan AP, then zeros up to the row's length
     std::vector<float> m_noUnheardCost;    // 256 zeros: the costs while the unheard term is off
     bool m_strictlyAscending = false;
-    std::vector<std::int16_t> m_slotOf;    // per access point of the view: its index in the scan, −1 when not in it
+    std::vector<std::int16_t> m_slotOf;    // per access point of the view: its index in the scan, else the row's last float
+    int m_levelMinValue = 128;             // the smallest int8 prediction ≥ m_levelMinPredicted
     std::vector<std::uint32_t> m_stamp;    // per point: scan number when marked (sized at the first markPoint)
     std::vector<std::uint32_t> m_rowOf;    // per point
     std::vector<std::uint32_t> m_marked;
