@@ -7,7 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <span>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -79,6 +83,139 @@ struct OnePoint {
         return r;
     }
 };
+
+// The residual rows bit for bit as the merge of a point's stored values with the scan's APs
+// makes them (WifiResiduals fills them in one pass over the stored values, and sums the unheard
+// costs in four partial sums where every order is exact): on random points, scans and models.
+struct MergedRow {
+    std::vector<float> residual;
+    float unheard = 0.0f;
+    float storedSum = 0.0f;
+    float storedCount = 0.0f;
+};
+
+MergedRow mergedRow(const WifiPredictionView& view, std::uint32_t p, const WifiObservation& scan, const WifiLikelihoodModel& model,
+                    const ScanLevel& level) {
+    std::vector<std::uint32_t> aps;
+    std::vector<float> measured;
+    for (const ApReading& r : scan.readings) {
+        if (r.apIndex >= view.accessPointCount) continue;
+        aps.push_back(r.apIndex);
+        measured.push_back(static_cast<float>(r.rssi - level.offsetDb));
+    }
+    const bool unheardOn = model.unheardDbm > static_cast<double>(view.threshold);
+    const double scale = 0.5 / (model.sigmaDb * model.sigmaDb);
+    const double cap = model.outlierCap > 0.0 ? model.outlierCap : std::numeric_limits<double>::infinity();
+    const auto cost = [&](std::int8_t v) {
+        const double excess = static_cast<double>(v) - model.unheardDbm;
+        return excess > 0.0 ? static_cast<float>(std::min(excess * excess * scale, cap)) : 0.0f;
+    };
+    MergedRow out;
+    out.residual.resize(aps.size());
+    double unheard = 0.0, storedSum = 0.0;
+    int storedCount = 0;
+    std::uint32_t k = view.pointStart[p];
+    const std::uint32_t end = view.pointStart[p + 1];
+    for (std::size_t a = 0; a < aps.size(); ++a) {
+        while (k < end && view.accessPoint[k] < aps[a]) {
+            if (unheardOn) unheard += static_cast<double>(cost(view.rssi[k]));
+            ++k;
+        }
+        const bool stored = k < end && view.accessPoint[k] == aps[a];
+        const double predicted = stored ? view.rssi[k] : view.absentAt(p);
+        if (stored) ++k;
+        out.residual[a] = measured[a] - static_cast<float>(predicted);
+        if (stored && predicted >= level.minPredictedDbm) {
+            storedSum += static_cast<double>(out.residual[a]);
+            ++storedCount;
+        }
+    }
+    for (; unheardOn && k < end; ++k) unheard += static_cast<double>(cost(view.rssi[k]));
+    out.unheard = unheardOn ? static_cast<float>(unheard) : 0.0f;
+    out.storedSum = static_cast<float>(storedSum);
+    out.storedCount = static_cast<float>(storedCount);
+    return out;
+}
+
+TEST(WifiResiduals, RowsAreTheMergeOfStoredValuesAndScanBitForBit) {
+    std::uint64_t state = 12345;
+    const auto next = [&] {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    };
+    const auto uniform = [&] { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); };
+    constexpr std::uint32_t kPoints = 400, kAps = 150;
+    std::vector<std::uint32_t> start{0};
+    std::vector<std::uint16_t> ap;
+    std::vector<std::int8_t> rssi, absent;
+    for (std::uint32_t p = 0; p < kPoints; ++p) {
+        const double share = uniform();  // from almost nothing stored to almost everything
+        int weakest = -20;
+        for (std::uint32_t a = 0; a < kAps; ++a) {
+            if (uniform() >= share) continue;
+            const int v = -100 + static_cast<int>(uniform() * 80.0);
+            ap.push_back(static_cast<std::uint16_t>(a));
+            rssi.push_back(static_cast<std::int8_t>(v));
+            weakest = std::min(weakest, v);
+        }
+        start.push_back(static_cast<std::uint32_t>(rssi.size()));
+        absent.push_back(static_cast<std::int8_t>(-100 + static_cast<int>(uniform() * (weakest + 100))));
+    }
+    WifiPredictionView view;
+    view.threshold = -100;
+    view.pointCount = kPoints;
+    view.accessPointCount = kAps;
+    view.pointStart = start;
+    view.accessPoint = ap;
+    view.rssi = rssi;
+    view.absent = absent;
+
+    const std::vector<WifiLikelihoodModel> models = {
+        {10.0, 0.0, 0.0, -70.0, 0.0},      // the defaults: unheard costs, summed exactly in any order
+        {7.3, 4.0, 8.0, -72.37, 0.0},      // capped, a non-integer unheard level
+        {10.0, 0.0, 0.0, -70.0000001, 4.0},  // costs down to 1e-14: partial sums no longer exact
+        {10.0, 0.0, 0.0, -200.0, 9.0},     // no unheard term
+    };
+    const std::vector<ScanLevel> levels = {{0.0, -1000.0}, {3.7, -80.5}, {-2.25, -60.0}};
+    int compared = 0;
+    for (int s = 0; s < 12; ++s) {
+        WifiObservation scan;
+        for (std::uint32_t a = 0; a < kAps + 3; ++a)  // a few APs beyond the predictions
+            if (uniform() < 0.25) scan.readings.push_back({a, -95.0 + 65.0 * uniform(), 1});
+        if (s == 11 && scan.readings.size() > 2) scan.readings.insert(scan.readings.begin() + 2, scan.readings[1]);  // a repeated AP
+        for (const WifiLikelihoodModel& model : models) {
+            for (const ScanLevel& level : levels) {
+                WifiResiduals rows;
+                rows.begin(view, scan, model, level);
+                for (std::uint32_t p = 0; p < kPoints; ++p) rows.markPoint(p);
+                for (std::size_t i = 0; i < rows.markedCount(); ++i) rows.fillRow(i);
+                std::vector<float> scratch(rows.rowSize());
+                for (std::uint32_t p = 0; p < kPoints; ++p) {
+                    const MergedRow expected = mergedRow(view, p, scan, model, level);
+                    const std::span<const float> row = rows.row(p);
+                    ASSERT_EQ(row.size(), expected.residual.size());
+                    for (std::size_t a = 0; a < row.size(); ++a)
+                        ASSERT_EQ(std::bit_cast<std::uint32_t>(row[a]), std::bit_cast<std::uint32_t>(expected.residual[a]))
+                            << "scan " << s << ", point " << p << ", AP slot " << a;
+                    ASSERT_EQ(std::bit_cast<std::uint32_t>(rows.unheardPenalty(p)), std::bit_cast<std::uint32_t>(expected.unheard))
+                        << "scan " << s << ", point " << p;
+                    const double mean = rows.meanPredictedResidual(p);
+                    const double expectedMean = expected.storedCount > 0.0f ? expected.storedSum / expected.storedCount
+                                                                            : std::numeric_limits<double>::quiet_NaN();
+                    ASSERT_EQ(std::isnan(mean), std::isnan(expectedMean));
+                    if (!std::isnan(mean)) ASSERT_EQ(std::bit_cast<std::uint64_t>(mean), std::bit_cast<std::uint64_t>(expectedMean));
+                    double squared = 0.0;
+                    const double kept = rows.logLikelihood(p, model, squared);
+                    ASSERT_EQ(std::bit_cast<std::uint64_t>(rows.pointLogLikelihood(p, model, scratch)), std::bit_cast<std::uint64_t>(kept));
+                    ++compared;
+                }
+            }
+        }
+    }
+    EXPECT_EQ(compared, 12 * 4 * 3 * static_cast<int>(kPoints));
+}
 
 TEST(WifiResiduals, TakesTheOffsetOutAndAveragesOverThePredictedAccessPointsOnly) {
     const OnePoint p;
