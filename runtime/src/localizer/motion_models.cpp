@@ -27,12 +27,18 @@ void stepLengthFor(const MotionInput& input, NavSurfaceClass ground, const Local
 
 namespace {
 
-double stepLengthOf(const Particle& particle, const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config,
-                    RandomStream& random) noexcept {
+// The step length on the normal draw `normal`.
+double stepLengthFrom(const Particle& particle, const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config,
+                      double normal) noexcept {
     double mean = 0.0, sigma = 0.0;
     stepLengthFor(input, ground, config, mean, sigma);
     if (input.step && ground != NavSurfaceClass::Stair) mean *= particle.stepScale;  // a tread is a tread
-    return mean + sigma * random.normal();
+    return mean + sigma * normal;
+}
+
+double stepLengthOf(const Particle& particle, const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config,
+                    RandomStream& random) noexcept {
+    return stepLengthFrom(particle, input, ground, config, random.normal());
 }
 
 }  // namespace
@@ -47,10 +53,16 @@ namespace {
 
 // Where the particle's heading goes this update before noise: the rotation vector's direction
 // plus its bias (which first wanders a little), or the previous heading turned by the gyroscope.
-double headingBase(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+// With an absolute heading on the bias walk's normal draw `normal` (not drawn otherwise).
+double headingBaseFrom(Particle& particle, const MotionInput& input, const LocalizerConfig& config, double normal) noexcept {
     if (!input.absoluteHeading) return particle.heading + input.headingChange;
-    particle.headingBias = static_cast<float>(wrapHeading(particle.headingBias + config.headingBiasWalkRad * random.normal()));
+    particle.headingBias = static_cast<float>(wrapHeading(particle.headingBias + config.headingBiasWalkRad * normal));
     return *input.absoluteHeading + particle.headingBias;
+}
+
+double headingBase(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    if (!input.absoluteHeading) return headingBaseFrom(particle, input, config, 0.0);
+    return headingBaseFrom(particle, input, config, random.normal());
 }
 
 double headingNoise(const MotionInput& input, const LocalizerConfig& config) noexcept {
@@ -58,10 +70,17 @@ double headingNoise(const MotionInput& input, const LocalizerConfig& config) noe
 }
 
 // The gait wanders slowly too; only steps inform it.
-void walkStepScale(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
-    if (!input.step || config.stepScaleWalk <= 0.0) return;
+bool walksStepScale(const MotionInput& input, const LocalizerConfig& config) noexcept {
+    return input.step && !(config.stepScaleWalk <= 0.0);
+}
+
+void walkStepScaleBy(Particle& particle, const LocalizerConfig& config, double normal) noexcept {
     particle.stepScale = static_cast<float>(
-        std::clamp(particle.stepScale + config.stepScaleWalk * random.normal(), config.stepScaleMin, config.stepScaleMax));
+        std::clamp(particle.stepScale + config.stepScaleWalk * normal, config.stepScaleMin, config.stepScaleMax));
+}
+
+void walkStepScale(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    if (walksStepScale(input, config)) walkStepScaleBy(particle, config, random.normal());
 }
 
 // Probabilistic step detection (L9068): only a share `strength` of the particles takes the step.
@@ -78,7 +97,9 @@ MeshMoveDraws drawMeshMove(const MotionInput& input, const LocalizerConfig& conf
     // the heading noise; each under the condition it is drawn under there.
     MeshMoveDraws draws;
     draws.step = sampledInput(input, config, random).step;
-    if (draws.step && !(config.stepScaleWalk <= 0.0)) draws.stepScaleWalk = random.normal();
+    MotionInput sampled = input;
+    sampled.step = draws.step;
+    if (walksStepScale(sampled, config)) draws.stepScaleWalk = random.normal();
     draws.stepLength = random.normal();
     if (input.absoluteHeading) draws.headingBiasWalk = random.normal();
     draws.heading = random.normal();
@@ -97,22 +118,11 @@ bool predictOnMesh(Particle& particle, const MotionInput& input, const Localizer
     in.step = draws.step;
     const NavTriangle& triangle = map.mesh.triangles[particle.cell];
     // walkStepScale, stepLengthOf and headingBase on the drawn normals.
-    if (in.step && !(config.stepScaleWalk <= 0.0))
-        particle.stepScale = static_cast<float>(
-            std::clamp(particle.stepScale + config.stepScaleWalk * draws.stepScaleWalk, config.stepScaleMin, config.stepScaleMax));
+    if (walksStepScale(in, config)) walkStepScaleBy(particle, config, draws.stepScaleWalk);
     const auto ground = static_cast<NavSurfaceClass>(triangle.surfaceClass);
-    double mean = 0.0, sigma = 0.0;
-    stepLengthFor(in, ground, config, mean, sigma);
-    if (in.step && ground != NavSurfaceClass::Stair) mean *= particle.stepScale;  // a tread is a tread
-    const double d = mean + sigma * draws.stepLength;
+    const double d = stepLengthFrom(particle, in, ground, config, draws.stepLength);
     const float biasBefore = particle.headingBias;
-    double base = 0.0;
-    if (!in.absoluteHeading) {
-        base = particle.heading + in.headingChange;
-    } else {
-        particle.headingBias = static_cast<float>(wrapHeading(particle.headingBias + config.headingBiasWalkRad * draws.headingBiasWalk));
-        base = *in.absoluteHeading + particle.headingBias;
-    }
+    const double base = headingBaseFrom(particle, in, config, draws.headingBiasWalk);
     double heading = wrapHeading(base + headingNoise(in, config) * draws.heading);
     for (int attempt = 0;; ++attempt) {
         double sine = 0.0, cosine = 0.0;
