@@ -9,10 +9,12 @@
 #include <libfloor/generate/building_generator.hpp>
 
 #include <libfloor_rt/localizer/localizer_map.hpp>
+#include <libfloor_rt/localizer/observation_likelihoods.hpp>
 #include <libfloor_rt/localizer/particle_filter.hpp>
 #include <libfloor_rt/map_bundle.hpp>
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,6 +28,14 @@ namespace {
 
 using namespace libfloor::rt;
 using Clock = std::chrono::steady_clock;
+
+// CPU seconds of the whole process (every thread): what an update costs the phone's cores,
+// whatever else the machine runs.
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 long peakRssKiB() {
     rusage usage{};
@@ -55,7 +65,9 @@ WifiObservation scanAt(const LocalizerMap& map, const NavMeshLocator& locator, d
 
 struct Figures {
     double msPerUpdate = 0.0;
+    double cpuMsPerUpdate = 0.0;  // CPU time of every thread
     std::size_t bytes = 0;
+    int wifiUpdates = 0;  // measured updates whose scan passed the quality gate and was weighed
 };
 
 Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_t particles, unsigned threads, int updates,
@@ -67,7 +79,8 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
     ParticleFilter filter(map, config);
     filter.initializeUniform();
     constexpr int kWarmUp = 5;
-    double seconds = 0.0;
+    double seconds = 0.0, cpuSeconds = 0.0;
+    int wifiUpdates = 0;
     for (int k = 0; k < kWarmUp + updates; ++k) {
         FilterObservations o;
         o.tMs = 550 * (k + 1);
@@ -79,10 +92,15 @@ Figures measure(const LocalizerMap& map, const WifiObservation* scan, std::size_
         o.barometricAltitudeM = 0.0;
         o.wifi = scan;
         const auto t0 = Clock::now();
+        const double cpu0 = processCpuSeconds();
         filter.update(o);
-        if (k >= kWarmUp) seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (k >= kWarmUp) {
+            seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+            cpuSeconds += processCpuSeconds() - cpu0;
+            wifiUpdates += filter.lastReport().wifiUsed ? 1 : 0;
+        }
     }
-    return {seconds * 1e3 / updates, filter.workingSetBytes()};
+    return {seconds * 1e3 / updates, cpuSeconds * 1e3 / updates, filter.workingSetBytes(), wifiUpdates};
 }
 
 }  // namespace
@@ -104,7 +122,7 @@ int main(int argc, char** argv) {
     generator.floors = 3;
     generator.width = 80.0;
     generator.depth = 60.0;
-    generator.accessPoints = 45;
+    generator.accessPoints = 90;
     const auto t0 = Clock::now();
     const libfloor::MapBuildResult built = libfloor::buildMapBundle(libfloor::generateBuilding(generator));
     if (!built.ok) {
@@ -124,12 +142,21 @@ int main(int argc, char** argv) {
     std::printf("building: generated, %d floors %.0f x %.0f m, %zu APs, mesh %zu triangles / %zu vertices (built in %.1f s)\n",
                 generator.floors, generator.width, generator.depth, map.accessPointBssids.size(), map.mesh.triangles.size(),
                 map.mesh.vertices.size(), std::chrono::duration<double>(Clock::now() - t0).count());
-    std::printf("scan: %zu visible APs; every update is a step with a turn, compass, activity, barometer%s\n",
-                scan.readings.size(), scan.readings.empty() ? " (no scan: the point is off the mesh)" : " and this scan");
+    const LocalizerConfig defaults;
+    const double quality = wifiQuality(scan, defaults.wifiQualityMinDbm, defaults.wifiQualityMaxDbm);
+    std::printf("scan: %zu visible APs, quality %.2f (the filter weighs scans from %.2f); every update is a step with a turn,"
+                " compass, activity, barometer and this scan\n",
+                scan.readings.size(), quality, defaults.wifiQualityCutoff);
+    if (scan.readings.size() < 30 || quality < defaults.wifiQualityCutoff) {
+        std::fprintf(stderr, "bench_localizer: the scan at the hall's centre would not be weighed (%zu APs, quality %.2f)\n",
+                     scan.readings.size(), quality);
+        return 1;
+    }
     std::printf("hardware threads: %u; sizeof(Particle) = %zu B\n\n", hardware, sizeof(Particle));
     // The floor evidence (on by default) weighs every scan at every mesh vertex: its own column.
-    std::printf("%10s  %8s  %16s  %22s  %18s  %14s\n", "particles", "threads", "ms/update Wi-Fi", "Wi-Fi, no floor evidence",
-                "ms/update no Wi-Fi", "filter memory");
+    // Each column: wall-clock ms per update / CPU ms per update (every thread of the process).
+    std::printf("%10s  %8s  %20s  %26s  %20s  %14s\n", "particles", "threads", "Wi-Fi: wall / CPU ms", "no floor evidence: wall / CPU",
+                "no Wi-Fi: wall / CPU", "filter memory");
     std::vector<std::size_t> particleCounts{1000u, 5000u, 10000u};
     std::vector<unsigned> threadCounts{1u, hardware};
     if (onlyParticles > 0) {
@@ -141,9 +168,14 @@ int main(int argc, char** argv) {
             const Figures wifi = measure(map, &scan, n, threads, updates);
             const Figures withoutEvidence = measure(map, &scan, n, threads, updates, false);
             const Figures none = measure(map, nullptr, n, threads, updates);
-            std::printf("%10zu  %8u  %16.3f  %22.3f  %18.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate,
-                        withoutEvidence.msPerUpdate, none.msPerUpdate,
-                        static_cast<double>(wifi.bytes) / 1024.0);
+            if (wifi.wifiUpdates != updates || withoutEvidence.wifiUpdates != updates) {
+                std::fprintf(stderr, "bench_localizer: the filter weighed the scan in %d and %d of %d updates, not all\n",
+                             wifi.wifiUpdates, withoutEvidence.wifiUpdates, updates);
+                return 1;
+            }
+            std::printf("%10zu  %8u  %11.3f / %6.3f  %17.3f / %6.3f  %11.3f / %6.3f  %11.1f KiB\n", n, threads, wifi.msPerUpdate,
+                        wifi.cpuMsPerUpdate, withoutEvidence.msPerUpdate, withoutEvidence.cpuMsPerUpdate, none.msPerUpdate,
+                        none.cpuMsPerUpdate, static_cast<double>(wifi.bytes) / 1024.0);
             if (hardware == 1 && onlyParticles == 0) break;
         }
     }

@@ -27,12 +27,18 @@ void stepLengthFor(const MotionInput& input, NavSurfaceClass ground, const Local
 
 namespace {
 
-double stepLengthOf(const Particle& particle, const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config,
-                    RandomStream& random) noexcept {
+// The step length on the normal draw `normal`.
+double stepLengthFrom(const Particle& particle, const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config,
+                      double normal) noexcept {
     double mean = 0.0, sigma = 0.0;
     stepLengthFor(input, ground, config, mean, sigma);
     if (input.step && ground != NavSurfaceClass::Stair) mean *= particle.stepScale;  // a tread is a tread
-    return mean + sigma * random.normal();
+    return mean + sigma * normal;
+}
+
+double stepLengthOf(const Particle& particle, const MotionInput& input, NavSurfaceClass ground, const LocalizerConfig& config,
+                    RandomStream& random) noexcept {
+    return stepLengthFrom(particle, input, ground, config, random.normal());
 }
 
 }  // namespace
@@ -47,10 +53,16 @@ namespace {
 
 // Where the particle's heading goes this update before noise: the rotation vector's direction
 // plus its bias (which first wanders a little), or the previous heading turned by the gyroscope.
-double headingBase(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+// With an absolute heading on the bias walk's normal draw `normal` (not drawn otherwise).
+double headingBaseFrom(Particle& particle, const MotionInput& input, const LocalizerConfig& config, double normal) noexcept {
     if (!input.absoluteHeading) return particle.heading + input.headingChange;
-    particle.headingBias = static_cast<float>(wrapHeading(particle.headingBias + config.headingBiasWalkRad * random.normal()));
+    particle.headingBias = static_cast<float>(wrapHeading(particle.headingBias + config.headingBiasWalkRad * normal));
     return *input.absoluteHeading + particle.headingBias;
+}
+
+double headingBase(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    if (!input.absoluteHeading) return headingBaseFrom(particle, input, config, 0.0);
+    return headingBaseFrom(particle, input, config, random.normal());
 }
 
 double headingNoise(const MotionInput& input, const LocalizerConfig& config) noexcept {
@@ -58,10 +70,17 @@ double headingNoise(const MotionInput& input, const LocalizerConfig& config) noe
 }
 
 // The gait wanders slowly too; only steps inform it.
-void walkStepScale(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
-    if (!input.step || config.stepScaleWalk <= 0.0) return;
+bool walksStepScale(const MotionInput& input, const LocalizerConfig& config) noexcept {
+    return input.step && !(config.stepScaleWalk <= 0.0);
+}
+
+void walkStepScaleBy(Particle& particle, const LocalizerConfig& config, double normal) noexcept {
     particle.stepScale = static_cast<float>(
-        std::clamp(particle.stepScale + config.stepScaleWalk * random.normal(), config.stepScaleMin, config.stepScaleMax));
+        std::clamp(particle.stepScale + config.stepScaleWalk * normal, config.stepScaleMin, config.stepScaleMax));
+}
+
+void walkStepScale(Particle& particle, const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    if (walksStepScale(input, config)) walkStepScaleBy(particle, config, random.normal());
 }
 
 // Probabilistic step detection (L9068): only a share `strength` of the particles takes the step.
@@ -73,18 +92,43 @@ MotionInput sampledInput(const MotionInput& input, const LocalizerConfig& config
 
 }  // namespace
 
+MeshMoveDraws drawMeshMove(const MotionInput& input, const LocalizerConfig& config, RandomStream& random) noexcept {
+    // predictOnMesh's draws in its order: sampledInput, walkStepScale, stepLengthOf, headingBase,
+    // the heading noise; each under the condition it is drawn under there.
+    MeshMoveDraws draws;
+    draws.step = sampledInput(input, config, random).step;
+    MotionInput sampled = input;
+    sampled.step = draws.step;
+    if (walksStepScale(sampled, config)) draws.stepScaleWalk = random.normal();
+    draws.stepLength = random.normal();
+    if (input.absoluteHeading) draws.headingBiasWalk = random.normal();
+    draws.heading = random.normal();
+    return draws;
+}
+
 bool predictOnMesh(Particle& particle, const MotionInput& input, const LocalizerConfig& config,
                    const NavMeshLocator& locator, const LocalizerMap& map, RandomStream& random) noexcept {
-    const MotionInput in = sampledInput(input, config, random);
+    const MeshMoveDraws draws = drawMeshMove(input, config, random);
+    return predictOnMesh(particle, input, config, locator, map, draws, random);
+}
+
+bool predictOnMesh(Particle& particle, const MotionInput& input, const LocalizerConfig& config, const NavMeshLocator& locator,
+                   const LocalizerMap& map, const MeshMoveDraws& draws, RandomStream& random) noexcept {
+    MotionInput in = input;
+    in.step = draws.step;
     const NavTriangle& triangle = map.mesh.triangles[particle.cell];
-    walkStepScale(particle, in, config, random);
-    const double d = stepLengthOf(particle, in, static_cast<NavSurfaceClass>(triangle.surfaceClass), config, random);
+    // walkStepScale, stepLengthOf and headingBase on the drawn normals.
+    if (walksStepScale(in, config)) walkStepScaleBy(particle, config, draws.stepScaleWalk);
+    const auto ground = static_cast<NavSurfaceClass>(triangle.surfaceClass);
+    const double d = stepLengthFrom(particle, in, ground, config, draws.stepLength);
     const float biasBefore = particle.headingBias;
-    const double base = headingBase(particle, in, config, random);
-    double heading = wrapHeading(base + headingNoise(in, config) * random.normal());
+    const double base = headingBaseFrom(particle, in, config, draws.headingBiasWalk);
+    double heading = wrapHeading(base + headingNoise(in, config) * draws.heading);
     for (int attempt = 0;; ++attempt) {
-        const double tx = particle.x + d * portable::cos(heading);
-        const double ty = particle.y + d * portable::sin(heading);
+        double sine = 0.0, cosine = 0.0;
+        portable::sincos(heading, sine, cosine);  // the same bits as cos and sin apart
+        const double tx = particle.x + d * cosine;
+        const double ty = particle.y + d * sine;
         const MoveResult move = locator.moveOnMesh({particle.x, particle.y, particle.z}, particle.cell, tx, ty);
         if (move.outcome == MoveOutcome::Reached) {
             particle.heading = heading;
@@ -98,7 +142,6 @@ bool predictOnMesh(Particle& particle, const MotionInput& input, const Localizer
         }
         // Only on stairs: on level ground a blocked move is the evidence that sorts out wrong
         // headings (retrying everywhere doubled the median error of unknown starts).
-        const auto ground = static_cast<NavSurfaceClass>(triangle.surfaceClass);
         if (attempt >= config.blockedRetries || (ground != NavSurfaceClass::Stair && ground != NavSurfaceClass::Landing)) {
             particle.headingBias = biasBefore;  // "unchanged" (the caller may keep it)
             return false;

@@ -245,16 +245,36 @@ void ParticleFilter::update(const FilterObservations& obs) {
     m_blocked.assign(n, 0);
     m_rode.assign(n, 0);
     const bool elevators = climb && !grid && !m_elevators.stops.empty();
+    const auto afterMove = [&](std::size_t i, bool moved, RandomStream& random) {
+        Particle& p = m_particles[i];
+        m_blocked[i] = moved ? 0 : 1;
+        if (elevators && rideElevator(p, p.zAnchor + *climb, m_config.elevatorMarginM, m_elevators, m_map, random)) {
+            m_rode[i] = 1;
+            m_blocked[i] = 0;
+        }
+    };
     m_runner.run(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            RandomStream random(m_config.seed, m_update, i);
-            Particle& p = m_particles[i];
-            const bool moved = grid ? predictOnGrid(p, obs.motion, motionConfig, m_map, random)
-                                    : predictOnMesh(p, obs.motion, motionConfig, m_locator, m_map, random);
-            m_blocked[i] = moved ? 0 : 1;
-            if (elevators && rideElevator(p, p.zAnchor + *climb, m_config.elevatorMarginM, m_elevators, m_map, random)) {
-                m_rode[i] = 1;
-                m_blocked[i] = 0;
+        if (grid) {
+            for (std::size_t i = begin; i < end; ++i) {
+                RandomStream random(m_config.seed, m_update, i);
+                afterMove(i, predictOnGrid(m_particles[i], obs.motion, motionConfig, m_map, random), random);
+            }
+            return;
+        }
+        // A block's draws first, then its moves (MeshMoveDraws): each particle's own stream, in
+        // the same order as drawing and moving one particle at a time.
+        constexpr std::size_t kBlock = 32;
+        std::optional<RandomStream> streams[kBlock];
+        MeshMoveDraws draws[kBlock];
+        for (std::size_t first = begin; first < end; first += kBlock) {
+            const std::size_t count = std::min(kBlock, end - first);
+            for (std::size_t j = 0; j < count; ++j) {
+                streams[j].emplace(m_config.seed, m_update, first + j);
+                draws[j] = drawMeshMove(obs.motion, motionConfig, *streams[j]);
+            }
+            for (std::size_t j = 0; j < count; ++j) {
+                const bool moved = predictOnMesh(m_particles[first + j], obs.motion, motionConfig, m_locator, m_map, draws[j], *streams[j]);
+                afterMove(first + j, moved, *streams[j]);
             }
         }
     });
@@ -281,7 +301,11 @@ void ParticleFilter::update(const FilterObservations& obs) {
     const bool useBle = m_config.useBle && !obs.ble.empty();
     const bool useGps = m_config.useGps && obs.gps.has_value();
     if (!m_firstFixUpdate && (useWifi || useBle || useGps)) m_firstFixUpdate = m_update;
+    // Per-update constants of the terms, worked out once rather than per particle.
     const double logMatch = portable::log(m_config.activityMatch), logMiss = portable::log(1.0 - m_config.activityMatch);
+    const RegionLogDensity compassDensity(0.5 * m_config.compassWidthRad);
+    const double logCloser = useDestination ? portable::log(m_config.destinationKappa) : 0.0;
+    const double logFarther = useDestination ? portable::log(1.0 - m_config.destinationKappa) : 0.0;
     m_logLikelihood.assign(n, 0.0);
     m_wifiRms.assign(n, 0.0);
     m_baroResidual.assign(n, 0.0);
@@ -290,7 +314,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
             const Particle& p = m_particles[i];
             double ll = 0.0;
             if (m_config.useCompass && obs.compassHeading)
-                ll += compassLogLikelihood(p.heading, *obs.compassHeading, m_config.compassWidthRad);
+                ll += compassLogLikelihood(p.heading, *obs.compassHeading, compassDensity);
             if (m_config.useActivity && obs.activity) {
                 const NavSurfaceClass ground = grid ? m_map.grid.surfaceClass(p.cell)
                                                     : static_cast<NavSurfaceClass>(m_map.mesh.triangles[p.cell].surfaceClass);
@@ -320,8 +344,7 @@ void ParticleFilter::update(const FilterObservations& obs) {
             }
             if (useDestination) {
                 // (3.43): moving closer to the destination is κ_dest likely.
-                ll += destinationAt(p) < m_previousDestination[i] ? portable::log(m_config.destinationKappa)
-                                                                       : portable::log(1.0 - m_config.destinationKappa);
+                ll += destinationAt(p) < m_previousDestination[i] ? logCloser : logFarther;
             }
             m_logLikelihood[i] = ll;
         }
