@@ -32,10 +32,14 @@ add_library(floor_mapcompiler STATIC
     src/commands.cpp
     src/navigation_summary.cpp
     src/output.cpp
-    src/relative_paths.cpp)
+    src/relative_paths.cpp
+    src/resource_limits.cpp)
 target_include_directories(floor_mapcompiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(floor_mapcompiler
     PUBLIC libfloor::core ${FLOOR_MAPCOMPILER_NEEDS} CLI11::CLI11 nlohmann_json::nlohmann_json)
+# resource_limits.cpp replaces GMP's allocation functions (GMP cannot throw; see resource_limits.hpp).
+find_library(FLOOR_GMP_LIBRARY gmp REQUIRED)
+target_link_libraries(floor_mapcompiler PRIVATE ${FLOOR_GMP_LIBRARY})
 target_compile_definitions(floor_mapcompiler PRIVATE FLOOR_VERSION="${PROJECT_VERSION}")
 floor_target(floor_mapcompiler)
 

@@ -22,7 +22,8 @@ const char* const kExitCodeTable =
     "  2  usage error\n"
     "  3  I/O error (a file could not be read or written)\n"
     "  4  unsupported format version (the file is newer than this build)\n"
-    "  5  internal error (a bug: please report it)\n";
+    "  5  internal error (a bug: please report it)\n"
+    "  6  --timeout or --max-memory reached (the message names the stage; nothing was written)\n";
 
 std::string versionText() {
     return std::string("mapcompiler ") + FLOOR_VERSION + " (floorplan format version " +

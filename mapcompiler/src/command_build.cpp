@@ -8,6 +8,7 @@
 #include "command_error.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "resource_limits.hpp"
 
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/io/atomic_file.hpp>
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <string_view>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -74,6 +76,7 @@ public:
         app->add_flag("--with-glb", m_options.embedGlb, "Embed the 3D building as binary glTF");
         app->add_flag("--no-timings", m_noTimings, "Leave the per-stage times out of the summary");
         app->add_flag("--json", m_json, "Print the summary as one JSON object");
+        addResourceLimitOptions(*app, m_limits);
         return app;
     }
 
@@ -97,13 +100,27 @@ public:
             throw UsageError("build: --grid-spacing must be a whole number of centimetres between 0.01 and 5 m");
         if (m_options.predictionThreshold < -128 || m_options.predictionThreshold > 0)
             throw UsageError("build: --prediction-threshold must be between -128 and 0 dBm");
+        checkResourceLimits(m_limits, "build");
     }
 
     ExitCode run(Streams& streams) override {
+        ResourceGuard guard(m_limits, "build", "no bundle written", streams.err);
+        try {
+            return runGuarded(streams, guard);
+        } catch (const std::bad_alloc&) {
+            guard.reportOutOfMemory();
+            throw;
+        }
+    }
+
+private:
+    ExitCode runGuarded(Streams& streams, ResourceGuard& guard) {
+        guard.enterStage("read");
         const Building building = loadBuildingOrFail(m_file, streams.err);
         const bool terminal = isTerminal(streams.err);
         int shownPercent = -1;
         auto progress = [&](const MapBuildProgress& p) {
+            const auto held = guard.holdOutput();
             const std::string step = "[" + std::to_string(p.index + 1) + "/" + std::to_string(p.count) + "] " + std::string(p.stage);
             if (p.intermediate) {
                 // A terminal shows how far the stage is; logs get the stage starts only.
@@ -114,6 +131,7 @@ public:
                 return;
             }
             shownPercent = -1;
+            if (!p.done) guard.enterStage(step);
             if (terminal) {
                 streams.err << "\r\033[K" << step << (p.done ? " " + seconds(p.seconds) + " s" : " ...") << std::flush;
                 if (p.done && p.index + 1 == p.count) streams.err << '\n';
@@ -122,12 +140,17 @@ public:
             }
         };
         const MapBuildResult result = buildMapBundle(building, m_options, progress);
+        auto held = guard.holdOutput();
         if (terminal && !result.ok) streams.err << '\n';
         printDiagnostics(streams.err, result.diagnostics, m_file);
         if (!result.ok) {
+            if (hasErrorWithCode(result.diagnostics, "build-out-of-memory")) guard.reportOutOfMemory();
             const ExitCode code = exitCodeFor(result.diagnostics);
             throw CommandFailure(code == ExitCode::Ok ? ExitCode::InvalidInput : code, "build: no bundle written");
         }
+        // The bundle is complete: it is written whatever the clock says.
+        guard.disarm(held);
+        guard.enterStage("write");
         std::string error;
         const std::string_view bytes(reinterpret_cast<const char*>(result.bundle.data()), result.bundle.size());
         if (!writeFileAtomically(m_output, bytes, &error)) throw CommandFailure(ExitCode::IoError, "build: " + error);
@@ -136,7 +159,6 @@ public:
         return ExitCode::Ok;
     }
 
-private:
     void printTextSummary(std::ostream& out, const Building& building, const MapBuildResult& result) const {
         const MapBuildCounts& c = result.counts;
         out << "wrote " << m_output << " (" << result.bundle.size() << " bytes)\n";
@@ -222,6 +244,7 @@ private:
     std::string m_surveyCorrection = "on";
     bool m_noTimings = false;
     bool m_json = false;
+    ResourceLimits m_limits;
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "navigation_summary.hpp"
 #include "output.hpp"
+#include "resource_limits.hpp"
 
 #include <libfloor/io/atomic_file.hpp>
 #include <libfloor/validate/input_limits.hpp>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <new>
 #include <optional>
 
 namespace libfloor::cli {
@@ -39,6 +41,7 @@ public:
             ->capture_default_str();
         app->add_option("--nav-svg", m_pictureDirectory,
                         "With --nav: write nav-mesh-<floor>.svg and nav-grid-<floor>.svg pictures into this existing directory");
+        addResourceLimitOptions(*app, m_limits);
         return app;
     }
 
@@ -53,6 +56,9 @@ public:
         if (!m_pictureDirectory.empty() && !std::filesystem::is_directory(m_pictureDirectory))
             throw UsageError("info: --nav-svg: '" + m_pictureDirectory + "' is not a directory");
         m_navigation.pictures = !m_pictureDirectory.empty();
+        checkResourceLimits(m_limits, "info");
+        if ((m_limits.timeoutSeconds > 0.0 || m_limits.maxMemoryMib > 0.0) && !m_nav)
+            throw UsageError("info: --timeout and --max-memory need --nav");
     }
 
     ExitCode run(Streams& streams) override {
@@ -67,7 +73,7 @@ public:
                 printDiagnostics(streams.err, refused, m_file);
                 return ExitCode::InvalidInput;
             }
-            navigation = summarizeNavigation(building, m_navigation);
+            navigation = guardedNavigation(building, streams);
             printDiagnostics(streams.err, navigation->diagnostics, m_file);
             for (const NavigationPicture& picture : navigation->pictures) {
                 const std::string path = (std::filesystem::path(m_pictureDirectory) / picture.fileName).string();
@@ -92,11 +98,25 @@ public:
     }
 
 private:
+    // The walkable surface, mesh and grid under --timeout and --max-memory; what follows only
+    // prints and writes what they made.
+    NavigationSummary guardedNavigation(const Building& building, Streams& streams) const {
+        ResourceGuard guard(m_limits, "info", "nothing written", streams.err);
+        guard.enterStage("navigation (walkable surface, mesh, grid)");
+        try {
+            return summarizeNavigation(building, m_navigation);
+        } catch (const std::bad_alloc&) {
+            guard.reportOutOfMemory();
+            throw;
+        }
+    }
+
     std::string m_file;
     bool m_json = false;
     bool m_nav = false;
     NavigationOptions m_navigation;
     std::string m_pictureDirectory;
+    ResourceLimits m_limits;
 };
 
 }  // namespace

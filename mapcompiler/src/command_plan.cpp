@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "relative_paths.hpp"
+#include "resource_limits.hpp"
 
 #include <libfloor/bundle/map_build.hpp>
 #include <libfloor/io/atomic_file.hpp>
@@ -34,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <new>
 #include <optional>
 
 namespace libfloor::cli {
@@ -86,6 +88,7 @@ public:
                         "Correlation length of the radio map's error when the build fitted no survey correction, metres")
             ->capture_default_str();
         app->add_flag("--json", m_json, "Print the figures as one JSON object");
+        addResourceLimitOptions(*app, m_limits);
         return app;
     }
 
@@ -101,16 +104,36 @@ public:
         problem = checkSurveyPlanOptions(m_surveyOptions);
         if (!problem.empty()) throw UsageError("plan: " + problem);
         if (!m_surveySvgDir.empty()) m_survey = true;
+        checkResourceLimits(m_limits, "plan");
     }
 
     ExitCode run(Streams& streams) override {
+        ResourceGuard guard(m_limits, "plan", "no plan written", streams.err);
+        try {
+            return runGuarded(streams, guard);
+        } catch (const std::bad_alloc&) {
+            guard.reportOutOfMemory();
+            throw;
+        }
+    }
+
+private:
+    ExitCode runGuarded(Streams& streams, ResourceGuard& guard) {
+        guard.enterStage("read");
         const Building building = loadBuildingOrFail(m_file, streams.err);
-        const MapBuildResult built = buildMapBundle(building);
+        const MapBuildResult built = buildMapBundle(building, {}, [&](const MapBuildProgress& p) {
+            if (!p.intermediate && !p.done)
+                guard.enterStage("build [" + std::to_string(p.index + 1) + "/" + std::to_string(p.count) + "] " + std::string(p.stage));
+        });
+        auto held = guard.holdOutput();
         printDiagnostics(streams.err, built.diagnostics, m_file);
         if (!built.ok) {
+            if (hasErrorWithCode(built.diagnostics, "build-out-of-memory")) guard.reportOutOfMemory();
             const ExitCode code = exitCodeFor(built.diagnostics);
             throw CommandFailure(code == ExitCode::Ok ? ExitCode::InvalidInput : code, "plan: the building does not compile");
         }
+        held.unlock();
+        guard.enterStage("accuracy model");
         rt::MapBundle bundle;
         if (bundle.open(built.bundle) != rt::Status::Ok)
             throw CommandFailure(ExitCode::InternalError, "plan: the compiled bundle does not open: " + bundle.detail());
@@ -118,21 +141,33 @@ public:
         std::vector<Diagnostic> diagnostics = radioDiagnostics(building, model);
         std::optional<SurveyPlan> survey;
         if (m_survey) {
+            guard.enterStage("survey plan");
             survey = planSurvey(bundle, model, surveyPriorOf(built.survey), m_surveyOptions);
             const std::vector<Diagnostic> routed = routeDiagnostics(building, *survey);
             diagnostics.insert(diagnostics.end(), routed.begin(), routed.end());
-            if (!m_surveySvgDir.empty()) writeSurveyPictures(bundle, model, *survey);
+            if (!m_surveySvgDir.empty()) {
+                // Complete files only: the watchdog waits while they are written.
+                const auto writing = guard.holdOutput();
+                writeSurveyPictures(bundle, model, *survey);
+            }
         }
         const SurveyPlan* surveyShown = survey ? &*survey : nullptr;
         if (m_output.empty()) {
-            printDiagnostics(streams.err, diagnostics, m_file);
+            guard.enterStage("accuracy map");
             const AccuracyMap map = evaluateAccuracy(model);
+            // The plan is complete: it is written whatever the clock says.
+            held.lock();
+            guard.disarm(held);
+            printDiagnostics(streams.err, diagnostics, m_file);
             if (!m_svgDir.empty()) writePictures(bundle, model, map, {});
             if (m_json) printJsonReport(streams.out, building, model, map, nullptr, surveyShown);
             else printTextReport(streams.out, building, model, map, nullptr, surveyShown);
             return ExitCode::Ok;
         }
+        guard.enterStage("device placement");
         const PlacementResult placed = proposeDevices(building, model, m_placement);
+        held.lock();
+        guard.disarm(held);
         diagnostics.insert(diagnostics.end(), placed.diagnostics.begin(), placed.diagnostics.end());
         printDiagnostics(streams.err, diagnostics, m_file);
         Building proposed = withProposedDevices(building, placed.devices, m_placement);
@@ -147,7 +182,6 @@ public:
         return ExitCode::Ok;
     }
 
-private:
     static SurveyPrior surveyPriorOf(const MapBuildSurvey& survey) {
         SurveyPrior prior;
         for (const MapBuildSurvey::Place& p : survey.places) prior.places.push_back({p.floor, {p.x, p.y}});
@@ -374,6 +408,7 @@ private:
     PlacementOptions m_placement;
     std::string m_mount = "walls";
     bool m_json = false;
+    ResourceLimits m_limits;
 };
 
 }  // namespace

@@ -13,6 +13,7 @@ enum class ExitCode : int {
     IoError = 3,             // a file could not be read or written
     UnsupportedVersion = 4,  // the file is of a newer format version than this build reads
     InternalError = 5,       // a bug: please report it
+    LimitReached = 6,        // --timeout or --max-memory stopped the command; nothing was written
 };
 
 inline int toInt(ExitCode code) { return static_cast<int>(code); }

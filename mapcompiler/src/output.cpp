@@ -15,17 +15,17 @@ namespace {
 constexpr const char* kUnsupportedVersionCode = "unsupported-version";
 constexpr const char* kIoCode = "io";
 
-bool hasErrorWithCode(const std::vector<Diagnostic>& diagnostics, const std::string& code) {
-    return std::any_of(diagnostics.begin(), diagnostics.end(), [&](const Diagnostic& d) {
-        return d.severity == Severity::Error && d.code == code;
-    });
-}
-
 std::string plural(int count, const char* singular, const char* pluralForm) {
     return std::to_string(count) + ' ' + (count == 1 ? singular : pluralForm);
 }
 
 }  // namespace
+
+bool hasErrorWithCode(const std::vector<Diagnostic>& diagnostics, const std::string& code) {
+    return std::any_of(diagnostics.begin(), diagnostics.end(), [&](const Diagnostic& d) {
+        return d.severity == Severity::Error && d.code == code;
+    });
+}
 
 std::string formatNumber(double value) { return libfloor::formatExact(value); }
 

@@ -25,6 +25,9 @@ nlohmann::ordered_json diagnosticToJson(const Diagnostic& diagnostic);
 // One line per diagnostic (libfloor::formatDiagnostic), `fileName` first.
 void printDiagnostics(std::ostream& stream, const std::vector<Diagnostic>& diagnostics, const std::string& fileName);
 
+// Whether an error of `code` is among them.
+bool hasErrorWithCode(const std::vector<Diagnostic>& diagnostics, const std::string& code);
+
 int countSeverity(const std::vector<Diagnostic>& diagnostics, Severity severity);
 
 // "1 error, 2 warnings"

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <new>
 #include <optional>
 
 #ifndef FLOOR_VERSION
@@ -416,6 +417,17 @@ MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& o
         MapBuildResult cancelled;
         cancelled.cancelled = true;
         return cancelled;
+    } catch (const std::bad_alloc&) {
+        // A memory cap (mapcompiler --max-memory) or the machine's memory: named apart, so that
+        // a caller can tell it from a bug.
+        MapBuildResult failed;
+        Diagnostic d;
+        d.code = "build-out-of-memory";
+        d.elementId = building.id;
+        d.message = "the build ran out of memory";
+        d.hint = "build with a longer --max-edge, --no-grid or fewer access points, or allow more memory";
+        failed.diagnostics.push_back(std::move(d));
+        return failed;
     } catch (const std::exception& e) {
         // Stages report bad input as diagnostics; what reaches here is a resource limit or a bug.
         MapBuildResult failed;
