@@ -28,9 +28,9 @@ constexpr double kMaxTimeoutSeconds = 7.0 * 24.0 * 3600.0;
 constexpr double kMinMemoryMib = 16.0;  // below it not even the libraries' start fits
 constexpr double kMaxMemoryMib = 1048576.0;
 
-// The guard whose limits are armed; the GMP and terminate hooks have no other way to find it.
+// The guard whose limits are armed; the new-handler and GMP hooks have no other way to find it.
 std::atomic<ResourceGuard*> g_active{nullptr};
-std::terminate_handler g_previousTerminate = nullptr;
+std::new_handler g_previousNewHandler = nullptr;
 void* (*g_previousAllocate)(size_t) = nullptr;
 void* (*g_previousReallocate)(void*, size_t, size_t) = nullptr;
 void (*g_previousFree)(void*, size_t) = nullptr;
@@ -65,21 +65,12 @@ void* gmpReallocate(void* old, size_t, size_t bytes) {
 
 void gmpFree(void* p, size_t) { std::free(p); }
 
-// A std::bad_alloc thrown where it cannot propagate (a noexcept function, a thread) ends in
-// std::terminate: with --max-memory that is the limit too.
-[[noreturn]] void onTerminate() {
-    if (ResourceGuard* guard = g_active.load(); guard != nullptr && guard->limitsMemory()) {
-        if (const std::exception_ptr current = std::current_exception()) {
-            try {
-                std::rethrow_exception(current);
-            } catch (const std::bad_alloc&) {
-                guard->exitOutOfMemory();
-            } catch (...) {
-            }
-        }
-    }
-    if (g_previousTerminate != nullptr) g_previousTerminate();
-    std::abort();
+// Called by operator new when malloc fails, before it would throw std::bad_alloc. Unwinding is not
+// safe from every allocation: CGAL's polygon sets, left half-built by a std::bad_alloc in the
+// middle of a join, crash in their destructors. So the limit ends the process where it is reached.
+void onNewFailure() {
+    if (ResourceGuard* guard = g_active.load()) guard->exitOutOfMemory();
+    throw std::bad_alloc();
 }
 
 #if defined(__linux__)
@@ -145,7 +136,7 @@ ResourceGuard::ResourceGuard(const ResourceLimits& limits, std::string command, 
 #endif
         mp_get_memory_functions(&g_previousAllocate, &g_previousReallocate, &g_previousFree);
         mp_set_memory_functions(gmpAllocate, gmpReallocate, gmpFree);
-        g_previousTerminate = std::set_terminate(onTerminate);
+        g_previousNewHandler = std::set_new_handler(onNewFailure);
     }
     if (m_limits.timeoutSeconds > 0.0) m_watchdog = std::thread([this] { watch(); });
 }
@@ -158,7 +149,7 @@ ResourceGuard::~ResourceGuard() {
     m_wake.notify_all();
     if (m_watchdog.joinable()) m_watchdog.join();
     if (m_limits.maxMemoryMib > 0.0) {
-        std::set_terminate(g_previousTerminate);
+        std::set_new_handler(g_previousNewHandler);
         mp_set_memory_functions(g_previousAllocate, g_previousReallocate, g_previousFree);
     }
 #if defined(__linux__)

@@ -14,11 +14,13 @@
 // temporary file of an atomic save exists.
 //
 // Memory: the process's data segment (heap and thread stacks, RLIMIT_DATA) is capped, so an
-// allocation beyond it fails with std::bad_alloc, which the command turns into the message (the
-// build reports it as "build-out-of-memory"), instead of the system's out-of-memory killer
-// ending the process. GMP (the exact numbers of the geometry) cannot throw: its allocation
-// failure and a std::bad_alloc that reaches std::terminate print the same message and end the
-// process with the same exit code.
+// allocation beyond it fails instead of the system's out-of-memory killer ending the process.
+// The failure ends the process where it happens, with the message: operator new's new-handler
+// and GMP's allocation functions (GMP cannot throw) do it, because unwinding from a failed
+// allocation is not safe everywhere (CGAL's polygon sets, half-built when an allocation in a
+// join fails, crash in their destructors). A std::bad_alloc thrown by other means (an allocator
+// of TBB) reaches the command, which reports it the same way (the build names it
+// "build-out-of-memory").
 
 #include <chrono>
 #include <condition_variable>
@@ -69,7 +71,7 @@ public:
     // message; without it, returns (the caller rethrows or reports as before).
     void reportOutOfMemory();
 
-    // Prints the out-of-memory message and ends the process (the hooks where throwing is not possible).
+    // Prints the out-of-memory message and ends the process (the new-handler and GMP's allocation).
     [[noreturn]] void exitOutOfMemory();
 
 private:
@@ -82,7 +84,7 @@ private:
     std::string m_nothingWritten;
     std::ostream& m_err;
     std::chrono::steady_clock::time_point m_start;
-    // Recursive: the hooks lock it too, and may run on a thread that holds it (std::terminate).
+    // Recursive: the hooks lock it too, and may run on a thread that holds it (an allocation while printing).
     std::recursive_mutex m_mutex;
     std::condition_variable_any m_wake;
     std::string m_stage = "start";

@@ -36,3 +36,12 @@ add_test(NAME mapcompiler.bundle_hashes
         -DHASH_FILE=${FLOOR_SOURCE_DIR}/tests/data/bundle-hashes.txt
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bundle_hashes.cmake)
 set_tests_properties(mapcompiler.bundle_hashes PROPERTIES TIMEOUT 300)
+
+# --timeout and --max-memory stop build, plan and info --nav with exit code 6 and no output.
+add_test(NAME mapcompiler.resource_limits
+    COMMAND ${CMAKE_COMMAND}
+        -DMAPCOMPILER=$<TARGET_FILE:mapcompiler>
+        -DSOURCE_DIR=${FLOOR_SOURCE_DIR}
+        -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/resource_limits
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resource_limits.cmake)
+set_tests_properties(mapcompiler.resource_limits PROPERTIES TIMEOUT 120)
