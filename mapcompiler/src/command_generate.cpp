@@ -7,6 +7,7 @@
 #include "output.hpp"
 
 #include <libfloor/generate/building_generator.hpp>
+#include <libfloor/validate/input_limits.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -67,6 +68,7 @@ public:
         m_options.width = *width;
         m_options.depth = *depth;
         m_options.knownApPositions = !m_unknownApPositions;
+        refuseBeyondInputLimits();
     }
 
     ExitCode run(Streams&) override {
@@ -78,11 +80,40 @@ public:
             // smallest width that still fits a core and rooms); its message names them.
             throw CommandFailure(ExitCode::UsageError, error.what());
         }
+        // The exact counts: what the layout's bounds (setup) let through may still be beyond a limit.
+        const std::vector<Diagnostic> beyond = checkInputLimits(building, m_limits);
+        for (const Diagnostic& d : beyond) {
+            if (d.severity != Severity::Error) continue;
+            std::string message = d.message;
+            if (!message.empty() && message.back() == '.') message.pop_back();
+            throw CommandFailure(ExitCode::UsageError, "generate: --size " + m_size + ": " + message + " (" + d.code +
+                                                           "); nothing written, a smaller --size gives fewer");
+        }
         saveBuildingOrFail(building, m_output);
         return ExitCode::Ok;
     }
 
 private:
+    // What a build would refuse (docs/limits.md), known from the options before anything is
+    // generated: the floor area exactly (each floor is the --size rectangle), the doors by the
+    // layout's lower bound. The building's other counts stay far below their limits within
+    // these two (a floor of 800 doors has about 900 walls and 50 points per polygon at most).
+    void refuseBeyondInputLimits() const {
+        const double area = m_options.width * m_options.depth;
+        if (area > m_limits.maxFloorArea) {
+            throw UsageError("generate: --size " + m_size + " gives floors of " + formatNumber(area) +
+                             " m², more than the limit of " + formatNumber(m_limits.maxFloorArea) +
+                             " m² per floor at the build's longest mesh edge of 2 m (floor-too-large, docs/limits.md)");
+        }
+        const std::size_t doors = leastDoorsPerFloor(m_options);
+        if (doors > m_limits.maxDoorsPerFloor) {
+            throw UsageError("generate: --size " + m_size + " gives every floor at least " + std::to_string(doors) +
+                             " doors, more than the limit of " + std::to_string(m_limits.maxDoorsPerFloor) +
+                             " per floor (floor-too-many-doors, docs/limits.md)");
+        }
+    }
+
+    InputLimits m_limits;
     GeneratorOptions m_options;
     std::string m_size = "100x100";
     bool m_unknownApPositions = false;

@@ -557,6 +557,23 @@ std::string formatMetres(double value) {
 
 }  // namespace
 
+std::size_t leastDoorsPerFloor(const GeneratorOptions& options) {
+    try {
+        checkOptions(options);
+    } catch (const std::invalid_argument&) {
+        return 0;
+    }
+    // splitIntoRooms: a room is at most kRoomMax wide, or kRoomMax plus a remainder under
+    // kRoomRemainderMin, which is halved when wider than 2 kRoomMin + 0.5 (7.7 m).
+    constexpr double kWidestRoom = 2.0 * kRoomMin + 0.5;
+    const Layout layout = makeLayout(options);
+    std::size_t doors = 0;
+    for (std::size_t r = 0; r < layout.rows.size(); ++r)
+        for (const double length : {layout.hallX0, layout.width - layout.hallX1})
+            doors += static_cast<std::size_t>(std::ceil(length / kWidestRoom - 1e-9));
+    return doors;
+}
+
 Building generateBuilding(const GeneratorOptions& options) {
     checkOptions(options);
     const Layout layout = makeLayout(options);

@@ -8,6 +8,7 @@
 #include <regex>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 namespace libfloor {
 namespace {
@@ -243,6 +244,31 @@ TEST(BuildingGenerator, RefusesOptionsItCannotBuild) {
     } catch (const std::invalid_argument& error) {
         EXPECT_NE(std::string(error.what()).find("width"), std::string::npos) << error.what();
     }
+}
+
+// leastDoorsPerFloor is what mapcompiler generate refuses by before generating: it must never
+// exceed a floor's real count, and stay within a factor 2 of it so that it refuses early.
+TEST(BuildingGenerator, LeastDoorsPerFloorIsALowerBoundOfEveryFloor) {
+    for (const auto& [width, depth, seed] : {std::tuple{34.5, 12.0, 1}, std::tuple{60.0, 30.0, 3}, std::tuple{100.0, 60.0, 7},
+                                             std::tuple{150.0, 130.0, 1}, std::tuple{200.0, 200.0, 2}, std::tuple{37.0, 91.0, 11}}) {
+        GeneratorOptions options;
+        options.floors = 3;
+        options.width = width;
+        options.depth = depth;
+        options.accessPoints = 0;
+        options.seed = static_cast<std::uint64_t>(seed);
+        const std::size_t least = leastDoorsPerFloor(options);
+        const Building building = generateBuilding(options);
+        for (const Floor& floor : building.floors) {
+            std::size_t doors = 0;
+            for (const Wall& wall : floor.walls) doors += wall.doors.size();
+            EXPECT_LE(least, doors) << width << " x " << depth << " floor " << floor.id;
+            EXPECT_GE(2 * least, doors) << width << " x " << depth << " floor " << floor.id;
+        }
+    }
+    GeneratorOptions refused;
+    refused.width = 10.0;
+    EXPECT_EQ(leastDoorsPerFloor(refused), 0u);
 }
 
 // Speed is measured by benchmarks, not here: this checks the default large building's shape.

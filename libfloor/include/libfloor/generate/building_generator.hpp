@@ -5,6 +5,7 @@
 
 #include <libfloor/model/building.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,6 +30,13 @@ struct GeneratorOptions {
 // Deterministic for a given seed. Throws std::invalid_argument for options it cannot build
 // (fewer than 1 floor, a width under 24 m, a depth under 12 m, negative AP counts, ...).
 Building generateBuilding(const GeneratorOptions& options);
+
+// The fewest doors generateBuilding(options) puts on any floor, from the layout alone (nothing is
+// generated): every room of a row has a door to its corridor and no room is wider than 7.7 m, so
+// each half row of length L holds at least ceil(L / 7.7) of them. Lets a caller refuse options
+// beyond InputLimits::maxDoorsPerFloor before generating (mapcompiler generate); the exact counts
+// are only known once generated. Options checkOptions refuses give 0.
+std::size_t leastDoorsPerFloor(const GeneratorOptions& options);
 
 // The documented model used to synthesize reference measurements (samples/README.md):
 // log-distance with a per-floor attenuation and Gaussian shadowing noise. For a transmitter at
