@@ -2,6 +2,7 @@
 #include "core/document.hpp"
 
 #include <libfloor/io/floorplan_json.hpp>
+#include <libfloor/validate/input_limits.hpp>
 #include <libfloor/validate/validate.hpp>
 
 namespace libfloor::editor {
@@ -53,6 +54,12 @@ bool Document::save(const QString& path, QString* error) {
 const std::vector<Diagnostic>& Document::diagnostics() const {
     if (!m_diagnosticsValid) {
         m_diagnostics = validateBuilding(m_building);
+        // What a build refuses up front (docs/limits.md), counted as `mapcompiler validate` and
+        // the build's validate stage count it: on a building without validation errors.
+        if (!hasErrors(m_diagnostics)) {
+            const std::vector<Diagnostic> limits = checkInputLimits(m_building);
+            m_diagnostics.insert(m_diagnostics.end(), limits.begin(), limits.end());
+        }
         m_diagnosticsValid = true;
     }
     return m_diagnostics;

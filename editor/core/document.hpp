@@ -55,7 +55,8 @@ public:
     // clean and takes `path` as its file path. On failure the old file is untouched.
     bool save(const QString& path, QString* error);
 
-    // Validation of the current model, computed on first use after each change.
+    // Validation of the current model and, when it has no errors, the input limits' errors
+    // (docs/limits.md): computed on first use after each change.
     const std::vector<Diagnostic>& diagnostics() const;
 
     // Called by commands after they changed the model.

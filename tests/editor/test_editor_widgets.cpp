@@ -13,6 +13,7 @@
 #include "gui/floor_scene.hpp"
 #include "gui/floor_view.hpp"
 #include "gui/floors_panel.hpp"
+#include "gui/issues_panel.hpp"
 #include "gui/label_placement.hpp"
 #include "gui/main_window.hpp"
 #include "gui/property_panel.hpp"
@@ -520,6 +521,75 @@ private slots:
         QVERIFY(m_window->builtMap() != nullptr);
         QVERIFY2(m_window->builtMap()->ok, m_window->builtMap()->summary.c_str());
         QVERIFY(!view()->floorScene()->navMeshOverlay().empty());
+    }
+
+    // The input limits' errors (docs/limits.md) are Issues like the validator's: listed once the
+    // document is validated, pointing at their element, and still listed once when a Build is
+    // refused for them.
+    void inputLimitErrorsAreIssuesOnValidationAndOnARefusedBuild() {
+        IssuesPanel* issues = m_window->issuesPanel();
+        auto rowsOf = [issues](const QString& code) {
+            QList<QTreeWidgetItem*> rows;
+            for (int i = 0; i < issues->topLevelItemCount(); ++i)
+                if (issues->topLevelItem(i)->text(IssuesPanel::kCode) == code) rows << issues->topLevelItem(i);
+            return rows;
+        };
+        auto clickRow = [issues](QTreeWidgetItem* row) {
+            issues->scrollToItem(row);
+            QTest::mouseClick(issues->viewport(), Qt::LeftButton, {}, issues->visualItemRect(row).center());
+        };
+
+        // 101 walls through one point: 5 050 overlapping pairs on F0, more than the 4 000 allowed.
+        QVERIFY(m_window->openFile(QStringLiteral(
+            FLOOR_SOURCE_DIR "/tests/data/limits/floor-too-many-wall-overlaps--101-walls-through-one-point.floorplan.json")));
+        QList<QTreeWidgetItem*> rows = rowsOf(QStringLiteral("floor-too-many-wall-overlaps"));
+        QCOMPARE(rows.size(), 1);
+        QCOMPARE(rows[0]->text(IssuesPanel::kSeverity), QStringLiteral("error"));
+        QCOMPARE(rows[0]->text(IssuesPanel::kElement), QStringLiteral("F0"));
+        QCOMPARE(rows[0]->text(IssuesPanel::kSource), QStringLiteral("/floors/0"));
+        QVERIFY2(rows[0]->text(IssuesPanel::kMessage).contains(QStringLiteral("5050 pairs of its 101 walls overlap")),
+                 qPrintable(rows[0]->text(IssuesPanel::kMessage)));
+        QVERIFY(hasErrors(document().diagnostics()));
+
+        trigger("buildMap");
+        m_window->buildController()->waitForFinished();
+        QTRY_VERIFY(m_window->builtMap() != nullptr);
+        QVERIFY(!m_window->builtMap()->ok);
+        QVERIFY(m_window->builtMap()->bytes.empty());
+        QCOMPARE(rowsOf(QStringLiteral("floor-too-many-wall-overlaps")).size(), 1);  // the build's own error is the same one
+
+        // A room of 10 001 points on F1 of a two-floor building: the row names the room, and a
+        // click shows F1 with the room selected.
+        Building building = generateBuilding(GeneratorOptions{.floors = 2, .width = 40.0, .depth = 20.0, .accessPoints = 0});
+        Room round;
+        round.id = "round-hall";
+        round.name = "Round hall";
+        round.walkable = true;
+        for (int i = 0; i < 10001; ++i) {
+            const double a = 2.0 * std::acos(-1.0) * i / 10001.0;
+            round.points.push_back({20.0 + 3.0 * std::cos(a), 10.0 + 3.0 * std::sin(a)});
+        }
+        building.floors[1].rooms.push_back(round);
+        QVERIFY(!hasErrors(validateBuilding(building)));
+        m_window->setDocument(std::make_unique<Document>(std::move(building)));
+        rows = rowsOf(QStringLiteral("polygon-too-many-points"));
+        QCOMPARE(rows.size(), 1);
+        QCOMPARE(rows[0]->text(IssuesPanel::kElement), QStringLiteral("round-hall"));
+        QVERIFY2(rows[0]->text(IssuesPanel::kSource).startsWith(QStringLiteral("/floors/1/rooms/")),
+                 qPrintable(rows[0]->text(IssuesPanel::kSource)));
+        QVERIFY(rows[0]->text(IssuesPanel::kMessage).contains(QStringLiteral("10001 points")));
+        m_window->setCurrentFloor("F0");
+        clickRow(rows[0]);
+        QCOMPARE(m_window->currentFloor(), std::string("F1"));
+        QCOMPARE(m_window->currentScene()->selectedIds(), std::vector<std::string>{"round-hall"});
+
+        // Removing the room (an edit) clears the issue: the limits are counted again after each
+        // change (the live validation runs 300 ms after the last one).
+        m_window->currentScene()->setSelectedIds({"round-hall"});
+        QTest::keyClick(view()->viewport(), Qt::Key_Delete);
+        QVERIFY(!findElement(document().building(), "round-hall"));
+        QTRY_COMPARE(rowsOf(QStringLiteral("polygon-too-many-points")).size(), 0);
+        QVERIFY(!hasErrors(document().diagnostics()));
     }
 
     void ilcSiteImportsOpensBuildsAndSavesByteIdentical() {
