@@ -28,6 +28,20 @@ constexpr double kMaxTimeoutSeconds = 7.0 * 24.0 * 3600.0;
 constexpr double kMinMemoryMib = 16.0;  // below it not even the libraries' start fits
 constexpr double kMaxMemoryMib = 1048576.0;
 
+// A sanitizer's shadow memory is data too (terabytes reserved at start), and its allocator
+// aborts instead of calling the new-handler: a data cap cannot work under one.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // The guard whose limits are armed; the new-handler and GMP hooks have no other way to find it.
 std::atomic<ResourceGuard*> g_active{nullptr};
 std::new_handler g_previousNewHandler = nullptr;
@@ -115,6 +129,8 @@ void checkResourceLimits(const ResourceLimits& limits, const std::string& comman
 #if !defined(__linux__)
     if (limits.maxMemoryMib > 0.0) throw UsageError(command + ": --max-memory is available on Linux only");
 #endif
+    if (kSanitized && limits.maxMemoryMib > 0.0)
+        throw UsageError(command + ": --max-memory is not available in a sanitizer build (its shadow memory counts as data)");
 }
 
 ResourceGuard::ResourceGuard(const ResourceLimits& limits, std::string command, std::string nothingWritten, std::ostream& err)

@@ -8,7 +8,8 @@
 #   message, exit code 6, no crash;
 #   build --max-memory 64 on 30 000 access points over a 60 x 60 m floor (over 100 million
 #   prediction values) stops with exit code 6 and the memory message, not a crash or a kill;
-#   a small building still builds under both caps.
+#   a small building still builds under both caps (a sanitizer build refuses --max-memory, and
+#   the memory checks are left out there).
 # Variables: MAPCOMPILER, SOURCE_DIR, OUT_DIR.
 
 file(REMOVE_RECURSE ${OUT_DIR})
@@ -68,6 +69,20 @@ run_stopped("${timeout_message} navigation \\(walkable surface, mesh, grid\\) af
             info ${OUT_DIR}/doors.floorplan.json --nav --timeout 1)
 require_only_inputs()
 
+# A sanitizer build (the asan preset) refuses --max-memory by name: its shadow memory is data.
+execute_process(COMMAND ${MAPCOMPILER} build ${SOURCE_DIR}/samples/office/office.floorplan.json -o ${OUT_DIR}/office.floorbundle
+                        --max-memory 64 --timeout 60
+                RESULT_VARIABLE code ERROR_VARIABLE errors OUTPUT_QUIET)
+if(code EQUAL 2 AND errors MATCHES "--max-memory is not available in a sanitizer build")
+    message("a sanitizer build: --max-memory is refused with a usage error, its checks are left out")
+    return()
+endif()
+# What the caps do not stop: the office sample builds within 64 MiB and 60 s.
+if(NOT code EQUAL 0 OR NOT EXISTS ${OUT_DIR}/office.floorbundle)
+    message(FATAL_ERROR "build of the office under --max-memory 64 --timeout 60 exited with ${code}: ${errors}")
+endif()
+file(REMOVE ${OUT_DIR}/office.floorbundle)
+
 # Out of memory inside the exact polygon booleans (CGAL), where unwinding is not safe: the same
 # message, no crash.
 run_stopped("mapcompiler: build: stopped by --max-memory 24 \\(MiB\\): out of memory in stage \\[2/6\\] walkable-surface after [0-9.]+ s, peak resident memory [0-9]+ MiB; no bundle written"
@@ -79,8 +94,3 @@ run_stopped("mapcompiler: build: stopped by --max-memory 64 \\(MiB\\): out of me
             build ${OUT_DIR}/aps.floorplan.json -o ${OUT_DIR}/aps.floorbundle --max-memory 64)
 require_only_inputs()
 
-# What the caps do not stop: the office sample builds within 64 MiB and 60 s.
-run_ok(build ${SOURCE_DIR}/samples/office/office.floorplan.json -o ${OUT_DIR}/office.floorbundle --max-memory 64 --timeout 60)
-if(NOT EXISTS ${OUT_DIR}/office.floorbundle)
-    message(FATAL_ERROR "build under --max-memory 64 --timeout 60 wrote no bundle")
-endif()
