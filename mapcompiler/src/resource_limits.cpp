@@ -138,6 +138,8 @@ ResourceGuard::ResourceGuard(const ResourceLimits& limits, std::string command, 
       m_start(std::chrono::steady_clock::now()) {
     if (m_limits.timeoutSeconds <= 0.0 && m_limits.maxMemoryMib <= 0.0) return;
     g_active.store(this);
+    // The watchdog first: its stack is data too, and must not be what the cap refuses.
+    if (m_limits.timeoutSeconds > 0.0) m_watchdog = std::thread([this] { watch(); });
     if (m_limits.maxMemoryMib > 0.0) {
 #if defined(__linux__)
         rlimit previous{};
@@ -145,6 +147,7 @@ ResourceGuard::ResourceGuard(const ResourceLimits& limits, std::string command, 
         m_previousDataLimit = previous.rlim_cur;
         std::string error;
         if (!setDataLimit(static_cast<rlim_t>(std::llround(m_limits.maxMemoryMib * 1048576.0)), &error)) {
+            stopWatchdog();
             g_active.store(nullptr);
             throw CommandFailure(ExitCode::UsageError, m_command + ": --max-memory " + formatNumber(m_limits.maxMemoryMib) + ": " + error);
         }
@@ -154,16 +157,19 @@ ResourceGuard::ResourceGuard(const ResourceLimits& limits, std::string command, 
         mp_set_memory_functions(gmpAllocate, gmpReallocate, gmpFree);
         g_previousNewHandler = std::set_new_handler(onNewFailure);
     }
-    if (m_limits.timeoutSeconds > 0.0) m_watchdog = std::thread([this] { watch(); });
 }
 
-ResourceGuard::~ResourceGuard() {
+void ResourceGuard::stopWatchdog() {
     {
         const std::lock_guard lock(m_mutex);
         m_disarmed = true;
     }
     m_wake.notify_all();
     if (m_watchdog.joinable()) m_watchdog.join();
+}
+
+ResourceGuard::~ResourceGuard() {
+    stopWatchdog();
     if (m_limits.maxMemoryMib > 0.0) {
         std::set_new_handler(g_previousNewHandler);
         mp_set_memory_functions(g_previousAllocate, g_previousReallocate, g_previousFree);

@@ -76,6 +76,7 @@ public:
 
 private:
     void watch();
+    void stopWatchdog();
     // With the lock held: "mapcompiler: build: stopped by --timeout 1: ...; no bundle written".
     std::string message(bool time, const std::string& what) const;
 
