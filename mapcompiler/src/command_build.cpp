@@ -104,13 +104,8 @@ public:
     }
 
     ExitCode run(Streams& streams) override {
-        ResourceGuard guard(m_limits, "build", "no bundle written", streams.err);
-        try {
-            return runGuarded(streams, guard);
-        } catch (const std::bad_alloc&) {
-            guard.reportOutOfMemory();
-            throw;
-        }
+        return runWithinLimits(m_limits, "build", "no bundle written", streams.err,
+                               [&](ResourceGuard& guard) { return runGuarded(streams, guard); });
     }
 
 private:

@@ -101,14 +101,10 @@ private:
     // The walkable surface, mesh and grid under --timeout and --max-memory; what follows only
     // prints and writes what they made.
     NavigationSummary guardedNavigation(const Building& building, Streams& streams) const {
-        ResourceGuard guard(m_limits, "info", "nothing written", streams.err);
-        guard.enterStage("navigation (walkable surface, mesh, grid)");
-        try {
+        return runWithinLimits(m_limits, "info", "nothing written", streams.err, [&](ResourceGuard& guard) {
+            guard.enterStage("navigation (walkable surface, mesh, grid)");
             return summarizeNavigation(building, m_navigation);
-        } catch (const std::bad_alloc&) {
-            guard.reportOutOfMemory();
-            throw;
-        }
+        });
     }
 
     std::string m_file;

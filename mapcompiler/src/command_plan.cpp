@@ -109,13 +109,8 @@ public:
     }
 
     ExitCode run(Streams& streams) override {
-        ResourceGuard guard(m_limits, "plan", "no plan written", streams.err);
-        try {
-            return runGuarded(streams, guard);
-        } catch (const std::bad_alloc&) {
-            guard.reportOutOfMemory();
-            throw;
-        }
+        return runWithinLimits(m_limits, "plan", "no plan written", streams.err,
+                               [&](ResourceGuard& guard) { return runGuarded(streams, guard); });
     }
 
 private:

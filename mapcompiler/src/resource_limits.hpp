@@ -25,9 +25,11 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <new>
 #include <ostream>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace CLI {
 class App;
@@ -94,5 +96,19 @@ private:
     unsigned long long m_previousDataLimit = 0;
     std::thread m_watchdog;
 };
+
+// Runs body(guard) under a guard armed with `limits` (arguments as ResourceGuard's). A
+// std::bad_alloc that reaches here becomes the --max-memory message; without the cap it goes on.
+template <class Body>
+auto runWithinLimits(const ResourceLimits& limits, std::string command, std::string nothingWritten, std::ostream& err,
+                     Body&& body) {
+    ResourceGuard guard(limits, std::move(command), std::move(nothingWritten), err);
+    try {
+        return body(guard);
+    } catch (const std::bad_alloc&) {
+        guard.reportOutOfMemory();
+        throw;
+    }
+}
 
 }  // namespace libfloor::cli
