@@ -249,12 +249,9 @@ MapBuildResult build(const Building& building, const MapBuildOptions& options, c
              mesh = buildNavMesh(building, *surface, NavMeshOptions{.maxEdgeLength = options.maxEdgeLength}, clock->work());
              if (take(result.diagnostics, mesh->diagnostics)) return false;
              if (!mesh->triangles.empty()) return true;
-             Diagnostic d;
-             d.code = "nav-mesh-empty";
-             d.elementId = building.id;
-             d.message = "the building has no walkable area: the navigation mesh is empty";
-             d.hint = "add floor polygons (role add) that are not covered by walls or non-walkable rooms";
-             result.diagnostics.push_back(std::move(d));
+             result.diagnostics.push_back(makeDiagnostic(Severity::Error, "nav-mesh-empty", building.id, {},
+                                                         "the building has no walkable area: the navigation mesh is empty",
+                                                         "add floor polygons (role add) that are not covered by walls or non-walkable rooms"));
              return false;
          }},
         {"nav-grid", options.includeGrid,
@@ -421,21 +418,14 @@ MapBuildResult buildMapBundle(const Building& building, const MapBuildOptions& o
         // A memory cap (mapcompiler --max-memory) or the machine's memory: named apart, so that
         // a caller can tell it from a bug.
         MapBuildResult failed;
-        Diagnostic d;
-        d.code = "build-out-of-memory";
-        d.elementId = building.id;
-        d.message = "the build ran out of memory";
-        d.hint = "build with a longer --max-edge, --no-grid or fewer access points, or allow more memory";
-        failed.diagnostics.push_back(std::move(d));
+        failed.diagnostics.push_back(makeDiagnostic(Severity::Error, "build-out-of-memory", building.id, {}, "the build ran out of memory",
+                                                    "build with a longer --max-edge, --no-grid or fewer access points, or allow more memory"));
         return failed;
     } catch (const std::exception& e) {
         // Stages report bad input as diagnostics; what reaches here is a resource limit or a bug.
         MapBuildResult failed;
-        Diagnostic d;
-        d.code = "build-failed";
-        d.elementId = building.id;
-        d.message = std::string("the build stopped: ") + e.what();
-        failed.diagnostics.push_back(std::move(d));
+        failed.diagnostics.push_back(
+            makeDiagnostic(Severity::Error, "build-failed", building.id, {}, std::string("the build stopped: ") + e.what()));
         return failed;
     }
 }
